@@ -1,0 +1,57 @@
+cmake_minimum_required(VERSION 3.25)
+project(imubench VERSION 0.1.0 LANGUAGES C CXX)
+
+# Host code is C++17; the firmware library (estimators/) stays C++14 so that avr-g++ 5.4 builds it unchanged.
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+add_compile_options(-Wall -Wextra)
+
+# --- dependencies: Debian packages only -------------------------------------------------------------------------------
+# MuJoCo 2.2.2 (libmujoco-dev). Its CMake config names qhull's include dir, which exists only with libqhull-dev installed,
+# so find the header and library directly.
+find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h REQUIRED)
+find_library(MUJOCO_LIBRARY NAMES mujoco REQUIRED)
+add_library(mujoco_imported INTERFACE)
+target_include_directories(mujoco_imported SYSTEM INTERFACE ${MUJOCO_INCLUDE_DIR})
+target_link_libraries(mujoco_imported INTERFACE ${MUJOCO_LIBRARY})
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(GTest REQUIRED)
+find_package(PkgConfig REQUIRED)
+# OSMesa: the headless GL context for the renderer (found now so that a missing package fails at configure time).
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+
+# Where the launcher's CLI finds models/ and scenarios/ by default (overridable with IMUBENCH_HOME at run time).
+set(IMUBENCH_HOME "${CMAKE_CURRENT_SOURCE_DIR}")
+
+# --- sim/: MuJoCo world, motion driver, truth ----------------------------------------------------------------------------
+add_library(imubench_sim STATIC
+  sim/attitude.cc
+  sim/world.cc
+  sim/motion.cc
+  sim/truth.cc)
+target_include_directories(imubench_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(imubench_sim PUBLIC mujoco_imported Eigen3::Eigen)
+
+# --- app/: scenario loader, runner, CSV ------------------------------------------------------------------------------------
+add_library(imubench_app STATIC
+  app/scenario.cc
+  app/csv.cc
+  app/run_dir.cc
+  app/runner.cc)
+target_link_libraries(imubench_app PUBLIC imubench_sim yaml-cpp)
+target_compile_definitions(imubench_app PUBLIC IMUBENCH_HOME="${IMUBENCH_HOME}")
+
+add_executable(imubench app/main.cc)
+target_link_libraries(imubench PRIVATE imubench_app CLI11::CLI11)
+# The build tree holds build/imubench next to the launcher's ./imubench; keep the binary's name.
+set_target_properties(imubench PROPERTIES OUTPUT_NAME imubench RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+enable_testing()
+add_subdirectory(tests)

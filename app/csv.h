@@ -1,0 +1,37 @@
+// Streamed CSV writing: one header line with units in every column name, then rows of numbers in fixed formats.
+// Numbers are printed with the "C" locale's snprintf, so the same values give the same bytes on every run.
+// Write errors (a full disk) are not ignored: close() and every write throw std::runtime_error naming the file.
+#pragma once
+
+#include <cstdio>
+#include <string>
+#include <vector>
+
+namespace imubench {
+
+class CsvWriter {
+ public:
+  CsvWriter(const std::string& path, const std::vector<std::string>& columns);
+  ~CsvWriter();
+  CsvWriter(const CsvWriter&) = delete;
+  CsvWriter& operator=(const CsvWriter&) = delete;
+
+  // Appends one field to the current row; `decimals` digits after the point.
+  void field(double v, int decimals);
+  void field(long long v);
+  void empty();   // an empty field (a value the setup does not have)
+  void endRow();  // checks that the row has one field per column
+  void close();   // flushes; throws on any write error
+
+  size_t rows() const { return rows_; }
+
+ private:
+  void sep();
+  void check();
+  std::string path_;
+  std::FILE* f_ = nullptr;
+  size_t ncols_ = 0, col_ = 0, rows_ = 0;
+  std::vector<char> buf_;
+};
+
+}  // namespace imubench

@@ -1,0 +1,533 @@
+#include "app/scenario.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <limits>
+#include <set>
+#include <sstream>
+
+#include "sim/attitude.h"
+
+namespace imubench {
+
+const std::vector<SetupInfo>& setups() {
+  static const std::vector<SetupInfo> kSetups = {
+      {"rig", "rig.xml", {{"yaw", true}, {"roll", true}, {"pitch", true}}, {"roll"}, {}},
+      {"table", "table.xml", {{"x", false}, {"y", false}, {"yaw", true}}, {}, {}},
+      {"wedge", "wedge.xml", {}, {}, {}},
+      {"motor_bench", "motor_bench.xml", {{"yaw", true}}, {}, {"yaw"}},
+  };
+  return kSetups;
+}
+
+const SetupInfo* findSetup(const std::string& kind) {
+  for (const auto& s : setups())
+    if (kind == s.kind) return &s;
+  return nullptr;
+}
+
+namespace {
+
+constexpr int kWedgeAngles[] = {45, 60, 75, 90};
+
+// Where a value came from, for messages: the file, or a --set argument that replaced part of the tree.
+struct Ctx {
+  std::string file;
+  std::vector<std::pair<std::string, std::string>> sets;  // (key path, the whole --set argument)
+};
+
+std::string joinPath(const std::string& parent, const std::string& key) {
+  return parent.empty() ? key : parent + "." + key;
+}
+
+[[noreturn]] void fail(const Ctx& c, const YAML::Node& at, const std::string& path, const std::string& msg) {
+  for (const auto& s : c.sets)
+    if (path == s.first || path.rfind(s.first + ".", 0) == 0)
+      throw ScenarioError("--set " + s.second + ": key '" + path + "': " + msg);
+  std::ostringstream os;
+  os << c.file;
+  const YAML::Mark mark = at.Mark();
+  if (mark.line >= 0) os << ':' << mark.line + 1 << ':' << mark.column + 1;
+  os << ": key '" << path << "': " << msg;
+  throw ScenarioError(os.str());
+}
+
+std::string describe(const YAML::Node& n) {
+  switch (n.Type()) {
+    case YAML::NodeType::Scalar: return "'" + n.Scalar() + "'";
+    case YAML::NodeType::Sequence: return "a list";
+    case YAML::NodeType::Map: return "a mapping";
+    case YAML::NodeType::Null: return "nothing";
+    default: return "an undefined value";
+  }
+}
+
+// A mapping whose keys must all be in `allowed`; duplicate keys are errors too.
+void checkKeys(const Ctx& c, const YAML::Node& map, const std::string& path, const std::vector<std::string>& allowed) {
+  std::set<std::string> seen;
+  for (auto it = map.begin(); it != map.end(); ++it) {
+    const std::string key = it->first.Scalar();
+    const std::string kp = joinPath(path, key);
+    if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
+      std::string list;
+      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+      fail(c, it->first, kp, "unknown key (expected one of: " + list + ")");
+    }
+    if (!seen.insert(key).second) fail(c, it->first, kp, "duplicate key");
+  }
+}
+
+YAML::Node requireMap(const Ctx& c, const YAML::Node& n, const std::string& path) {
+  if (!n.IsMap()) fail(c, n, path, "expected a mapping, got " + describe(n));
+  return n;
+}
+
+double asNumber(const Ctx& c, const YAML::Node& n, const std::string& path, double lo, double hi, bool open_lo = false) {
+  double v = 0;
+  if (!n.IsScalar() || !YAML::convert<double>::decode(n, v) || !std::isfinite(v))
+    fail(c, n, path, "expected a number, got " + describe(n));
+  if (v < lo || v > hi || (open_lo && v == lo)) {
+    std::ostringstream os;
+    os << "value " << n.Scalar() << " is out of range (" << (open_lo ? "> " : ">= ") << lo << " and <= " << hi << ")";
+    fail(c, n, path, os.str());
+  }
+  return v;
+}
+
+long long asInteger(const Ctx& c, const YAML::Node& n, const std::string& path, long long lo, long long hi) {
+  long long v = 0;
+  if (!n.IsScalar() || !YAML::convert<long long>::decode(n, v))
+    fail(c, n, path, "expected an integer, got " + describe(n));
+  if (v < lo || v > hi)
+    fail(c, n, path, "value " + n.Scalar() + " is out of range (" + std::to_string(lo) + " to " + std::to_string(hi) + ")");
+  return v;
+}
+
+std::string asString(const Ctx& c, const YAML::Node& n, const std::string& path) {
+  if (!n.IsScalar()) fail(c, n, path, "expected a string, got " + describe(n));
+  return n.Scalar();
+}
+
+YAML::Node required(const Ctx& c, const YAML::Node& map, const std::string& key, const std::string& path) {
+  const YAML::Node n = map[key];
+  if (!n) fail(c, map, joinPath(path, key), "missing (required)");
+  return n;
+}
+
+const SetupJoint* findJoint(const SetupInfo& s, const std::string& name) {
+  for (const auto& j : s.joints)
+    if (name == j.name) return &j;
+  return nullptr;
+}
+
+std::string jointList(const SetupInfo& s) {
+  std::string out;
+  for (const auto& j : s.joints) out += (out.empty() ? "" : ", ") + std::string(j.name);
+  return out.empty() ? "none" : out;
+}
+
+// Unit suffixes a joint value may carry, per use, and their factor to SI.
+struct Unit {
+  const char* suffix;
+  bool hinge;
+  double to_si;
+};
+const std::vector<Unit> kPositionUnits = {{"deg", true, kDeg}, {"m", false, 1.0}};
+const std::vector<Unit> kRateUnits = {{"dps", true, kDeg}, {"rpm", true, 2 * kPi / 60}, {"mps", false, 1.0}};
+
+// Parses a mapping of "<joint>_<unit>: value" for the setup. `limit_hinge`/`limit_slide` bound |value| in the written unit
+// for deg/dps and m/mps; rpm is bounded by the dps limit.
+std::vector<JointValue> jointValues(const Ctx& c, const YAML::Node& map, const std::string& path, const SetupInfo& setup,
+                                    const std::vector<Unit>& units, double limit_hinge, double limit_slide) {
+  requireMap(c, map, path);
+  if (map.size() == 0) fail(c, map, path, "names no joint (joints of setup '" + std::string(setup.kind) + "': " +
+                                              jointList(setup) + ")");
+  std::vector<JointValue> out;
+  std::set<std::string> seen;
+  for (auto it = map.begin(); it != map.end(); ++it) {
+    const std::string key = it->first.Scalar();
+    const std::string kp = joinPath(path, key);
+    const auto us = key.rfind('_');
+    std::string expected;
+    for (const auto& u : units) expected += (expected.empty() ? "" : ", ") + std::string(u.suffix);
+    if (us == std::string::npos)
+      fail(c, it->first, kp, "expected <joint>_<unit> (units: " + expected + ")");
+    const std::string joint = key.substr(0, us), unit = key.substr(us + 1);
+    const SetupJoint* sj = findJoint(setup, joint);
+    if (!sj)
+      fail(c, it->first, kp, "setup '" + std::string(setup.kind) + "' has no joint '" + joint + "' (joints: " +
+                                 jointList(setup) + ")");
+    const Unit* found = nullptr;
+    for (const auto& u : units)
+      if (unit == u.suffix && u.hinge == sj->hinge) found = &u;
+    if (!found) {
+      std::string ok;
+      for (const auto& u : units)
+        if (u.hinge == sj->hinge) ok += (ok.empty() ? "" : ", ") + std::string(u.suffix);
+      fail(c, it->first, kp, "unit '" + unit + "' does not fit " + (sj->hinge ? "hinge" : "slide") + " joint '" + joint +
+                                 "' (use " + ok + ")");
+    }
+    if (!seen.insert(joint).second) fail(c, it->first, kp, "joint '" + joint + "' given twice");
+    double limit = sj->hinge ? limit_hinge : limit_slide;
+    if (std::string(found->suffix) == "rpm") limit = limit_hinge / 6.0;  // 1 rpm = 6 deg/s
+    JointValue jv;
+    jv.key = key;
+    jv.joint = joint;
+    jv.value = asNumber(c, it->second, kp, -limit, limit);
+    jv.si = jv.value * found->to_si;
+    out.push_back(jv);
+  }
+  return out;
+}
+
+std::vector<std::string> jointNames(const Ctx& c, const YAML::Node& list, const std::string& path, const SetupInfo& setup,
+                                    const std::vector<std::string>* only = nullptr) {
+  if (!list.IsSequence()) fail(c, list, path, "expected a list of joint names, got " + describe(list));
+  std::vector<std::string> out;
+  for (size_t i = 0; i < list.size(); ++i) {
+    const std::string ip = joinPath(path, std::to_string(i));
+    const std::string name = asString(c, list[i], ip);
+    if (!findJoint(setup, name))
+      fail(c, list[i], ip, "setup '" + std::string(setup.kind) + "' has no joint '" + name + "' (joints: " +
+                               jointList(setup) + ")");
+    if (only && std::find(only->begin(), only->end(), name) == only->end())
+      fail(c, list[i], ip, "joint '" + name + "' cannot be locked on setup '" + std::string(setup.kind) + "'");
+    if (std::find(out.begin(), out.end(), name) != out.end()) fail(c, list[i], ip, "joint '" + name + "' listed twice");
+    out.push_back(name);
+  }
+  return out;
+}
+
+void parseSetup(const Ctx& c, const YAML::Node& n, Scenario& s) {
+  std::string kind;
+  YAML::Node map;
+  if (n.IsScalar()) {
+    kind = n.Scalar();
+  } else {
+    requireMap(c, n, "setup");
+    checkKeys(c, n, "setup", {"kind", "wedge_deg", "start", "locked", "control"});
+    map = n;
+    kind = asString(c, required(c, n, "kind", "setup"), "setup.kind");
+  }
+  const SetupInfo* info = findSetup(kind);
+  if (!info) {
+    std::string list;
+    for (const auto& st : setups()) list += (list.empty() ? "" : ", ") + std::string(st.kind);
+    fail(c, n.IsScalar() ? n : n["kind"], n.IsScalar() ? "setup" : "setup.kind",
+         "unknown setup '" + kind + "' (expected one of: " + list + ")");
+  }
+  s.setup = kind;
+  for (const auto& j : info->joints)
+    s.control.emplace_back(j.name, std::find(info->default_velocity.begin(), info->default_velocity.end(), j.name) !=
+                                           info->default_velocity.end()
+                                       ? "velocity"
+                                       : "position");
+  if (kind == "wedge") {
+    if (!map || !map["wedge_deg"])
+      fail(c, n, "setup.wedge_deg", "missing: setup 'wedge' needs wedge_deg (45, 60, 75 or 90)");
+  }
+  if (!map) return;
+  if (const YAML::Node w = map["wedge_deg"]) {
+    if (kind != "wedge") fail(c, w, "setup.wedge_deg", "only setup 'wedge' has a wedge angle");
+    const long long deg = asInteger(c, w, "setup.wedge_deg", 0, 90);
+    if (std::find(std::begin(kWedgeAngles), std::end(kWedgeAngles), deg) == std::end(kWedgeAngles))
+      fail(c, w, "setup.wedge_deg", "the wedges have faces at 45, 60, 75 and 90 degrees, not " + w.Scalar());
+    s.wedge_deg = static_cast<int>(deg);
+  }
+  if (const YAML::Node st = map["start"]) s.start = jointValues(c, st, "setup.start", *info, kPositionUnits, 3600, 0.4);
+  if (const YAML::Node l = map["locked"]) s.locked = jointNames(c, l, "setup.locked", *info, &info->lockable);
+  if (const YAML::Node ctl = map["control"]) {
+    requireMap(c, ctl, "setup.control");
+    for (auto it = ctl.begin(); it != ctl.end(); ++it) {
+      const std::string joint = it->first.Scalar();
+      const std::string kp = joinPath("setup.control", joint);
+      if (!findJoint(*info, joint))
+        fail(c, it->first, kp, "setup '" + kind + "' has no joint '" + joint + "' (joints: " + jointList(*info) + ")");
+      const std::string mode = asString(c, it->second, kp);
+      if (mode != "position" && mode != "velocity")
+        fail(c, it->second, kp, "expected 'position' or 'velocity', got '" + mode + "'");
+      for (auto& pc : s.control)
+        if (pc.first == joint) pc.second = mode;
+    }
+  }
+}
+
+MotionSpec parseSegment(const Ctx& c, const YAML::Node& n, const std::string& path, const SetupInfo& setup) {
+  requireMap(c, n, path);
+  static const std::vector<std::string> kinds = {"hold_s", "move", "rate", "sine", "free"};
+  std::string kind;
+  for (const auto& k : kinds)
+    if (n[k]) {
+      if (!kind.empty()) fail(c, n, path, "a segment is one of hold_s, move, rate, sine, free; this one has " + kind + " and " + k);
+      kind = k;
+    }
+  if (kind.empty()) fail(c, n, path, "a segment needs one of hold_s, move, rate, sine, free");
+  MotionSpec m;
+  const double kMaxDuration = 1e6;
+  if (kind == "hold_s") {
+    checkKeys(c, n, path, {"hold_s"});
+    m.kind = "hold";
+    m.duration_s = asNumber(c, n["hold_s"], joinPath(path, "hold_s"), 0, kMaxDuration, true);
+    return m;
+  }
+  m.kind = kind;
+  if (kind == "sine")
+    checkKeys(c, n, path, {"sine", "freq_hz", "for_s"});
+  else
+    checkKeys(c, n, path, {kind, "for_s"});
+  m.duration_s = asNumber(c, required(c, n, "for_s", path), joinPath(path, "for_s"), 0, kMaxDuration, true);
+  const std::string kp = joinPath(path, kind);
+  if (kind == "move") m.values = jointValues(c, n["move"], kp, setup, kPositionUnits, 3600, 0.4);
+  if (kind == "rate") m.values = jointValues(c, n["rate"], kp, setup, kRateUnits, 10000, 5);
+  if (kind == "sine") {
+    m.values = jointValues(c, n["sine"], kp, setup, kPositionUnits, 180, 0.25);
+    m.freq_hz = asNumber(c, required(c, n, "freq_hz", path), joinPath(path, "freq_hz"), 0, 100, true);
+  }
+  if (kind == "free") m.free = jointNames(c, n["free"], kp, setup);
+  return m;
+}
+
+void parseRoot(const Ctx& c, const YAML::Node& root, Scenario& s) {
+  if (!root.IsMap()) fail(c, root, "(top level)", "a scenario is a mapping, got " + describe(root));
+  checkKeys(c, root, "", {"name", "description", "duration_s", "seed", "setup", "temperature", "physics", "motion", "outputs"});
+  s.name = asString(c, required(c, root, "name", ""), "name");
+  if (s.name.empty() || s.name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_.-") !=
+                            std::string::npos)
+    fail(c, root["name"], "name", "use letters, digits, '_', '-' and '.' only (it names the run directory)");
+  s.description = asString(c, required(c, root, "description", ""), "description");
+  s.duration_s = asNumber(c, required(c, root, "duration_s", ""), "duration_s", 0, 86400, true);
+  if (const YAML::Node n = root["seed"])
+    s.seed = static_cast<uint64_t>(asInteger(c, n, "seed", 0, std::numeric_limits<long long>::max()));
+  parseSetup(c, required(c, root, "setup", ""), s);
+  const SetupInfo& setup = *findSetup(s.setup);
+
+  if (const YAML::Node t = root["temperature"]) {
+    requireMap(c, t, "temperature");
+    checkKeys(c, t, "temperature", {"start_c", "end_c"});
+    if (t["start_c"]) s.temp_start_c = asNumber(c, t["start_c"], "temperature.start_c", -40, 85);
+    s.temp_end_c = t["end_c"] ? asNumber(c, t["end_c"], "temperature.end_c", -40, 85) : s.temp_start_c;
+  }
+  if (const YAML::Node p = root["physics"]) {
+    requireMap(c, p, "physics");
+    checkKeys(c, p, "physics", {"timestep_s", "blend_s"});
+    if (p["timestep_s"]) s.timestep_s = asNumber(c, p["timestep_s"], "physics.timestep_s", 1e-4, 5e-3);
+    if (p["blend_s"]) s.blend_s = asNumber(c, p["blend_s"], "physics.blend_s", 0, 2);
+  }
+  const YAML::Node motion = required(c, root, "motion", "");
+  if (!motion.IsSequence()) fail(c, motion, "motion", "expected a list of segments, got " + describe(motion));
+  for (size_t i = 0; i < motion.size(); ++i) {
+    MotionSpec m = parseSegment(c, motion[i], "motion." + std::to_string(i), setup);
+    auto moves = [&](const std::string& j) {
+      for (const auto& v : m.values)
+        if (v.joint == j) return true;
+      return std::find(m.free.begin(), m.free.end(), j) != m.free.end();
+    };
+    for (const auto& l : s.locked)
+      if (moves(l)) fail(c, motion[i], "motion." + std::to_string(i), "joint '" + l + "' is locked (setup.locked)");
+    s.motion.push_back(m);
+  }
+  if (const YAML::Node o = root["outputs"]) {
+    requireMap(c, o, "outputs");
+    checkKeys(c, o, "outputs", {"truth_every"});
+    if (o["truth_every"]) s.truth_every = static_cast<int>(asInteger(c, o["truth_every"], "outputs.truth_every", 1, 1000000));
+  }
+  const double steps = s.duration_s / s.timestep_s;
+  if (steps < 1) fail(c, root["duration_s"], "duration_s", "shorter than one physics step");
+  if (steps > 2e9) fail(c, root["duration_s"], "duration_s", "too many physics steps for this timestep");
+}
+
+// Applies "a.b.0.c=value" to the tree. Intermediate mappings are created as needed (validation then judges the keys).
+void applySet(YAML::Node root, const std::string& arg, Ctx& c) {
+  const auto eq = arg.find('=');
+  if (eq == std::string::npos || eq == 0) throw ScenarioError("--set " + arg + ": expected key.path=value");
+  const std::string path = arg.substr(0, eq);
+  YAML::Node value;
+  try {
+    value = YAML::Load(arg.substr(eq + 1));
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError("--set " + arg + ": the value is not valid YAML: " + e.msg);
+  }
+  std::vector<std::string> keys;
+  std::stringstream ss(path);
+  for (std::string k; std::getline(ss, k, '.');) {
+    if (k.empty()) throw ScenarioError("--set " + arg + ": empty key in '" + path + "'");
+    keys.push_back(k);
+  }
+  YAML::Node cur = root;
+  std::string walked;
+  for (size_t i = 0; i < keys.size(); ++i) {
+    const std::string& k = keys[i];
+    const bool last = i + 1 == keys.size();
+    if (cur.IsSequence()) {
+      const bool digits = k.find_first_not_of("0123456789") == std::string::npos;
+      const size_t idx = digits ? std::stoul(k) : cur.size();
+      if (!digits || idx >= cur.size())
+        throw ScenarioError("--set " + arg + ": '" + walked + "' is a list of " + std::to_string(cur.size()) +
+                            " items; '" + k + "' is not an index into it");
+      if (last) {
+        cur[idx] = value;
+      } else {
+        YAML::Node next = cur[idx];
+        cur.reset(next);
+      }
+    } else {
+      if (!cur.IsMap() && !cur.IsNull())
+        throw ScenarioError("--set " + arg + ": '" + walked + "' is a single value, it has no key '" + k + "'");
+      if (last) {
+        cur[k] = value;
+      } else {
+        if (!cur[k]) cur[k] = YAML::Node(YAML::NodeType::Map);
+        YAML::Node next = cur[k];
+        cur.reset(next);
+      }
+    }
+    walked = joinPath(walked, k);
+  }
+  c.sets.emplace_back(path, arg);
+}
+
+Scenario parse(const std::string& text, const std::string& source, const std::vector<std::string>& sets) {
+  Ctx c;
+  c.file = source;
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw ScenarioError(source + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
+                        ": not valid YAML: " + e.msg);
+  }
+  if (!root.IsMap()) throw ScenarioError(source + ": a scenario is a YAML mapping of keys (name, description, ...)");
+  for (const auto& arg : sets) {
+    // "setup: rig" is short for "setup: { kind: rig }"; a --set below setup needs the long form.
+    if (arg.rfind("setup.", 0) == 0 && root["setup"] && root["setup"].IsScalar()) {
+      YAML::Node kind = root["setup"];
+      YAML::Node map(YAML::NodeType::Map);
+      map["kind"] = kind;
+      root["setup"] = map;
+    }
+    applySet(root, arg, c);
+  }
+  Scenario s;
+  s.source = source;
+  parseRoot(c, root, s);
+  return s;
+}
+
+}  // namespace
+
+Scenario parseScenario(const std::string& text, const std::string& source, const std::vector<std::string>& sets) {
+  try {
+    return parse(text, source, sets);
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError(source + ": " + e.what());
+  }
+}
+
+Scenario loadScenario(const std::string& path, const std::vector<std::string>& sets) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ScenarioError(path + ": cannot read scenario file: " + std::strerror(errno));
+  std::stringstream buf;
+  buf << in.rdbuf();
+  if (in.bad()) throw ScenarioError(path + ": error reading scenario file");
+  return parseScenario(buf.str(), path, sets);
+}
+
+std::vector<Segment> Scenario::segments() const {
+  std::vector<Segment> out;
+  for (const auto& m : motion) {
+    Segment seg;
+    seg.duration = m.duration_s;
+    seg.freq_hz = m.freq_hz;
+    const PieceKind kind = m.kind == "move"   ? PieceKind::Move
+                           : m.kind == "rate" ? PieceKind::Rate
+                           : m.kind == "sine" ? PieceKind::Sine
+                           : m.kind == "free" ? PieceKind::Free
+                                              : PieceKind::Hold;
+    for (const auto& v : m.values) seg.commands.push_back({v.joint, kind, v.si});
+    for (const auto& j : m.free) seg.commands.push_back({j, PieceKind::Free, 0});
+    out.push_back(seg);
+  }
+  return out;
+}
+
+std::vector<std::string> Scenario::velocityJoints() const {
+  std::vector<std::string> out;
+  for (const auto& c : control)
+    if (c.second == "velocity") out.push_back(c.first);
+  return out;
+}
+
+double Scenario::motionDuration() const {
+  double t = 0;
+  for (const auto& m : motion) t += m.duration_s;
+  return t;
+}
+
+double Scenario::temperatureAt(double t) const {
+  const double f = std::clamp(t / duration_s, 0.0, 1.0);
+  return temp_start_c + (temp_end_c - temp_start_c) * f;
+}
+
+std::string toYaml(const Scenario& s) {
+  YAML::Emitter e;
+  e.SetDoublePrecision(12);
+  e << YAML::BeginMap;
+  e << YAML::Key << "name" << YAML::Value << s.name;
+  e << YAML::Key << "description" << YAML::Value << s.description;
+  e << YAML::Key << "duration_s" << YAML::Value << s.duration_s;
+  e << YAML::Key << "seed" << YAML::Value << s.seed;
+  e << YAML::Key << "setup" << YAML::Value << YAML::BeginMap;
+  e << YAML::Key << "kind" << YAML::Value << s.setup;
+  if (s.setup == "wedge") e << YAML::Key << "wedge_deg" << YAML::Value << s.wedge_deg;
+  const SetupInfo& info = *findSetup(s.setup);
+  if (!info.joints.empty()) {
+    e << YAML::Key << "start" << YAML::Value << YAML::Flow << YAML::BeginMap;
+    for (const auto& j : info.joints) {
+      JointValue v{std::string(j.name) + (j.hinge ? "_deg" : "_m"), j.name, 0, 0};
+      for (const auto& sv : s.start)
+        if (sv.joint == j.name) v = sv;
+      e << YAML::Key << v.key << YAML::Value << v.value;
+    }
+    e << YAML::EndMap;
+    e << YAML::Key << "locked" << YAML::Value << YAML::Flow << s.locked;
+    e << YAML::Key << "control" << YAML::Value << YAML::Flow << YAML::BeginMap;
+    for (const auto& c : s.control) e << YAML::Key << c.first << YAML::Value << c.second;
+    e << YAML::EndMap;
+  }
+  e << YAML::EndMap;
+  e << YAML::Key << "temperature" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "start_c" << YAML::Value
+    << s.temp_start_c << YAML::Key << "end_c" << YAML::Value << s.temp_end_c << YAML::EndMap;
+  e << YAML::Key << "physics" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "timestep_s" << YAML::Value
+    << s.timestep_s << YAML::Key << "blend_s" << YAML::Value << s.blend_s << YAML::EndMap;
+  e << YAML::Key << "motion" << YAML::Value << YAML::BeginSeq;
+  for (const auto& m : s.motion) {
+    e << YAML::Flow << YAML::BeginMap;
+    if (m.kind == "hold") {
+      e << YAML::Key << "hold_s" << YAML::Value << m.duration_s;
+    } else {
+      e << YAML::Key << m.kind << YAML::Value;
+      if (m.kind == "free") {
+        e << YAML::Flow << m.free;
+      } else {
+        e << YAML::Flow << YAML::BeginMap;
+        for (const auto& v : m.values) e << YAML::Key << v.key << YAML::Value << v.value;
+        e << YAML::EndMap;
+      }
+      if (m.kind == "sine") e << YAML::Key << "freq_hz" << YAML::Value << m.freq_hz;
+      e << YAML::Key << "for_s" << YAML::Value << m.duration_s;
+    }
+    e << YAML::EndMap;
+  }
+  e << YAML::EndSeq;
+  e << YAML::Key << "outputs" << YAML::Value << YAML::BeginMap << YAML::Key << "truth_every" << YAML::Value
+    << s.truth_every << YAML::EndMap;
+  e << YAML::EndMap;
+  return std::string(e.c_str()) + "\n";
+}
+
+}  // namespace imubench

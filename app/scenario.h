@@ -1,0 +1,87 @@
+// Scenario files (scenarios/*.yaml): loading, strict validation, --set overrides, and the resolved form written to a run's
+// scenario.yaml. The schema is documented in README.md ("Scenario files"); this file is its one implementation.
+#pragma once
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "sim/motion.h"
+
+namespace imubench {
+
+// A bad scenario: the message names the file, line and column (or the --set argument) and the key.
+struct ScenarioError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// One joint of a setup, as the scenario sees it.
+struct SetupJoint {
+  const char* name;
+  bool hinge;  // hinge (deg, dps, rpm) or slide (m, mps)
+};
+
+// The setups and their MJCF files under models/.
+struct SetupInfo {
+  const char* kind;        // rig | table | wedge | motor_bench
+  const char* model_file;  // relative to models/
+  std::vector<SetupJoint> joints;
+  std::vector<std::string> lockable;          // joints the setup can lock (the rig's knob: roll)
+  std::vector<std::string> default_velocity;  // joints in velocity control unless the scenario says otherwise
+};
+const std::vector<SetupInfo>& setups();
+const SetupInfo* findSetup(const std::string& kind);
+
+// A joint value as written in the file (key with its unit suffix, value in that unit) and converted to SI.
+struct JointValue {
+  std::string key;     // e.g. "roll_deg", "yaw_rpm", "x_m"
+  std::string joint;   // e.g. "roll"
+  double value = 0;    // as written
+  double si = 0;       // rad, rad/s, m or m/s
+};
+
+struct MotionSpec {
+  std::string kind;    // hold | move | rate | sine | free
+  double duration_s = 0;
+  double freq_hz = 0;                 // sine
+  std::vector<JointValue> values;     // move, rate, sine
+  std::vector<std::string> free;      // free
+};
+
+struct Scenario {
+  std::string source;       // the file it came from
+  std::string name;
+  std::string description;
+  double duration_s = 0;
+  uint64_t seed = 1;
+  std::string setup = "table";
+  int wedge_deg = 45;                      // wedge only
+  std::vector<JointValue> start;           // initial joint positions
+  std::vector<std::string> locked;         // joints held by their lock
+  std::vector<std::pair<std::string, std::string>> control;  // joint -> position | velocity (every joint listed)
+  double temp_start_c = 25, temp_end_c = 25;
+  double timestep_s = 0.001;
+  double blend_s = 0.1;
+  std::vector<MotionSpec> motion;
+  int truth_every = 1;
+
+  // The motion as the driver takes it.
+  std::vector<Segment> segments() const;
+  std::vector<std::string> velocityJoints() const;
+  double motionDuration() const;
+  // Die temperature at time t: linear from temp_start_c at 0 to temp_end_c at duration_s.
+  double temperatureAt(double t) const;
+};
+
+// Loads and validates a scenario file, then applies `sets` ("key.path=value", the CLI's --set) with the same validation.
+// Throws ScenarioError.
+Scenario loadScenario(const std::string& path, const std::vector<std::string>& sets = {});
+// The same from text (tests; `source` names it in messages).
+Scenario parseScenario(const std::string& text, const std::string& source, const std::vector<std::string>& sets = {});
+
+// The resolved scenario (every default filled in, the seed recorded), as YAML that loadScenario reads back unchanged.
+std::string toYaml(const Scenario& s);
+
+}  // namespace imubench

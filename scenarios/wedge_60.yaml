@@ -1,0 +1,7 @@
+name: wedge_60
+description: Board resting against the ledge of the 60° wedge face (course §5.1, §10.1); expected f = g (-sin 60°, 0, cos 60°).
+duration_s: 5
+seed: 1
+setup: { kind: wedge, wedge_deg: 60 }
+motion:
+  - { hold_s: 5 }

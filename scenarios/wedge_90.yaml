@@ -1,0 +1,7 @@
+name: wedge_90
+description: Board resting against the ledge of the 90° wedge face (course §5.1, §10.1); expected f = g (-sin 90°, 0, cos 90°).
+duration_s: 5
+seed: 1
+setup: { kind: wedge, wedge_deg: 90 }
+motion:
+  - { hold_s: 5 }

@@ -1,0 +1,62 @@
+#!/usr/bin/env bash
+# The CLI as a user meets it: a run directory on success; exit code 2, one message naming file/line/key, and no run
+# directory on bad input. Usage: cli_test.sh BUILT_IMUBENCH SOURCE_DIR
+set -u
+bin="$1"; src="$2"
+export IMUBENCH_HOME="$src"
+tmp="$(mktemp -d)"; trap 'rm -rf "$tmp"' EXIT
+fails=0; passes=0
+check() {  # check NAME CONDITION...
+  local name="$1"; shift
+  if "$@"; then passes=$((passes+1)); else echo "FAIL: $name"; fails=$((fails+1)); fi
+}
+
+"$bin" run "$src/scenarios/spin_36dps.yaml" --out "$tmp/spin" --duration 1 --set motion.0.hold_s=1 >"$tmp/out" 2>"$tmp/err"
+check "run exits 0" test $? -eq 0
+check "truth.csv exists" test -s "$tmp/spin/truth.csv"
+check "scenario.yaml exists" test -s "$tmp/spin/scenario.yaml"
+check "truth header carries units" grep -q '^t_s,q_w,q_x,q_y,q_z,roll_deg,pitch_deg,yaw_deg,gyro_x_dps,gyro_y_dps,gyro_z_dps,acc_x_g,acc_y_g,acc_z_g,joint_yaw_deg,joint_roll_deg,joint_pitch_deg,temp_c$' "$tmp/spin/truth.csv"
+check "1000 rows for 1 s at 1 kHz" test "$(($(wc -l <"$tmp/spin/truth.csv") - 1))" -eq 1000
+check "resolved scenario records the duration" grep -q 'duration_s: 1$' "$tmp/spin/scenario.yaml"
+check "no partial directory left" test -z "$(ls -A "$tmp" | grep partial)"
+
+# Same seed, same bytes.
+"$bin" run "$src/scenarios/spin_36dps.yaml" --out "$tmp/spin2" --duration 1 --set motion.0.hold_s=1 >/dev/null 2>&1
+check "same scenario, same bytes" cmp -s "$tmp/spin/truth.csv" "$tmp/spin2/truth.csv"
+
+# An existing non-empty --out is refused unless --force.
+"$bin" run "$src/scenarios/spin_36dps.yaml" --out "$tmp/spin" --duration 0.1 >/dev/null 2>"$tmp/err"
+check "existing --out refused with 2" test $? -eq 2
+check "refusal says --force" grep -q -- '--force' "$tmp/err"
+"$bin" run "$src/scenarios/spin_36dps.yaml" --out "$tmp/spin" --duration 0.1 --force >/dev/null 2>&1
+check "--force replaces" test "$(($(wc -l <"$tmp/spin/truth.csv") - 1))" -eq 100
+
+# Bad scenario: exit 2, file:line and key in one message, no run directory.
+printf 'name: bad\ndescription: d\nduration_s: 2\nsetup: rig\nmotion:\n  - { hold_s: 1, colour: red }\n' >"$tmp/bad.yaml"
+"$bin" run "$tmp/bad.yaml" --out "$tmp/badrun" >/dev/null 2>"$tmp/err"
+check "bad scenario exits 2" test $? -eq 2
+check "message names file:line and key" grep -q "bad.yaml:6:.*key 'motion.0.colour'" "$tmp/err"
+check "one line of message" test "$(wc -l <"$tmp/err")" -eq 1
+check "no run directory for a bad scenario" test ! -e "$tmp/badrun"
+
+"$bin" run "$tmp/missing.yaml" --out "$tmp/m" >/dev/null 2>"$tmp/err"
+check "missing file exits 2" test $? -eq 2
+check "missing file named" grep -q "missing.yaml: cannot read" "$tmp/err"
+
+"$bin" run "$src/scenarios/spin_36dps.yaml" --out "$tmp/s3" --set duration_s=-3 >/dev/null 2>"$tmp/err"
+check "bad --set exits 2" test $? -eq 2
+check "bad --set named" grep -q -- "--set duration_s=-3" "$tmp/err"
+
+# SIGTERM mid-run: 143 and no run directory.
+"$bin" run "$src/scenarios/static_flat.yaml" --out "$tmp/term" --duration 600 --set motion.0.hold_s=600 >/dev/null 2>&1 &
+pid=$!; sleep 1; kill -TERM $pid; wait $pid; rc=$?
+check "SIGTERM exits 143" test $rc -eq 143
+check "no run directory after SIGTERM" test ! -e "$tmp/term"
+check "no partial directory after SIGTERM" test -z "$(ls -A "$tmp" | grep partial)"
+
+"$bin" list >"$tmp/list" 2>&1
+check "list exits 0" test $? -eq 0
+check "list shows spin_36dps with its description" grep -q 'spin_36dps.yaml.*36 °/s' "$tmp/list"
+
+echo "cli: $passes passed, $fails failed"
+test $fails -eq 0

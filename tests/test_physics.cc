@@ -1,0 +1,123 @@
+// Truth from the MuJoCo models, checked against physics: gravity at rest, a constant turn, wedge faces, the rig's chain.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "app/runner.h"
+#include "app/scenario.h"
+#include "sim/attitude.h"
+
+using namespace imubench;
+
+namespace {
+
+std::vector<TruthSample> run(const std::string& name, const std::vector<std::string>& sets = {}) {
+  const Scenario s = loadScenario(imubenchHome() + "/scenarios/" + name + ".yaml", sets);
+  std::vector<TruthSample> out;
+  simulate(s, [&](const TruthSample& t) { out.push_back(t); });
+  return out;
+}
+
+double deg(double rad) { return rad / kDeg; }
+
+}  // namespace
+
+TEST(Physics, FlatAtRestReadsPlusOneGOnZAndNoRate) {
+  const auto samples = run("static_flat", {"duration_s=3", "motion.0.hold_s=3"});
+  ASSERT_EQ(samples.size(), 3000u);
+  for (const auto& s : samples) {
+    ASSERT_NEAR(s.f_body.x(), 0, 0.01);
+    ASSERT_NEAR(s.f_body.y(), 0, 0.01);
+    ASSERT_NEAR(s.f_body.z(), 9.81, 0.01);
+    ASSERT_NEAR(s.f_body.z(), kStandardGravity, 1e-6);  // and exactly standard gravity: nothing moves
+    ASSERT_LT(s.omega_body.norm(), 1e-9);
+    ASSERT_NEAR(s.temp_c, 25, 1e-12);
+  }
+}
+
+TEST(Physics, Spin36DpsTurnsAtThirtySixDegreesPerSecond) {
+  const auto samples = run("spin_36dps");
+  ASSERT_EQ(samples.size(), 12000u);
+  // Constant-rate part of the 2..7 s segment (outside the 0.05 s half-blends at its ends).
+  double yaw_before = 0, yaw_after = 0, unwrapped = 0, prev = 0;
+  for (size_t i = 0; i < samples.size(); ++i) {
+    const auto& s = samples[i];
+    const double yaw = eulerFromQuat(s.q).yaw;
+    if (i) unwrapped += std::remainder(yaw - prev, 2 * kPi);
+    prev = yaw;
+    if (s.t > 2.1 && s.t < 6.9) {
+      ASSERT_NEAR(deg(s.omega_body.z()), 36.0, 0.05) << "t=" << s.t;
+      ASSERT_NEAR(deg(s.omega_body.x()), 0.0, 0.01);
+      ASSERT_NEAR(deg(s.omega_body.y()), 0.0, 0.01);
+    }
+    if (std::fabs(s.t - 1.9) < 1e-9) yaw_before = unwrapped;
+    if (std::fabs(s.t - 7.5) < 1e-9) yaw_after = unwrapped;
+  }
+  EXPECT_NEAR(deg(yaw_after - yaw_before), 180.0, 1.0);
+}
+
+class Wedge : public ::testing::TestWithParam<int> {};
+
+TEST_P(Wedge, SpecificForceTiltEqualsTheFaceAngle) {
+  const int angle = GetParam();
+  const auto samples = run("wedge_" + std::to_string(angle));
+  // After it has settled (the board starts 0.3 mm above the face), the last second.
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  int n = 0;
+  for (const auto& s : samples) {
+    if (s.t < samples.back().t - 1.0) continue;
+    const double tilt = std::acos(s.f_body.z() / s.f_body.norm());
+    ASSERT_NEAR(deg(tilt), angle, 0.3) << "t=" << s.t;
+    mean += s.f_body;
+    ++n;
+  }
+  mean /= n;
+  const double a = angle * kDeg;
+  EXPECT_NEAR(mean.x(), -kStandardGravity * std::sin(a), kStandardGravity * 0.3 * kDeg);
+  EXPECT_NEAR(mean.y(), 0, kStandardGravity * 0.3 * kDeg);
+  EXPECT_NEAR(mean.z(), kStandardGravity * std::cos(a), kStandardGravity * 0.3 * kDeg);
+  EXPECT_NEAR(mean.norm(), kStandardGravity, 0.01);  // at rest
+}
+
+INSTANTIATE_TEST_SUITE_P(Faces, Wedge, ::testing::Values(45, 60, 75, 90));
+
+TEST(Physics, RigJointAnglesAreTheSeedEulerAngles) {
+  const auto samples = run("rig_sweep");
+  double max_err = 0, max_roll = 0, max_pitch = 0;
+  for (const auto& s : samples) {
+    ASSERT_TRUE(s.has_joint[0] && s.has_joint[1] && s.has_joint[2]);
+    const Euler e = eulerFromQuat(s.q);
+    max_err = std::max({max_err, std::fabs(std::remainder(e.yaw - s.joints[0], 2 * kPi)),
+                        std::fabs(e.roll - s.joints[1]), std::fabs(std::remainder(e.pitch - s.joints[2], 2 * kPi))});
+    max_roll = std::max(max_roll, std::fabs(s.joints[1]));
+    max_pitch = std::max(max_pitch, std::fabs(s.joints[2]));
+  }
+  EXPECT_LT(deg(max_err), 0.01);
+  // The sweep really went through +-60 deg on both rings.
+  EXPECT_NEAR(deg(max_roll), 60, 1.0);
+  EXPECT_NEAR(deg(max_pitch), 60, 1.0);
+}
+
+TEST(Physics, RigGyroIsTheBodyRateOfTheEulerRates) {
+  // Course §9.5.3: phi' = wx cos(theta) + wz sin(theta), psi' = (-wx sin(theta) + wz cos(theta)) / cos(phi),
+  // theta' = wy + (wx sin(theta) - wz cos(theta)) tan(phi), checked against the joint angles' rates over each step
+  // (MuJoCo's implicit Euler advances q by dt * qvel(t + dt); the angles are taken at the middle of the step).
+  const auto samples = run("rig_sweep");
+  double max_err = 0;
+  for (size_t i = 0; i + 1 < samples.size(); ++i) {
+    const auto& a = samples[i];
+    const auto& b = samples[i + 1];
+    const double dt = b.t - a.t;
+    const double psi_d = (b.joints[0] - a.joints[0]) / dt;
+    const double phi_d = (b.joints[1] - a.joints[1]) / dt;
+    const double th_d = (b.joints[2] - a.joints[2]) / dt;
+    const double phi = 0.5 * (a.joints[1] + b.joints[1]), th = 0.5 * (a.joints[2] + b.joints[2]);
+    const Eigen::Vector3d w = b.omega_body;
+    const double phi_c = w.x() * std::cos(th) + w.z() * std::sin(th);
+    const double psi_c = (-w.x() * std::sin(th) + w.z() * std::cos(th)) / std::cos(phi);
+    const double th_c = w.y() + (w.x() * std::sin(th) - w.z() * std::cos(th)) * std::tan(phi);
+    max_err = std::max({max_err, std::fabs(phi_c - phi_d), std::fabs(psi_c - psi_d), std::fabs(th_c - th_d)});
+  }
+  EXPECT_LT(deg(max_err), 0.05);
+}

@@ -1,0 +1,168 @@
+// Scenario validation: every bad input names the file, the line and the key.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "app/runner.h"
+#include "app/scenario.h"
+#include "sim/world.h"
+
+using namespace imubench;
+
+namespace {
+
+const char* kGood = R"(name: t
+description: test
+duration_s: 3
+setup: rig
+motion:
+  - { hold_s: 1 }
+  - { move: { roll_deg: 30 }, for_s: 1 }
+  - { rate: { yaw_dps: 10 }, for_s: 1 }
+)";
+
+std::string errorOf(const std::string& text, const std::vector<std::string>& sets = {}) {
+  try {
+    parseScenario(text, "bad.yaml", sets);
+  } catch (const ScenarioError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(Scenario, GoodFileParsesWithDefaults) {
+  const Scenario s = parseScenario(kGood, "good.yaml");
+  EXPECT_EQ(s.name, "t");
+  EXPECT_EQ(s.seed, 1u);
+  EXPECT_EQ(s.setup, "rig");
+  EXPECT_DOUBLE_EQ(s.timestep_s, 0.001);
+  ASSERT_EQ(s.motion.size(), 3u);
+  EXPECT_NEAR(s.motion[1].values[0].si, 30 * 3.14159265358979323846 / 180, 1e-15);
+  EXPECT_DOUBLE_EQ(s.motionDuration(), 3);
+}
+
+TEST(Scenario, UnknownKeyNamesFileLineAndKey) {
+  const std::string e = errorOf("name: t\ndescription: d\nduration_s: 3\nsetup: rig\nmotoin: []\nmotion: []\n");
+  EXPECT_NE(e.find("bad.yaml:5:1"), std::string::npos) << e;
+  EXPECT_NE(e.find("key 'motoin'"), std::string::npos) << e;
+  EXPECT_NE(e.find("unknown key"), std::string::npos) << e;
+}
+
+TEST(Scenario, UnknownNestedKeyNamesItsPath) {
+  const std::string e = errorOf("name: t\ndescription: d\nduration_s: 3\nsetup: rig\nmotion:\n  - { hold_s: 1, speed: 2 }\n");
+  EXPECT_NE(e.find("bad.yaml:6:"), std::string::npos) << e;
+  EXPECT_NE(e.find("key 'motion.0.speed'"), std::string::npos) << e;
+}
+
+TEST(Scenario, WrongTypeNamesFileLineAndKey) {
+  const std::string e = errorOf("name: t\ndescription: d\nduration_s: twelve\nsetup: rig\nmotion: []\n");
+  EXPECT_NE(e.find("bad.yaml:3:13"), std::string::npos) << e;
+  EXPECT_NE(e.find("key 'duration_s'"), std::string::npos) << e;
+  EXPECT_NE(e.find("expected a number"), std::string::npos) << e;
+}
+
+TEST(Scenario, NegativeDurationIsOutOfRange) {
+  const std::string e = errorOf("name: t\ndescription: d\nduration_s: -5\nsetup: rig\nmotion: []\n");
+  EXPECT_NE(e.find("bad.yaml:3:13"), std::string::npos) << e;
+  EXPECT_NE(e.find("key 'duration_s'"), std::string::npos) << e;
+  EXPECT_NE(e.find("out of range"), std::string::npos) << e;
+}
+
+TEST(Scenario, JointTheSetupLacksIsAnError) {
+  const std::string e = errorOf("name: t\ndescription: d\nduration_s: 3\nsetup: table\nmotion:\n  - { move: { roll_deg: 3 }, for_s: 1 }\n");
+  EXPECT_NE(e.find("bad.yaml:6:"), std::string::npos) << e;
+  EXPECT_NE(e.find("motion.0.move.roll_deg"), std::string::npos) << e;
+  EXPECT_NE(e.find("no joint 'roll'"), std::string::npos) << e;
+}
+
+TEST(Scenario, UnitMustFitTheJoint) {
+  const std::string e = errorOf("name: t\ndescription: d\nduration_s: 3\nsetup: table\nmotion:\n  - { move: { x_deg: 3 }, for_s: 1 }\n");
+  EXPECT_NE(e.find("unit 'deg' does not fit slide joint 'x'"), std::string::npos) << e;
+}
+
+TEST(Scenario, MissingRequiredKey) {
+  const std::string e = errorOf("name: t\nduration_s: 3\nsetup: rig\nmotion: []\n");
+  EXPECT_NE(e.find("key 'description'"), std::string::npos) << e;
+  EXPECT_NE(e.find("missing"), std::string::npos) << e;
+}
+
+TEST(Scenario, DuplicateKeyIsAnError) {
+  const std::string e = errorOf("name: t\ndescription: d\nduration_s: 3\nduration_s: 4\nsetup: rig\nmotion: []\n");
+  EXPECT_NE(e.find("duplicate"), std::string::npos) << e;
+}
+
+TEST(Scenario, WedgeAngleMustBeOneOfTheWedges) {
+  const std::string e = errorOf("name: t\ndescription: d\nduration_s: 3\nsetup: { kind: wedge, wedge_deg: 50 }\nmotion: []\n");
+  EXPECT_NE(e.find("bad.yaml:4:"), std::string::npos) << e;
+  EXPECT_NE(e.find("setup.wedge_deg"), std::string::npos) << e;
+}
+
+TEST(Scenario, InvalidYamlNamesLine) {
+  const std::string e = errorOf("name: t\ndescription: [d\nduration_s: 3\n");
+  EXPECT_NE(e.find("bad.yaml:"), std::string::npos) << e;
+  EXPECT_NE(e.find("not valid YAML"), std::string::npos) << e;
+}
+
+TEST(Scenario, LockedJointCannotMove) {
+  const std::string e = errorOf("name: t\ndescription: d\nduration_s: 3\nsetup: { kind: rig, locked: [roll] }\nmotion:\n  - { move: { roll_deg: 3 }, for_s: 1 }\n");
+  EXPECT_NE(e.find("locked"), std::string::npos) << e;
+  EXPECT_NE(e.find("bad.yaml:6:"), std::string::npos) << e;
+}
+
+TEST(Scenario, SetOverridesWithTheSameValidation) {
+  const Scenario s = parseScenario(kGood, "good.yaml", {"seed=42", "motion.1.for_s=2.5", "setup.start.pitch_deg=10"});
+  EXPECT_EQ(s.seed, 42u);
+  EXPECT_DOUBLE_EQ(s.motion[1].duration_s, 2.5);
+  ASSERT_EQ(s.start.size(), 1u);
+  EXPECT_EQ(s.start[0].joint, "pitch");
+
+  std::string e = errorOf(kGood, {"duration_s=-1"});
+  EXPECT_NE(e.find("--set duration_s=-1"), std::string::npos) << e;
+  EXPECT_NE(e.find("out of range"), std::string::npos) << e;
+  e = errorOf(kGood, {"motion.7.for_s=1"});
+  EXPECT_NE(e.find("list of 3 items"), std::string::npos) << e;
+  e = errorOf(kGood, {"physics.timestep=0.002"});
+  EXPECT_NE(e.find("--set physics.timestep=0.002"), std::string::npos) << e;
+  EXPECT_NE(e.find("unknown key"), std::string::npos) << e;
+  e = errorOf(kGood, {"noequals"});
+  EXPECT_NE(e.find("key.path=value"), std::string::npos) << e;
+}
+
+TEST(Scenario, ResolvedYamlReadsBackUnchanged) {
+  const Scenario s = parseScenario(kGood, "good.yaml", {"seed=9"});
+  const std::string y = toYaml(s);
+  const std::string y2 = toYaml(parseScenario(y, "resolved.yaml"));
+  EXPECT_EQ(y, y2);
+  EXPECT_NE(y.find("seed: 9"), std::string::npos) << y;
+  EXPECT_NE(y.find("timestep_s: 0.001"), std::string::npos) << y;
+}
+
+TEST(Scenario, EveryCatalogueScenarioIsValidAndRoundTrips) {
+  int n = 0;
+  for (const auto& e : std::filesystem::directory_iterator(imubenchHome() + "/scenarios")) {
+    if (e.path().extension() != ".yaml") continue;
+    SCOPED_TRACE(e.path().string());
+    const Scenario s = loadScenario(e.path().string());
+    EXPECT_EQ(s.name, e.path().stem().string()) << "a scenario's name is its file name";
+    EXPECT_EQ(toYaml(parseScenario(toYaml(s), "resolved")), toYaml(s));
+    ++n;
+  }
+  EXPECT_GE(n, 7);
+}
+
+TEST(Scenario, SetupTableMatchesTheModels) {
+  // app/scenario.cc lists each setup's joints for validation; the MJCF files are the truth.
+  for (const auto& info : setups()) {
+    SCOPED_TRACE(info.kind);
+    const World w = loadWorld(imubenchHome() + "/models/" + info.model_file);
+    ASSERT_EQ(w.joints.size(), info.joints.size());
+    for (size_t i = 0; i < info.joints.size(); ++i) {
+      const DrivenJoint* j = w.joint(info.joints[i].name);
+      ASSERT_NE(j, nullptr) << info.joints[i].name;
+      EXPECT_EQ(j->hinge, info.joints[i].hinge);
+      EXPECT_GE(j->actuator, 0) << "every joint of a setup has a servo";
+    }
+  }
+}
