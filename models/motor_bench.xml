@@ -22,7 +22,7 @@
     </body>
   </worldbody>
   <actuator>
-    <general name="yaw_servo" class="servo" joint="yaw" gainprm="0.2" biasprm="0 -0.2 -0.002"/>
+    <general name="yaw_servo" class="servo" joint="yaw" gainprm="0.2" biasprm="0 -0.2 -0.005"/>
   </actuator>
   <include file="sensors.xml"/>
 </mujoco>

@@ -174,17 +174,18 @@ void MotionDriver::apply(World& w, double t) {
       continue;
     }
     const Reference r = reference(j, t);
-    const double mass = d->qM[m->dof_Madr[dj.dof]];  // diagonal entry, computed by mj_step1
+    // Feed-forward of the reference's inertial force and of the joint's own viscous damping.
+    const double ff = d->qM[m->dof_Madr[dj.dof]] * r.a + m->dof_damping[dj.dof] * r.v;
     if (tr.mode == ControlMode::Velocity) {
       gain[0] = dj.kv;
       bias[1] = 0;
       bias[2] = -dj.kv;
-      d->ctrl[dj.actuator] = r.v + mass * r.a / dj.kv;
+      d->ctrl[dj.actuator] = r.v + ff / dj.kv;
     } else {
       gain[0] = dj.kp;
       bias[1] = -dj.kp;
       bias[2] = -dj.kv;
-      d->ctrl[dj.actuator] = r.p + (dj.kv * r.v + mass * r.a) / dj.kp;
+      d->ctrl[dj.actuator] = r.p + (dj.kv * r.v + ff) / dj.kp;
     }
   }
 }

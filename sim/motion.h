@@ -11,9 +11,10 @@
 // is continuous, a rate segment still advances value * duration, and away from the boundaries the reference is exact.
 // After a free piece the next piece starts from wherever the joint is.
 //
-// Servo law (MuJoCo general actuator, affine bias): force = kp (q_ref - q) + kv (qd_ref - qd) + M a_ref, with the
-// acceleration feed-forward M a_ref (M = the joint's diagonal mass-matrix entry) folded into the control value. A joint
-// in velocity control (a motor's speed loop) drops the position term: force = kv (qd_ref - qd).
+// Servo law (MuJoCo general actuator, affine bias): force = kp (q_ref - q) + kv (qd_ref - qd) + M a_ref + c qd_ref, with
+// the feed-forward of the reference's inertial force (M = the joint's diagonal mass-matrix entry) and of the joint's
+// viscous damping c folded into the control value. A joint in velocity control (a motor's speed loop) drops the
+// position term: force = kv (qd_ref - qd) + M a_ref + c qd_ref.
 #pragma once
 
 #include <string>

@@ -121,3 +121,65 @@ TEST(Physics, RigGyroIsTheBodyRateOfTheEulerRates) {
   }
   EXPECT_LT(deg(max_err), 0.05);
 }
+
+namespace {
+
+std::vector<TruthSample> runText(const std::string& text) {
+  const Scenario s = parseScenario(text, "inline.yaml");
+  std::vector<TruthSample> out;
+  simulate(s, [&](const TruthSample& t) { out.push_back(t); });
+  return out;
+}
+
+const TruthSample& at(const std::vector<TruthSample>& v, double t) {
+  return v[static_cast<size_t>(std::llround(t / (v[1].t - v[0].t)))];
+}
+
+}  // namespace
+
+TEST(Physics, MotorBenchHoldsItsSpeedAndCoastsDownExponentiallyWhenFree) {
+  const auto s = runText(R"(name: coast
+description: spin up to 300 rpm, hold, let go
+duration_s: 5
+setup: motor_bench
+motion:
+  - { rate: { yaw_rpm: 300 }, for_s: 3 }
+  - { free: [yaw], for_s: 2 }
+)");
+  // The speed loop holds 300 rpm = 1800 deg/s once the start blend is over.
+  for (double t = 0.2; t < 2.9; t += 0.1) ASSERT_NEAR(deg(at(s, t).omega_body.z()), 1800, 0.5) << t;
+  // Free, the shaft obeys I w' = -c w: w(t) = w0 exp(-c t / I), with c the joint damping and I its inertia.
+  const World w = loadWorld(imubenchHome() + "/models/motor_bench.xml");
+  const double c = w.m->dof_damping[w.joints[0].dof];
+  const double I = w.d->qM[w.m->dof_Madr[w.joints[0].dof]];
+  ASSERT_GT(c, 0);
+  const double w1 = at(s, 3.5).omega_body.z(), w2 = at(s, 4.5).omega_body.z();
+  EXPECT_NEAR(w2 / w1, std::exp(-c / I * 1.0), 0.005 * std::exp(-c / I));
+  EXPECT_LT(w2, w1);
+}
+
+TEST(Physics, LockedRollRingStaysPutWhileTheRestMoves) {
+  const auto s = runText(R"(name: lock
+description: roll locked at 20 deg by the knob, yaw and pitch driven
+duration_s: 6
+setup: { kind: rig, start: { roll_deg: 20 }, locked: [roll] }
+motion:
+  - { rate: { yaw_dps: 90 }, for_s: 3 }
+  - { move: { pitch_deg: 60 }, for_s: 1 }
+  - { move: { pitch_deg: -30 }, for_s: 1 }
+)");
+  for (const auto& t : s) ASSERT_NEAR(deg(t.joints[1]), 20, 0.05) << t.t;
+  EXPECT_NEAR(deg(s.back().joints[2]), -30, 0.5);
+}
+
+TEST(Physics, TemperatureRampIsLinear) {
+  const auto s = runText(R"(name: temp
+description: ramp
+duration_s: 2
+setup: table
+temperature: { start_c: 25, end_c: 45 }
+motion: []
+)");
+  EXPECT_NEAR(at(s, 0).temp_c, 25, 1e-12);
+  EXPECT_NEAR(at(s, 1).temp_c, 35, 1e-9);
+}
