@@ -39,13 +39,33 @@ add_library(imubench_sim STATIC
 target_include_directories(imubench_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(imubench_sim PUBLIC mujoco_imported Eigen3::Eigen)
 
+# --- estimators/: the firmware library (C++14, float only, no dependency on the rest of the repo) -----------------------
+add_library(imubench_firmware STATIC
+  estimators/lsm6ds3_driver.cpp)
+target_include_directories(imubench_firmware PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+set_target_properties(imubench_firmware PROPERTIES CXX_STANDARD 14 CXX_EXTENSIONS OFF)
+target_compile_options(imubench_firmware PRIVATE -Wdouble-promotion -Wconversion -Werror -fno-exceptions -fno-rtti)
+
+# --- sensors/: the virtual LSM6DS3 ---------------------------------------------------------------------------------------
+add_library(imubench_sensors STATIC
+  sensors/random.cc
+  sensors/filters.cc
+  sensors/error_model.cc
+  sensors/registers.cc
+  sensors/config.cc
+  sensors/lsm6ds3.cc
+  sensors/potentiometer.cc
+  sensors/allan.cc)
+target_include_directories(imubench_sensors PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(imubench_sensors PUBLIC Eigen3::Eigen)
+
 # --- app/: scenario loader, runner, CSV ------------------------------------------------------------------------------------
 add_library(imubench_app STATIC
   app/scenario.cc
   app/csv.cc
   app/run_dir.cc
   app/runner.cc)
-target_link_libraries(imubench_app PUBLIC imubench_sim yaml-cpp)
+target_link_libraries(imubench_app PUBLIC imubench_sim imubench_sensors imubench_firmware yaml-cpp)
 target_compile_definitions(imubench_app PUBLIC IMUBENCH_HOME="${IMUBENCH_HOME}")
 
 add_executable(imubench app/main.cc)

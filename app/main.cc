@@ -32,6 +32,9 @@ int cmdRun(const std::string& file, const std::string& out, bool force, const st
   std::printf("run directory: %s\n", r.dir.c_str());
   std::printf("  scenario.yaml  the scenario as resolved (seed %llu)\n", static_cast<unsigned long long>(s.seed));
   std::printf("  truth.csv      %zu rows\n", r.truth_rows);
+  std::printf("  imu.csv        %zu rows (%lld gyro, %lld accel samples read from the registers)\n", r.imu_rows,
+              r.stats.gyro_samples, r.stats.accel_samples);
+  std::printf("chip configuration (decoded from the registers the firmware wrote):\n%s", r.stats.chip_config.c_str());
   return 0;
 }
 

@@ -8,6 +8,9 @@
 
 #include "app/csv.h"
 #include "app/run_dir.h"
+#include "app/virtual_bus.h"
+#include "estimators/lsm6ds3_driver.h"
+#include "sensors/potentiometer.h"
 #include "sim/attitude.h"
 #include "sim/motion.h"
 
@@ -30,7 +33,75 @@ const std::vector<std::string>& truthColumns() {
   return cols;
 }
 
-SimStats simulate(const Scenario& s, const std::function<void(const TruthSample&)>& on_sample) {
+const std::vector<std::string>& imuColumns() {
+  static const std::vector<std::string> cols = {
+      "t_s",    "raw_gx_lsb", "raw_gy_lsb", "raw_gz_lsb", "raw_ax_lsb", "raw_ay_lsb", "raw_az_lsb", "raw_temp_lsb",
+      "gx_dps", "gy_dps",     "gz_dps",     "ax_g",       "ay_g",       "az_g",       "temp_c",     "pot_roll_adc",
+      "pot_pitch_adc"};
+  return cols;
+}
+
+ChipParams chipParams(const Scenario& s) {
+  ChipParams p;
+  p.trc = s.chip_variant == "lsm6ds3trc";
+  p.clock_ppm = s.clock_ppm;
+  auto e = [&](const char* key) { return s.chipError(key); };
+  const double deg = kDeg, g = kStandardGravity;
+  p.gyro.noise_density = e("gyro_noise_dps_rthz") * deg;
+  p.gyro.bias_sigma = e("gyro_bias_dps") * deg;
+  p.gyro.bias_instability = e("gyro_bias_instability_dps") * deg;
+  p.gyro.bias_corr_s = e("gyro_bias_corr_s");
+  p.gyro.random_walk = e("gyro_random_walk_dps_rts") * deg;
+  p.gyro.scale_sigma = e("gyro_scale");
+  p.gyro.cross_axis_sigma = e("gyro_cross_axis");
+  p.gyro.bias_tempco_sigma = e("gyro_bias_tempco_dps_per_c") * deg;
+  p.gyro.scale_tempco_sigma = e("gyro_scale_tempco_per_c");
+  p.accel.noise_density = e("accel_noise_g_rthz") * g;
+  p.accel.bias_sigma = e("accel_bias_g") * g;
+  p.accel.bias_instability = e("accel_bias_instability_g") * g;
+  p.accel.bias_corr_s = e("accel_bias_corr_s");
+  p.accel.random_walk = e("accel_random_walk_g_rts") * g;
+  p.accel.scale_sigma = e("accel_scale");
+  p.accel.cross_axis_sigma = e("accel_cross_axis");
+  p.accel.bias_tempco_sigma = e("accel_bias_tempco_g_per_c") * g;
+  p.accel.scale_tempco_sigma = e("accel_scale_tempco_per_c");
+  p.temp_offset_sigma_c = e("temp_offset_c");
+  return p;
+}
+
+namespace {
+
+Lsm6ds3Settings firmwareSettings(const Scenario& s) {
+  Lsm6ds3Settings f = lsm6ds3DefaultSettings;
+  f.address = static_cast<uint8_t>(s.firmware_address);
+  for (const auto& kv : s.registers) {
+    const uint8_t v = static_cast<uint8_t>(kv.second);
+    const std::string& n = kv.first;
+    if (n == "CTRL1_XL") f.ctrl1_xl = v;
+    else if (n == "CTRL2_G") f.ctrl2_g = v;
+    else if (n == "CTRL3_C") f.ctrl3_c = v;
+    else if (n == "CTRL4_C") f.ctrl4_c = v;
+    else if (n == "CTRL5_C") f.ctrl5_c = v;
+    else if (n == "CTRL6_C") f.ctrl6_c = v;
+    else if (n == "CTRL7_G") f.ctrl7_g = v;
+    else if (n == "CTRL8_XL") f.ctrl8_xl = v;
+    else if (n == "CTRL9_XL") f.ctrl9_xl = v;
+    else if (n == "CTRL10_C") f.ctrl10_c = v;
+    else if (n == "ORIENT_CFG_G") f.orient_cfg_g = v;
+    else throw std::logic_error("firmware register " + n + " has no driver setting");
+  }
+  return f;
+}
+
+}  // namespace
+
+SimStats simulate(const Scenario& s, const std::function<void(const TruthSample&)>& on_truth) {
+  SimHooks h;
+  h.truth = on_truth;
+  return simulate(s, h);
+}
+
+SimStats simulate(const Scenario& s, const SimHooks& hooks) {
   const auto t_start = std::chrono::steady_clock::now();
   World w = loadWorld(modelPath(s));
   mjModel* m = w.m.get();
@@ -52,8 +123,51 @@ SimStats simulate(const Scenario& s, const std::function<void(const TruthSample&
                   s.duration_s);
     stats.warnings.emplace_back(msg);
   }
+  // The virtual chip on its bus, and the firmware's driver talking to it.
+  Lsm6ds3Chip chip(chipParams(s), s.seed, 1.0 / s.timestep_s);
+  VirtualBus vbus;
+  vbus.chip = &chip;
+  vbus.address = static_cast<uint8_t>(s.chip_address);
+  const ImuBus bus = vbus.bus();
+  const Lsm6ds3Settings settings = firmwareSettings(s);
+  Lsm6ds3 dev;
+  const Lsm6ds3Result begun = lsm6ds3Begin(&dev, &bus, &settings);
+  if (begun == LSM6DS3_ERROR_BUS) {
+    char msg[200];
+    std::snprintf(msg, sizeof(msg),
+                  "%s: firmware.address 0x%02X: lsm6ds3Begin() got no acknowledge (the chip is at chip.address 0x%02X)",
+                  s.source.c_str(), s.firmware_address, s.chip_address);
+    throw ScenarioError(msg);
+  }
+  if (begun != LSM6DS3_OK) throw SimError("lsm6ds3Begin() failed: WHO_AM_I " + std::to_string(dev.whoAmI));
+  const bool rig = s.setup == "rig";
+  Potentiometer pot_roll(PotentiometerParams::rigRoll(), s.seed, "roll");
+  Potentiometer pot_pitch(PotentiometerParams::rigPitch(), s.seed, "pitch");
+
   const long long n = std::llround(s.duration_s / s.timestep_s);
   TruthSample sample;
+  ImuRow row;
+  bool bus_ok = true;
+  auto on_event = [&](const ChipEvent& ev) {
+    if (!ev.gyro && !ev.accel) return;  // a temperature refresh alone
+    uint8_t status = 0;
+    bus_ok &= lsm6ds3ReadStatus(&dev, &status) == LSM6DS3_OK;
+    bus_ok &= lsm6ds3ReadGyroRaw(&dev, row.raw_g) == LSM6DS3_OK;
+    bus_ok &= lsm6ds3ReadAccelRaw(&dev, row.raw_a) == LSM6DS3_OK;
+    bus_ok &= lsm6ds3ReadTempRaw(&dev, &row.raw_temp) == LSM6DS3_OK;
+    row.t = ev.t;
+    for (int k = 0; k < 3; ++k) {
+      row.g_dps[k] = lsm6ds3GyroDps(&dev, row.raw_g[k]);
+      row.a_g[k] = lsm6ds3AccelG(&dev, row.raw_a[k]);
+    }
+    row.temp_c = lsm6ds3TempC(&dev, row.raw_temp);
+    row.has_pots = rig;
+    if (rig) {
+      row.pot_roll = pot_roll.read(sample.joints[1] / kDeg);
+      row.pot_pitch = pot_pitch.read(sample.joints[2] / kDeg);
+    }
+    if (hooks.imu) hooks.imu(row);
+  };
   for (long long i = 0; i < n; ++i) {
     mj_step1(m, d);
     driver.apply(w, d->time);
@@ -63,10 +177,35 @@ SimStats simulate(const Scenario& s, const std::function<void(const TruthSample&
     sample.temp_c = s.temperatureAt(sample.t);
     if (d->warning[mjWARN_BADQACC].number > 0)
       throw SimError(w.model_path + ": the simulation became unstable at t = " + std::to_string(sample.t) + " s");
-    on_sample(sample);
+    if (hooks.truth) hooks.truth(sample);
+    ChipInput in;
+    in.t = sample.t;
+    in.omega = sample.omega_body;
+    in.f = sample.f_body;
+    in.temp_c = sample.temp_c;
+    chip.feed(in, on_event);
     if ((i & 1023) == 0 && stopRequested()) throw Interrupted("interrupted");
   }
+  if (!bus_ok) throw SimError("a bus read of the chip was not acknowledged");
   stats.steps = n;
+  stats.chip_config = describeConfig(chip.registers(), chip.config());
+  stats.gyro_samples = chip.samplesGyro();
+  stats.accel_samples = chip.samplesAccel();
+  stats.gyro_clipped = chip.clippedGyro();
+  stats.accel_clipped = chip.clippedAccel();
+  for (const auto& m : chip.registers().misuse()) stats.warnings.push_back("register misuse: " + m.what);
+  if (chip.registers().misuseCount() > static_cast<long long>(chip.registers().misuse().size()))
+    stats.warnings.push_back("register misuse: " + std::to_string(chip.registers().misuseCount()) + " in all");
+  if (stats.gyro_clipped)
+    stats.warnings.push_back("gyro saturated (+-" + std::to_string(static_cast<int>(chip.config().fs_g_dps)) +
+                             " dps) in " + std::to_string(stats.gyro_clipped) + " of " +
+                             std::to_string(stats.gyro_samples) + " samples");
+  if (stats.accel_clipped)
+    stats.warnings.push_back("accelerometer saturated (+-" + std::to_string(static_cast<int>(chip.config().fs_xl_g)) +
+                             " g) in " + std::to_string(stats.accel_clipped) + " of " +
+                             std::to_string(stats.accel_samples) + " samples");
+  if (stats.gyro_samples == 0 && stats.accel_samples == 0)
+    stats.warnings.push_back("the chip produced no sample: both sensors are in power-down (ODR 0000)");
   for (auto& msg : takeMujocoWarnings()) stats.warnings.push_back("MuJoCo: " + msg);
   stats.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   return stats;
@@ -97,10 +236,29 @@ RunResult runScenario(const Scenario& s, const RunOptions& o) {
   writeText(dir.file("scenario.yaml"), toYaml(s));
 
   CsvWriter truth(dir.file("truth.csv"), truthColumns());
+  CsvWriter imu(dir.file("imu.csv"), imuColumns());
   const double r2d = 1.0 / kDeg, g = kStandardGravity;
   long long step = 0;
   RunResult res;
-  res.stats = simulate(s, [&](const TruthSample& t) {
+  SimHooks hooks;
+  hooks.imu = [&](const ImuRow& r) {
+    imu.field(r.t, 6);
+    for (int k = 0; k < 3; ++k) imu.field(static_cast<long long>(r.raw_g[k]));
+    for (int k = 0; k < 3; ++k) imu.field(static_cast<long long>(r.raw_a[k]));
+    imu.field(static_cast<long long>(r.raw_temp));
+    for (int k = 0; k < 3; ++k) imu.field(static_cast<double>(r.g_dps[k]), 5);
+    for (int k = 0; k < 3; ++k) imu.field(static_cast<double>(r.a_g[k]), 6);
+    imu.field(static_cast<double>(r.temp_c), 4);
+    if (r.has_pots) {
+      imu.field(static_cast<long long>(r.pot_roll));
+      imu.field(static_cast<long long>(r.pot_pitch));
+    } else {
+      imu.empty();
+      imu.empty();
+    }
+    imu.endRow();
+  };
+  hooks.truth = [&](const TruthSample& t) {
     if (step++ % s.truth_every != 0) return;
     const Euler e = eulerFromQuat(t.q);
     truth.field(t.t, 6);
@@ -121,9 +279,12 @@ RunResult runScenario(const Scenario& s, const RunOptions& o) {
     }
     truth.field(t.temp_c, 4);
     truth.endRow();
-  });
+  };
+  res.stats = simulate(s, hooks);
   truth.close();
+  imu.close();
   res.truth_rows = truth.rows();
+  res.imu_rows = imu.rows();
   dir.commit();
   res.dir = dir.finalPath();
   return res;

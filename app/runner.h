@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "app/scenario.h"
+#include "sensors/lsm6ds3.h"
 #include "sim/truth.h"
 
 namespace imubench {
@@ -15,14 +16,35 @@ namespace imubench {
 std::string imubenchHome();
 std::string modelPath(const Scenario& s);
 
+// One chip output sample as the firmware read it through the bus (data-ready driven: every sample is read).
+struct ImuRow {
+  double t = 0;                  // s, the chip's ODR tick
+  int16_t raw_g[3] = {}, raw_a[3] = {}, raw_temp = 0;  // int16 as assembled from the registers
+  float g_dps[3] = {}, a_g[3] = {}, temp_c = 0;       // the firmware's conversions
+  bool has_pots = false;         // the rig's potentiometers
+  uint16_t pot_roll = 0, pot_pitch = 0;
+};
+
 struct SimStats {
   long long steps = 0;
   double wall_s = 0;
   std::vector<std::string> warnings;
+  std::string chip_config;        // decoded from the registers the firmware wrote
+  long long gyro_samples = 0, accel_samples = 0, gyro_clipped = 0, accel_clipped = 0;
 };
 
-// Runs the physics of `s` and hands every step's truth to `on_sample`. Throws SimError, Interrupted.
-SimStats simulate(const Scenario& s, const std::function<void(const TruthSample&)>& on_sample);
+struct SimHooks {
+  std::function<void(const TruthSample&)> truth;  // every physics step
+  std::function<void(const ImuRow&)> imu;         // every chip output sample
+};
+
+// The virtual chip's parameters for a scenario (chip.*).
+ChipParams chipParams(const Scenario& s);
+
+// Runs the physics, the virtual LSM6DS3 and the firmware driver's reads. Throws SimError, ScenarioError (the
+// firmware's begin() failed: wrong address), Interrupted.
+SimStats simulate(const Scenario& s, const SimHooks& hooks);
+SimStats simulate(const Scenario& s, const std::function<void(const TruthSample&)>& on_truth);
 
 struct RunOptions {
   std::string out;     // run directory; empty: runs/<name>-<UTC timestamp> under the current directory
@@ -33,12 +55,14 @@ struct RunResult {
   std::string dir;
   SimStats stats;
   size_t truth_rows = 0;
+  size_t imu_rows = 0;
 };
 
-// Writes scenario.yaml and truth.csv into a run directory that appears only when complete.
+// Writes scenario.yaml, truth.csv and imu.csv into a run directory that appears only when complete.
 RunResult runScenario(const Scenario& s, const RunOptions& o);
 
-// truth.csv's columns, in order (the output contract).
+// truth.csv's and imu.csv's columns, in order (the output contract).
 const std::vector<std::string>& truthColumns();
+const std::vector<std::string>& imuColumns();
 
 }  // namespace imubench

@@ -31,6 +31,55 @@ const SetupInfo* findSetup(const std::string& kind) {
   return nullptr;
 }
 
+const std::vector<ErrorKey>& errorKeys() {
+  // Datasheet DocID026899 (typ.), read as 1 sigma of the per-device draw, and the README's assumptions where it is silent.
+  static const std::vector<ErrorKey> keys = {
+      {"gyro_noise_dps_rthz", 0.007, 1},
+      {"gyro_bias_dps", 10, 100},
+      {"gyro_bias_instability_dps", 0, 10},
+      {"gyro_bias_corr_s", 100, 1e6},
+      {"gyro_random_walk_dps_rts", 0, 10},
+      {"gyro_scale", 0.01, 0.5},
+      {"gyro_cross_axis", 0.005, 0.5},
+      {"gyro_bias_tempco_dps_per_c", 0.05, 10},
+      {"gyro_scale_tempco_per_c", 0.015 / 65, 0.01},
+      {"accel_noise_g_rthz", 90e-6, 0.1},
+      {"accel_bias_g", 0.040, 1},
+      {"accel_bias_instability_g", 0, 1},
+      {"accel_bias_corr_s", 100, 1e6},
+      {"accel_random_walk_g_rts", 0, 1},
+      {"accel_scale", 0.01, 0.5},
+      {"accel_cross_axis", 0.005, 0.5},
+      {"accel_bias_tempco_g_per_c", 0.0005, 0.1},
+      {"accel_scale_tempco_per_c", 0.01 / 65, 0.01},
+      {"temp_offset_c", 5, 50},
+  };
+  return keys;
+}
+
+const std::vector<std::pair<std::string, std::vector<std::pair<std::string, int>>>>& registerPresets() {
+  static const std::vector<std::pair<std::string, std::vector<std::pair<std::string, int>>>> presets = {
+      // The rig's sketch (course annex): 416 Hz, +-16 g, +-2000 dps, IF_INC + BLE, anti-alias from BW_XL (400 Hz).
+      {"rig_sketch",
+       {{"CTRL3_C", 0x06}, {"CTRL1_XL", 0x64}, {"CTRL2_G", 0x6C}, {"CTRL4_C", 0x80}, {"CTRL5_C", 0x00},
+        {"CTRL6_C", 0x00}, {"CTRL7_G", 0x00}, {"CTRL8_XL", 0x00}, {"CTRL9_XL", 0x38}, {"CTRL10_C", 0x38},
+        {"ORIENT_CFG_G", 0x00}}},
+      // What the Seeed Arduino library's begin() leaves: 416 Hz, +-16 g with a 100 Hz anti-alias, +-2000 dps, CTRL3_C at
+      // its default (IF_INC, BLE = 0).
+      {"seeed_library",
+       {{"CTRL3_C", 0x04}, {"CTRL1_XL", 0x66}, {"CTRL2_G", 0x6C}, {"CTRL4_C", 0x80}, {"CTRL5_C", 0x00},
+        {"CTRL6_C", 0x00}, {"CTRL7_G", 0x00}, {"CTRL8_XL", 0x00}, {"CTRL9_XL", 0x38}, {"CTRL10_C", 0x38},
+        {"ORIENT_CFG_G", 0x00}}},
+  };
+  return presets;
+}
+
+double Scenario::chipError(const std::string& key) const {
+  for (const auto& e : chip_errors)
+    if (e.first == key) return e.second;
+  throw std::logic_error("no chip error key " + key);
+}
+
 namespace {
 
 constexpr int kWedgeAngles[] = {45, 60, 75, 90};
@@ -292,9 +341,87 @@ MotionSpec parseSegment(const Ctx& c, const YAML::Node& n, const std::string& pa
   return m;
 }
 
+// A register value: an integer 0..255 (decimal or 0x hex) or a "0b..." binary string, as the course writes them.
+int registerValue(const Ctx& c, const YAML::Node& n, const std::string& path) {
+  if (n.IsScalar() && n.Scalar().rfind("0b", 0) == 0 && n.Scalar().size() > 2 && n.Scalar().size() <= 10 &&
+      n.Scalar().find_first_not_of("01", 2) == std::string::npos)
+    return std::stoi(n.Scalar().substr(2), nullptr, 2);
+  return static_cast<int>(asInteger(c, n, path, 0, 255));
+}
+
+int i2cAddress(const Ctx& c, const YAML::Node& n, const std::string& path) {
+  const int a = static_cast<int>(asInteger(c, n, path, 0, 127));
+  if (a != 0x6A && a != 0x6B) fail(c, n, path, "the LSM6DS3 answers at 0x6A (SA0 low) or 0x6B (SA0 high)");
+  return a;
+}
+
+void parseChip(const Ctx& c, const YAML::Node& n, Scenario& s) {
+  requireMap(c, n, "chip");
+  checkKeys(c, n, "chip", {"variant", "address", "clock_ppm", "errors"});
+  if (n["variant"]) {
+    s.chip_variant = asString(c, n["variant"], "chip.variant");
+    if (s.chip_variant != "lsm6ds3" && s.chip_variant != "lsm6ds3trc")
+      fail(c, n["variant"], "chip.variant", "expected 'lsm6ds3' or 'lsm6ds3trc', got '" + s.chip_variant + "'");
+  }
+  if (n["address"]) s.chip_address = i2cAddress(c, n["address"], "chip.address");
+  if (n["clock_ppm"]) s.clock_ppm = asNumber(c, n["clock_ppm"], "chip.clock_ppm", -10000, 10000);
+  const YAML::Node e = n["errors"];
+  if (!e) return;
+  requireMap(c, e, "chip.errors");
+  std::vector<std::string> allowed = {"ideal"};
+  for (const auto& k : errorKeys()) allowed.push_back(k.key);
+  checkKeys(c, e, "chip.errors", allowed);
+  if (const YAML::Node ideal = e["ideal"]) {
+    bool v = false;
+    if (!ideal.IsScalar() || !YAML::convert<bool>::decode(ideal, v))
+      fail(c, ideal, "chip.errors.ideal", "expected true or false, got " + describe(ideal));
+    if (v)
+      for (auto& kv : s.chip_errors)
+        if (kv.first.find("_corr_s") == std::string::npos) kv.second = 0;
+  }
+  for (const auto& k : errorKeys()) {
+    const YAML::Node v = e[k.key];
+    if (!v) continue;
+    const std::string kp = std::string("chip.errors.") + k.key;
+    const bool positive = std::string(k.key).find("_corr_s") != std::string::npos;
+    for (auto& kv : s.chip_errors)
+      if (kv.first == k.key) kv.second = asNumber(c, v, kp, 0, k.max, positive);
+  }
+}
+
+void parseFirmware(const Ctx& c, const YAML::Node& n, Scenario& s) {
+  requireMap(c, n, "firmware");
+  checkKeys(c, n, "firmware", {"preset", "address", "registers"});
+  if (n["preset"]) {
+    s.firmware_preset = asString(c, n["preset"], "firmware.preset");
+    bool found = false;
+    std::string list;
+    for (const auto& p : registerPresets()) {
+      list += (list.empty() ? "" : ", ") + p.first;
+      if (p.first == s.firmware_preset) {
+        s.registers = p.second;
+        found = true;
+      }
+    }
+    if (!found) fail(c, n["preset"], "firmware.preset", "unknown preset '" + s.firmware_preset + "' (expected one of: " + list + ")");
+  }
+  if (n["address"]) s.firmware_address = i2cAddress(c, n["address"], "firmware.address");
+  if (const YAML::Node r = n["registers"]) {
+    requireMap(c, r, "firmware.registers");
+    std::vector<std::string> allowed;
+    for (const auto& kv : s.registers) allowed.push_back(kv.first);
+    checkKeys(c, r, "firmware.registers", allowed);
+    for (auto& kv : s.registers)
+      if (const YAML::Node v = r[kv.first]) kv.second = registerValue(c, v, "firmware.registers." + kv.first);
+  }
+}
+
 void parseRoot(const Ctx& c, const YAML::Node& root, Scenario& s) {
   if (!root.IsMap()) fail(c, root, "(top level)", "a scenario is a mapping, got " + describe(root));
-  checkKeys(c, root, "", {"name", "description", "duration_s", "seed", "setup", "temperature", "physics", "motion", "outputs"});
+  checkKeys(c, root, "", {"name", "description", "duration_s", "seed", "setup", "temperature", "physics", "motion",
+                          "chip", "firmware", "outputs"});
+  for (const auto& k : errorKeys()) s.chip_errors.emplace_back(k.key, k.datasheet);
+  s.registers = registerPresets().front().second;
   s.name = asString(c, required(c, root, "name", ""), "name");
   if (s.name.empty() || s.name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_.-") !=
                             std::string::npos)
@@ -331,6 +458,8 @@ void parseRoot(const Ctx& c, const YAML::Node& root, Scenario& s) {
       if (moves(l)) fail(c, motion[i], "motion." + std::to_string(i), "joint '" + l + "' is locked (setup.locked)");
     s.motion.push_back(m);
   }
+  if (const YAML::Node ch = root["chip"]) parseChip(c, ch, s);
+  if (const YAML::Node fw = root["firmware"]) parseFirmware(c, fw, s);
   if (const YAML::Node o = root["outputs"]) {
     requireMap(c, o, "outputs");
     checkKeys(c, o, "outputs", {"truth_every"});
@@ -524,6 +653,19 @@ std::string toYaml(const Scenario& s) {
     e << YAML::EndMap;
   }
   e << YAML::EndSeq;
+  e << YAML::Key << "chip" << YAML::Value << YAML::BeginMap;
+  e << YAML::Key << "variant" << YAML::Value << s.chip_variant;
+  e << YAML::Key << "address" << YAML::Value << YAML::Hex << s.chip_address << YAML::Dec;
+  e << YAML::Key << "clock_ppm" << YAML::Value << s.clock_ppm;
+  e << YAML::Key << "errors" << YAML::Value << YAML::BeginMap;
+  for (const auto& kv : s.chip_errors) e << YAML::Key << kv.first << YAML::Value << kv.second;
+  e << YAML::EndMap << YAML::EndMap;
+  e << YAML::Key << "firmware" << YAML::Value << YAML::BeginMap;
+  e << YAML::Key << "preset" << YAML::Value << s.firmware_preset;
+  e << YAML::Key << "address" << YAML::Value << YAML::Hex << s.firmware_address << YAML::Dec;
+  e << YAML::Key << "registers" << YAML::Value << YAML::Flow << YAML::BeginMap;
+  for (const auto& kv : s.registers) e << YAML::Key << kv.first << YAML::Value << YAML::Hex << kv.second << YAML::Dec;
+  e << YAML::EndMap << YAML::EndMap;
   e << YAML::Key << "outputs" << YAML::Value << YAML::BeginMap << YAML::Key << "truth_every" << YAML::Value
     << s.truth_every << YAML::EndMap;
   e << YAML::EndMap;

@@ -67,6 +67,18 @@ struct Scenario {
   std::vector<MotionSpec> motion;
   int truth_every = 1;
 
+  // chip: the virtual LSM6DS3 (variant, I2C address, ODR clock error, error-model values in the units of their keys).
+  std::string chip_variant = "lsm6ds3";   // lsm6ds3 (WHO_AM_I 0x69) | lsm6ds3trc (0x6A)
+  int chip_address = 0x6A;                // SA0 low 0x6A, high 0x6B
+  double clock_ppm = 0;
+  std::vector<std::pair<std::string, double>> chip_errors;  // every key of errorKeys(), in that order
+  // firmware: what the driver's begin() writes.
+  std::string firmware_preset = "rig_sketch";
+  int firmware_address = 0x6A;
+  std::vector<std::pair<std::string, int>> registers;  // register name -> value, every writable CTRL register
+
+  double chipError(const std::string& key) const;
+
   // The motion as the driver takes it.
   std::vector<Segment> segments() const;
   std::vector<std::string> velocityJoints() const;
@@ -74,6 +86,17 @@ struct Scenario {
   // Die temperature at time t: linear from temp_start_c at 0 to temp_end_c at duration_s.
   double temperatureAt(double t) const;
 };
+
+// The error-model keys of chip.errors, with their units in their names and their datasheet defaults.
+struct ErrorKey {
+  const char* key;
+  double datasheet;  // default, in the key's unit
+  double max;        // accepted range 0..max
+};
+const std::vector<ErrorKey>& errorKeys();
+
+// The register presets of firmware.preset: name -> (register, value) in the order begin() writes them.
+const std::vector<std::pair<std::string, std::vector<std::pair<std::string, int>>>>& registerPresets();
 
 // Loads and validates a scenario file, then applies `sets` ("key.path=value", the CLI's --set) with the same validation.
 // Throws ScenarioError.

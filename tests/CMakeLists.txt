@@ -4,7 +4,10 @@ add_executable(imubench_tests
   test_attitude.cc
   test_scenario.cc
   test_motion.cc
-  test_physics.cc)
+  test_physics.cc
+  test_registers.cc
+  test_chip.cc
+  test_driver.cc)
 target_link_libraries(imubench_tests PRIVATE imubench_app GTest::gtest_main)
 gtest_discover_tests(imubench_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "IMUBENCH_HOME=${PROJECT_SOURCE_DIR}")
 

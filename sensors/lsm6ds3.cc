@@ -1,0 +1,215 @@
+#include "sensors/lsm6ds3.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace imubench {
+
+namespace {
+constexpr double kG = 9.80665;
+constexpr double kD = 3.14159265358979323846 / 180.0;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kTempOdrHz = 52;
+}  // namespace
+
+ChipParams ChipParams::datasheet() {
+  ChipParams p;
+  // DocID026899 table 3 (typ.): noise density 7 mdps/sqrt(Hz) and 90 ug/sqrt(Hz) (high-performance); zero-rate level
+  // +-10 dps, zero-g level +-40 mg; their temperature drift +-0.05 dps/degC, +-0.5 mg/degC; sensitivity change over
+  // -40..+85 degC +-1.5 % (gyro) and +-1 % (accel), i.e. per degC over the 65 degC from 25 to the extremes.
+  p.gyro.noise_density = 7e-3 * kD;
+  p.gyro.bias_sigma = 10 * kD;
+  p.gyro.bias_tempco_sigma = 0.05 * kD;
+  p.gyro.scale_tempco_sigma = 0.015 / 65;
+  p.accel.noise_density = 90e-6 * kG;
+  p.accel.bias_sigma = 40e-3 * kG;
+  p.accel.bias_tempco_sigma = 0.5e-3 * kG;
+  p.accel.scale_tempco_sigma = 0.01 / 65;
+  // Not in the datasheet, assumed (README): 1 % sensitivity tolerance and 0.5 % cross-axis terms (1 sigma); bias
+  // instability and random walk off; temperature sensor offset +-15 degC read as 3 sigma.
+  p.gyro.scale_sigma = 0.01;
+  p.accel.scale_sigma = 0.01;
+  p.gyro.cross_axis_sigma = 0.005;
+  p.accel.cross_axis_sigma = 0.005;
+  p.temp_offset_sigma_c = 5;
+  return p;
+}
+
+ChipParams ChipParams::ideal() { return ChipParams{}; }
+
+int16_t quantize(double value, double per_lsb, bool* clipped) {
+  const double lsb = std::nearbyint(value / per_lsb);
+  bool c = false;
+  int16_t out;
+  if (!(lsb < 32767)) {
+    out = 32767;
+    c = lsb > 32767 || std::isnan(lsb);
+  } else if (lsb <= -32768) {
+    out = -32768;
+    c = lsb < -32768;
+  } else {
+    out = static_cast<int16_t>(lsb);
+  }
+  if (clipped) *clipped = c || out == 32767 || out == -32768;
+  return out;
+}
+
+Lsm6ds3Chip::Lsm6ds3Chip(const ChipParams& p, uint64_t seed, double physics_hz)
+    : regs_(p.trc ? 0x6A : 0x69),
+      trc_(p.trc),
+      clock_ppm_(p.clock_ppm),
+      physics_hz_(physics_hz),
+      gyro_err_(p.gyro, seed, "gyro"),
+      accel_err_(p.accel, seed, "accel") {
+  RandomStream temp_rng(seed, "temp");
+  temp_offset_c_ = p.temp_offset_sigma_c * temp_rng.normal();
+  next_g_ = next_xl_ = next_t_ = kInf;
+}
+
+void Lsm6ds3Chip::reconfigure(double t) {
+  const ChipConfig old = cfg_;
+  cfg_ = decodeConfig(regs_);
+  const double odr_g = cfg_.g_sleep ? 0 : cfg_.odr_g_hz;
+  const double odr_xl = cfg_.odr_xl_hz;
+  // A sensor that starts or changes rate starts its ODR clock now.
+  if (odr_g != cfg_odr_g_) next_g_ = odr_g > 0 ? t + tick(odr_g) : kInf;
+  if (odr_xl != cfg_odr_xl_) next_xl_ = odr_xl > 0 ? t + tick(odr_xl) : kInf;
+  const bool any = odr_g > 0 || odr_xl > 0;
+  if (!any) next_t_ = kInf;
+  else if (next_t_ == kInf) next_t_ = t + tick(kTempOdrHz);
+  if (odr_g != cfg_odr_g_ || cfg_.lpf_g_hz != cfg_lpf_g_) {
+    for (int i = 0; i < 3; ++i) {
+      sig_g_[i] = LowPass2(cfg_.lpf_g_hz, physics_hz_);
+      sig_g_[i].reset(now_.omega[i]);
+      noise_g_[i] = odr_g > 0 ? LowPass2(cfg_.lpf_g_hz, odr_g) : LowPass2();
+      noise_g_[i].reset(0);
+    }
+    prev_g_f_ = now_g_f_ = now_.omega;
+  }
+  if (odr_xl != cfg_odr_xl_ || cfg_.aa_xl_hz != cfg_aa_) {
+    for (int i = 0; i < 3; ++i) {
+      sig_xl_[i] = LowPass2(cfg_.aa_xl_hz, physics_hz_);
+      sig_xl_[i].reset(now_.f[i]);
+      noise_xl_[i] = odr_xl > 0 ? LowPass2(cfg_.aa_xl_hz, odr_xl) : LowPass2();
+      noise_xl_[i].reset(0);
+    }
+    prev_xl_f_ = now_xl_f_ = now_.f;
+  }
+  if (odr_xl > 0 && (odr_xl != cfg_odr_xl_ || cfg_.lpf2_xl != old.lpf2_xl || cfg_.lpf2_xl_hz != old.lpf2_xl_hz ||
+                     cfg_.hp_xl != old.hp_xl))
+    for (int i = 0; i < 3; ++i) {
+      lpf2_xl_[i] = cfg_.lpf2_xl ? LowPass2(cfg_.lpf2_xl_hz, odr_xl) : LowPass2();
+      lpf2_xl_[i].reset(now_.f[i] / kG);
+      hp_xl_[i] = cfg_.hp_xl ? HighPass1(cfg_.hp_xl_hz, odr_xl) : HighPass1();
+      hp_xl_[i].reset(now_.f[i] / kG);
+    }
+  if (odr_g > 0 && (odr_g != cfg_odr_g_ || cfg_.hp_g != old.hp_g || cfg_.hp_g_hz != old.hp_g_hz))
+    for (int i = 0; i < 3; ++i) {
+      hp_g_[i] = cfg_.hp_g ? HighPass1(cfg_.hp_g_hz, odr_g) : HighPass1();
+      hp_g_[i].reset(now_.omega[i] / kD);
+    }
+  cfg_odr_g_ = odr_g;
+  cfg_odr_xl_ = odr_xl;
+  cfg_lpf_g_ = cfg_.lpf_g_hz;
+  cfg_aa_ = cfg_.aa_xl_hz;
+}
+
+void Lsm6ds3Chip::sampleGyro(double t, double a) {
+  const double odr = cfg_odr_g_;
+  const Eigen::Vector3d x = prev_g_f_ + a * (now_g_f_ - prev_g_f_);
+  const double temp = prev_.temp_c + a * (now_.temp_c - prev_.temp_c);
+  const Eigen::Vector3d n = gyro_err_.noise(odr);
+  Eigen::Vector3d y = gyro_err_.apply(x, temp, 1.0 / odr);
+  for (int i = 0; i < 3; ++i) y[i] += noise_g_[i].step(n[i]);
+  int16_t out[3];
+  bool clipped = false;
+  for (int i = 0; i < 3; ++i) {
+    const double dps = cfg_.orient_sign[i] * y[cfg_.orient_perm[i]] / kD;
+    const double v = hp_g_[i].step(dps);
+    bool c = false;
+    out[i] = cfg_.g_axis[i] ? quantize(v, cfg_.sens_g_dps, &c) : 0;
+    clipped |= c;
+  }
+  (void)t;
+  regs_.publishGyro(out);
+  ++n_g_;
+  clipped_g_ += clipped;
+}
+
+void Lsm6ds3Chip::sampleAccel(double t, double a) {
+  const double odr = cfg_odr_xl_;
+  const Eigen::Vector3d x = prev_xl_f_ + a * (now_xl_f_ - prev_xl_f_);
+  const double temp = prev_.temp_c + a * (now_.temp_c - prev_.temp_c);
+  const Eigen::Vector3d n = accel_err_.noise(odr);
+  Eigen::Vector3d y = accel_err_.apply(x, temp, 1.0 / odr);
+  int16_t out[3];
+  bool clipped = false;
+  for (int i = 0; i < 3; ++i) {
+    double g = (y[i] + noise_xl_[i].step(n[i])) / kG;
+    g = lpf2_xl_[i].step(g);
+    g = hp_xl_[i].step(g);
+    bool c = false;
+    out[i] = cfg_.xl_axis[i] ? quantize(g, cfg_.sens_xl_g, &c) : 0;
+    clipped |= c;
+  }
+  (void)t;
+  regs_.publishAccel(out);
+  ++n_xl_;
+  clipped_xl_ += clipped;
+}
+
+void Lsm6ds3Chip::sampleTemp(double, double a) {
+  const double temp = prev_.temp_c + a * (now_.temp_c - prev_.temp_c) + temp_offset_c_;
+  regs_.publishTemperature(quantize(temp - 25.0, trc_ ? 1.0 / 256 : 1.0 / 16));
+}
+
+void Lsm6ds3Chip::feed(const ChipInput& in, const std::function<void(const ChipEvent&)>& on_event) {
+  if (!started_) {
+    prev_ = now_ = in;
+    prev_g_f_ = now_g_f_ = in.omega;
+    prev_xl_f_ = now_xl_f_ = in.f;
+    started_ = true;
+  } else {
+    prev_ = now_;
+    now_ = in;
+    prev_g_f_ = now_g_f_;
+    prev_xl_f_ = now_xl_f_;
+    for (int i = 0; i < 3; ++i) {
+      now_g_f_[i] = sig_g_[i].step(in.omega[i]);
+      now_xl_f_[i] = sig_xl_[i].step(in.f[i]);
+    }
+  }
+  // Configuration written by the firmware since the last step takes effect now.
+  if (regs_.configChanged()) reconfigure(in.t);
+  const double t0 = prev_.t, t1 = now_.t;
+  const double span = t1 - t0;
+  for (;;) {
+    const double next = std::min({next_g_, next_xl_, next_t_});
+    if (!(next <= t1)) break;
+    const double a = span > 0 ? std::clamp((next - t0) / span, 0.0, 1.0) : 1.0;
+    ChipEvent ev;
+    ev.t = next;
+    const double eps = 1e-12;
+    if (next_g_ <= next + eps) {
+      sampleGyro(next, a);
+      next_g_ += tick(cfg_odr_g_);
+      ev.gyro = true;
+    }
+    if (next_xl_ <= next + eps) {
+      sampleAccel(next, a);
+      next_xl_ += tick(cfg_odr_xl_);
+      ev.accel = true;
+    }
+    if (next_t_ <= next + eps) {
+      sampleTemp(next, a);
+      next_t_ += tick(kTempOdrHz);
+      ev.temp = true;
+    }
+    on_event(ev);
+    // The reader may have reconfigured the chip from inside the event.
+    if (regs_.configChanged()) reconfigure(next);
+  }
+}
+
+}  // namespace imubench

@@ -1,0 +1,306 @@
+// The virtual LSM6DS3's signal chain against the datasheet and analytic results: sensitivities and rounding,
+// saturation, ODR sample counts, the gyro low-pass, white-noise Allan deviation N / sqrt(tau), per-device draws.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include "sensors/allan.h"
+#include "sensors/lsm6ds3.h"
+#include "sensors/potentiometer.h"
+
+using namespace imubench;
+
+namespace {
+
+constexpr double kG = 9.80665;
+constexpr double kD = 3.14159265358979323846 / 180.0;
+
+struct Bench {
+  Lsm6ds3Chip chip;
+  double fs;
+  double t = 0;
+  long long events = 0;
+  explicit Bench(const ChipParams& p, double physics_hz = 1000, uint64_t seed = 1) : chip(p, seed, physics_hz), fs(physics_hz) {}
+  void config(uint8_t ctrl1_xl, uint8_t ctrl2_g) {
+    chip.registers().write(reg::CTRL1_XL, ctrl1_xl);
+    chip.registers().write(reg::CTRL2_G, ctrl2_g);
+  }
+  // Feeds a constant input for `seconds`.
+  void run(const Eigen::Vector3d& omega, const Eigen::Vector3d& f, double seconds,
+           const std::function<void(const ChipEvent&)>& on = nullptr) {
+    const long long n = std::llround(seconds * fs);
+    for (long long i = 0; i < n; ++i) {
+      ChipInput in;
+      in.t = t;
+      in.omega = omega;
+      in.f = f;
+      chip.feed(in, [&](const ChipEvent& e) {
+        ++events;
+        if (on) on(e);
+      });
+      t += 1.0 / fs;
+    }
+  }
+};
+
+const Eigen::Vector3d kFlat(0, 0, kG);
+
+}  // namespace
+
+TEST(Chip, OneGQuantisesWithTheDatasheetSensitivity) {
+  Bench b16(ChipParams::ideal());
+  b16.config(0x64, 0x6C);  // +-16 g: 0.488 mg/LSB
+  b16.run(Eigen::Vector3d::Zero(), kFlat, 0.1);
+  EXPECT_EQ(b16.chip.registers().output(6), 2049);  // 1 / 0.000488 = 2049.2
+  EXPECT_EQ(b16.chip.registers().output(4), 0);
+  Bench b2(ChipParams::ideal());
+  b2.config(0x60, 0x6C);  // +-2 g: 0.061 mg/LSB
+  b2.run(Eigen::Vector3d::Zero(), kFlat, 0.1);
+  EXPECT_EQ(b2.chip.registers().output(6), 16393);  // 1 / 0.000061 = 16393.4
+  // 100 dps at +-2000 dps (70 mdps/LSB) and at +-245 dps (8.75 mdps/LSB).
+  Bench g(ChipParams::ideal());
+  g.config(0x64, 0x6C);
+  g.run(Eigen::Vector3d(100 * kD, -100 * kD, 0), kFlat, 0.2);
+  EXPECT_EQ(g.chip.registers().output(1), 1429);  // 100 / 0.070 = 1428.6
+  EXPECT_EQ(g.chip.registers().output(2), -1429);
+  Bench g245(ChipParams::ideal());
+  g245.config(0x64, 0x60);
+  g245.run(Eigen::Vector3d(100 * kD, 0, 0), kFlat, 0.2);
+  EXPECT_EQ(g245.chip.registers().output(1), 11429);  // 100 / 0.00875 = 11428.6
+}
+
+TEST(Chip, SaturatesAtInt16) {
+  Bench b(ChipParams::ideal());
+  b.config(0x64, 0x6C);
+  b.run(Eigen::Vector3d(3000 * kD, -3000 * kD, 0), Eigen::Vector3d(20 * kG, -20 * kG, kG), 0.2);
+  EXPECT_EQ(b.chip.registers().output(1), 32767);
+  EXPECT_EQ(b.chip.registers().output(2), -32768);
+  EXPECT_EQ(b.chip.registers().output(4), 32767);
+  EXPECT_EQ(b.chip.registers().output(5), -32768);
+  EXPECT_GT(b.chip.clippedGyro(), 0);
+  EXPECT_GT(b.chip.clippedAccel(), 0);
+  EXPECT_EQ(quantize(1e9, 1.0), 32767);
+  EXPECT_EQ(quantize(-1e9, 1.0), -32768);
+}
+
+TEST(Chip, OdrClockGivesTheSampleCount) {
+  Bench b(ChipParams::ideal());
+  b.config(0x64, 0x6C);
+  long long g = 0, a = 0;
+  b.run(Eigen::Vector3d::Zero(), kFlat, 10.0, [&](const ChipEvent& e) {
+    g += e.gyro;
+    a += e.accel;
+  });
+  EXPECT_NEAR(g, 4160, 1);
+  EXPECT_NEAR(a, 4160, 1);
+  // 104 Hz accel with 833 Hz gyro, and a clock 1000 ppm fast.
+  ChipParams p = ChipParams::ideal();
+  p.clock_ppm = 1000;
+  Bench c(p);
+  c.config(0x40, 0x70);
+  g = a = 0;
+  c.run(Eigen::Vector3d::Zero(), kFlat, 10.0, [&](const ChipEvent& e) {
+    g += e.gyro;
+    a += e.accel;
+  });
+  EXPECT_NEAR(a, 1041, 1);  // 104 * 10 * 1.001
+  EXPECT_NEAR(g, 8338, 1);
+}
+
+TEST(Chip, PowerDownFreezesOutputsAndRaisesNoDataReady) {
+  Bench b(ChipParams::ideal());
+  b.config(0x64, 0x6C);
+  b.run(Eigen::Vector3d(10 * kD, 0, 0), kFlat, 0.1);
+  const int16_t before = b.chip.registers().output(1);
+  b.config(0x00, 0x00);
+  uint8_t buf[6];
+  b.chip.registers().read(reg::OUTX_L_G, 6, buf);
+  b.chip.registers().read(reg::OUTX_L_XL, 6, buf);
+  const long long events = b.events;
+  b.run(Eigen::Vector3d(50 * kD, 0, 0), kFlat, 0.5);
+  EXPECT_EQ(b.chip.registers().output(1), before);
+  uint8_t st = 0;
+  b.chip.registers().read(reg::STATUS_REG, 1, &st);
+  EXPECT_EQ(st & (kXlda | kGda), 0);
+  EXPECT_EQ(b.events, events);
+}
+
+TEST(Chip, GyroLowPassAttenuatesA300HzVibrationAsConfigured) {
+  // 416 Hz ODR: the gyro's digital low-pass is at 135.9 Hz (AN4650), a 2nd-order Butterworth in imubench:
+  // |H(300 Hz)| = 1 / sqrt(1 + (300 / 135.9)^4) = 0.2013. A 300 Hz rate of amplitude A aliases to 116 Hz at the
+  // output; its RMS over many samples is |H| A / sqrt(2).
+  const double fs = 20000, f = 300, A = 200;  // dps
+  Bench b(ChipParams::ideal(), fs);
+  b.config(0x64, 0x6C);
+  double sum2 = 0;
+  long long n = 0;
+  const long long steps = static_cast<long long>(4 * fs);
+  for (long long i = 0; i < steps; ++i) {
+    ChipInput in;
+    in.t = i / fs;
+    in.omega = Eigen::Vector3d(A * kD * std::sin(2 * M_PI * f * in.t), 0, 0);
+    in.f = kFlat;
+    b.chip.feed(in, [&](const ChipEvent& e) {
+      if (!e.gyro || in.t < 0.5) return;  // past the start-up transient
+      const double dps = b.chip.registers().output(1) * 0.070;
+      sum2 += dps * dps;
+      ++n;
+    });
+  }
+  const double gain = std::sqrt(sum2 / n) / (A / std::sqrt(2.0));
+  std::printf("[ measured ] gain at 300 Hz %.4f (filter %.4f)\n", gain, 1.0 / std::sqrt(1 + std::pow(f / 135.9, 4)));
+  EXPECT_NEAR(gain, 1.0 / std::sqrt(1 + std::pow(f / 135.9, 4)), 0.01);
+}
+
+TEST(Chip, WhiteNoiseAllanDeviationIsTheNoiseDensity) {
+  // A static hour at the rig sketch's settings. White noise of density N has Allan deviation N / sqrt(tau); with 3600
+  // one-second clusters the estimate's relative spread is about 1/sqrt(2 * 3600) ~ 1.2 %, so 5 % is a 4-sigma bound.
+  ChipParams p = ChipParams::ideal();
+  p.gyro.noise_density = 7e-3 * kD;
+  p.accel.noise_density = 90e-6 * kG;
+  Bench b(p);
+  b.config(0x64, 0x6C);
+  std::vector<double> g[3], a[3];
+  b.run(Eigen::Vector3d::Zero(), kFlat, 3600.0, [&](const ChipEvent& e) {
+    const auto& r = b.chip.registers();
+    if (e.gyro)
+      for (int k = 0; k < 3; ++k) g[k].push_back(r.output(1 + k) * 0.070);  // dps
+    if (e.accel)
+      for (int k = 0; k < 3; ++k) a[k].push_back(r.output(4 + k) * 0.488e-3);  // g
+  });
+  const double odr = 416;
+  for (int k = 0; k < 3; ++k) {
+    const double g1 = allanDeviation(g[k], odr, 1.0), a1 = allanDeviation(a[k], odr, 1.0);
+    EXPECT_NEAR(g1 / 7e-3, 1.0, 0.05) << "gyro axis " << k << ": " << g1 * 1e3 << " mdps";
+    EXPECT_NEAR(a1 / 90e-6, 1.0, 0.05) << "accel axis " << k << ": " << a1 * 1e6 << " ug";
+    // Slope -1/2 on the log-log plot between 0.1 s and 1 s.
+    const double slope_g = std::log10(g1 / allanDeviation(g[k], odr, 0.1));
+    const double slope_a = std::log10(a1 / allanDeviation(a[k], odr, 0.1));
+    EXPECT_NEAR(slope_g, -0.5, 0.03);
+    EXPECT_NEAR(slope_a, -0.5, 0.03);
+    std::printf("[ measured ] axis %d: gyro ADEV(1 s) %.3f mdps, slope %.3f; accel ADEV(1 s) %.2f ug, slope %.3f\n", k,
+                g1 * 1e3, slope_g, a1 * 1e6, slope_a);
+  }
+}
+
+TEST(Chip, BiasInstabilityShowsAsTheFlatPart) {
+  // Gauss-Markov bias of sigma 0.02 dps and 20 s correlation on top of 7 mdps/sqrt(Hz) white noise: around tau = T_c
+  // the Allan deviation stops falling as 1/sqrt(tau) and lies well above the white-noise line.
+  ChipParams p = ChipParams::ideal();
+  p.gyro.noise_density = 7e-3 * kD;
+  p.gyro.bias_instability = 0.02 * kD;
+  p.gyro.bias_corr_s = 20;
+  // 13 Hz (an hour of samples stays small), +-245 dps: 8.75 mdps/LSB, fine enough for ~0.03 dps of noise per sample.
+  Bench f(p);
+  f.config(0x14, 0x10);
+  std::vector<double> h;
+  f.run(Eigen::Vector3d::Zero(), kFlat, 3600.0, [&](const ChipEvent& e) {
+    if (e.gyro) h.push_back(f.chip.registers().output(1) * 0.00875);
+  });
+  const double odr = 13;
+  const double white_at_20 = 7e-3 / std::sqrt(20.0);
+  const double adev_20 = allanDeviation(h, odr, 20.0), adev_2 = allanDeviation(h, odr, 2.0);
+  std::printf("[ measured ] ADEV(2 s) %.2f mdps, ADEV(20 s) %.2f mdps, white line at 20 s %.2f mdps\n", adev_2 * 1e3,
+              adev_20 * 1e3, white_at_20 * 1e3);
+  EXPECT_GT(adev_20, 3 * white_at_20);
+  EXPECT_GT(adev_20, 0.5 * adev_2);  // flat, not falling as 1/sqrt(10) = 0.32
+}
+
+TEST(Chip, TurnOnBiasSpreadIsTheDatasheetSigma) {
+  // 1000 devices: the sample standard deviation of 3000 axis draws is within 5 % of the configured sigma (its own
+  // relative spread is 1/sqrt(2 * 3000) = 1.3 %), and the mean within 4 sigma / sqrt(3000) of zero.
+  const ChipParams p = ChipParams::datasheet();
+  double sg = 0, sa = 0, mg = 0, ma = 0;
+  const int n = 1000;
+  for (int d = 0; d < n; ++d) {
+    Lsm6ds3Chip chip(p, 1000 + d, 1000);
+    for (int k = 0; k < 3; ++k) {
+      const double bg = chip.gyroErrors().draw().bias[k] / kD, ba = chip.accelErrors().draw().bias[k] / kG;
+      sg += bg * bg;
+      sa += ba * ba;
+      mg += bg;
+      ma += ba;
+    }
+  }
+  const double N = 3.0 * n;
+  std::printf("[ measured ] 1000 devices: gyro bias sigma %.3f dps, accel bias sigma %.2f mg\n", std::sqrt(sg / N),
+              std::sqrt(sa / N) * 1e3);
+  EXPECT_NEAR(std::sqrt(sg / N), 10.0, 0.5);     // dps
+  EXPECT_NEAR(std::sqrt(sa / N), 0.040, 0.002);  // g
+  EXPECT_NEAR(mg / N, 0, 4 * 10.0 / std::sqrt(N));
+  EXPECT_NEAR(ma / N, 0, 4 * 0.040 / std::sqrt(N));
+}
+
+TEST(Chip, GaussMarkovHasItsStationarySigmaAndCorrelation) {
+  RandomStream rng(5, "gm");
+  GaussMarkov gm;
+  gm.sigma = 2.0;
+  gm.tau_s = 1.0;
+  gm.start(rng);
+  const double dt = 0.01;
+  double s2 = 0, lag = 0, prev = gm.x;
+  const int n = 400000;
+  for (int i = 0; i < n; ++i) {
+    const double x = gm.step(rng, dt);
+    s2 += x * x;
+    lag += x * prev;
+    prev = x;
+  }
+  // 4000 correlation times: the variance estimate's relative spread is about sqrt(2 / 2000) ~ 3 %.
+  EXPECT_NEAR(std::sqrt(s2 / n), 2.0, 0.15);
+  EXPECT_NEAR(lag / s2, std::exp(-dt / 1.0), 0.002);
+}
+
+TEST(Chip, TemperatureSensorScaleAndBiasDrift) {
+  ChipParams p = ChipParams::ideal();
+  p.gyro.bias_tempco_sigma = 0.05 * kD;
+  Bench b(p);
+  b.config(0x64, 0x6C);
+  ChipInput in;
+  in.f = kFlat;
+  in.temp_c = 45;
+  for (int i = 0; i < 200; ++i) {
+    in.t = i * 1e-3;
+    b.chip.feed(in, [](const ChipEvent&) {});
+  }
+  EXPECT_EQ(b.chip.registers().output(0), 320);  // (45 - 25) * 16
+  // The gyro bias moved by its drawn coefficient times 20 degC.
+  const double expected = b.chip.gyroErrors().draw().bias_tempco[0] / kD * 20 / 0.070;
+  EXPECT_NEAR(b.chip.registers().output(1), expected, 0.51);
+  ChipParams t = ChipParams::ideal();
+  t.trc = true;
+  Bench c(t);
+  c.config(0x64, 0x6C);
+  for (int i = 0; i < 200; ++i) {
+    in.t = i * 1e-3;
+    c.chip.feed(in, [](const ChipEvent&) {});
+  }
+  EXPECT_EQ(c.chip.registers().output(0), 5120);  // 256 LSB/degC on the TR-C
+}
+
+TEST(Chip, OrientCfgRemapsAndFlipsGyroAxes) {
+  Bench b(ChipParams::ideal());
+  b.config(0x64, 0x6C);
+  b.chip.registers().write(reg::ORIENT_CFG_G, 0x20 | 0x02);  // SignX_G, Orient = YXZ
+  b.run(Eigen::Vector3d(70 * kD, 140 * kD, 210 * kD), kFlat, 0.2);
+  EXPECT_EQ(b.chip.registers().output(1), -2000);  // -Y
+  EXPECT_EQ(b.chip.registers().output(2), 1000);   // X
+  EXPECT_EQ(b.chip.registers().output(3), 3000);   // Z
+}
+
+TEST(Potentiometer, PassesThroughTheRigsThreeMeasuredPoints) {
+  Potentiometer roll(PotentiometerParams::rigRoll(), 1, "roll"), pitch(PotentiometerParams::rigPitch(), 1, "pitch");
+  EXPECT_NEAR(roll.curve(-90), 875, 1e-9);
+  EXPECT_NEAR(roll.curve(0), 520, 1e-9);
+  EXPECT_NEAR(roll.curve(90), 157, 1e-9);
+  EXPECT_NEAR(pitch.curve(-90), 153, 1e-9);
+  EXPECT_NEAR(pitch.curve(90), 880, 1e-9);
+  // Readings are integer counts near the curve, within 10 bits.
+  for (int i = 0; i < 1000; ++i) {
+    const uint16_t v = roll.read(45);
+    EXPECT_NEAR(v, roll.curve(45), 3);
+    EXPECT_LE(v, 1023);
+  }
+}
