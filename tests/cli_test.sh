@@ -24,6 +24,24 @@ check "no partial directory left" test -z "$(ls -A "$tmp" | grep partial)"
 "$bin" run "$src/scenarios/spin_36dps.yaml" --out "$tmp/spin2" --duration 1 --set motion.0.hold_s=1 >/dev/null 2>&1
 check "same scenario, same bytes" cmp -s "$tmp/spin/truth.csv" "$tmp/spin2/truth.csv"
 
+
+check "imu.csv exists" test -s "$tmp/spin/imu.csv"
+check "imu header carries units" grep -q '^t_s,raw_gx_lsb,raw_gy_lsb,raw_gz_lsb,raw_ax_lsb,raw_ay_lsb,raw_az_lsb,raw_temp_lsb,gx_dps,gy_dps,gz_dps,ax_g,ay_g,az_g,temp_c,pot_roll_adc,pot_pitch_adc$' "$tmp/spin/imu.csv"
+check "416 Hz for 1 s: 415-416 chip samples" test "$(($(wc -l <"$tmp/spin/imu.csv") - 1))" -ge 415
+check "same scenario, same imu bytes" cmp -s "$tmp/spin/imu.csv" "$tmp/spin2/imu.csv"
+"$bin" run "$src/scenarios/spin_36dps.yaml" --out "$tmp/spin3" --duration 1 --set motion.0.hold_s=1 --seed 2 >/dev/null 2>&1
+check "another seed, other noise" bash -c "! cmp -s '$tmp/spin/imu.csv' '$tmp/spin3/imu.csv'"
+check "another seed, same truth" cmp -s "$tmp/spin/truth.csv" "$tmp/spin3/truth.csv"
+
+# Register misuse is reported as a warning; a wrong firmware address is an error naming the key.
+"$bin" run "$src/scenarios/spin_36dps.yaml" --out "$tmp/misuse" --duration 0.2 --set firmware.registers.CTRL2_G=0x6D >/dev/null 2>"$tmp/err"
+check "misuse run still completes" test -s "$tmp/misuse/imu.csv"
+check "reserved bit reported" grep -q "warning: register misuse: write of reserved bits 0x01 in CTRL2_G" "$tmp/err"
+"$bin" run "$src/scenarios/spin_36dps.yaml" --out "$tmp/addr" --duration 0.2 --set firmware.address=0x6B >/dev/null 2>"$tmp/err"
+check "wrong firmware address exits 2" test $? -eq 2
+check "wrong address named" grep -q "firmware.address 0x6B" "$tmp/err"
+check "no run directory for a wrong address" test ! -e "$tmp/addr"
+
 # An existing non-empty --out is refused unless --force.
 "$bin" run "$src/scenarios/spin_36dps.yaml" --out "$tmp/spin" --duration 0.1 >/dev/null 2>"$tmp/err"
 check "existing --out refused with 2" test $? -eq 2

@@ -166,3 +166,42 @@ TEST(Scenario, SetupTableMatchesTheModels) {
     }
   }
 }
+
+TEST(Scenario, ChipAndFirmwareKeys) {
+  const std::string base = "name: t\ndescription: d\nduration_s: 1\nsetup: table\nmotion: []\n";
+  Scenario s = parseScenario(base, "t.yaml");
+  EXPECT_DOUBLE_EQ(s.chipError("gyro_noise_dps_rthz"), 0.007);
+  EXPECT_DOUBLE_EQ(s.chipError("accel_bias_g"), 0.040);
+  ASSERT_FALSE(s.registers.empty());
+  EXPECT_EQ(s.registers.front(), std::make_pair(std::string("CTRL3_C"), 0x06));
+
+  s = parseScenario(base + "chip: { errors: { ideal: true, gyro_noise_dps_rthz: 0.01 } }\n"
+                           "firmware: { preset: seeed_library, registers: { CTRL2_G: 0x4C, CTRL3_C: 0b00000010 } }\n",
+                    "t.yaml");
+  EXPECT_DOUBLE_EQ(s.chipError("gyro_bias_dps"), 0);
+  EXPECT_DOUBLE_EQ(s.chipError("gyro_noise_dps_rthz"), 0.01);
+  EXPECT_DOUBLE_EQ(s.chipError("gyro_bias_corr_s"), 100);  // a time constant is not an error to zero
+  for (const auto& kv : s.registers) {
+    if (kv.first == "CTRL2_G") {
+      EXPECT_EQ(kv.second, 0x4C);
+    } else if (kv.first == "CTRL3_C") {
+      EXPECT_EQ(kv.second, 0x02);
+    } else if (kv.first == "CTRL1_XL") {
+      EXPECT_EQ(kv.second, 0x66);  // from the preset
+    }
+  }
+  EXPECT_EQ(toYaml(parseScenario(toYaml(s), "r")), toYaml(s));
+
+  std::string e = errorOf(base + "firmware:\n  registers: { CTRL2_G: 256 }\n");
+  EXPECT_NE(e.find("bad.yaml:7:"), std::string::npos) << e;
+  EXPECT_NE(e.find("firmware.registers.CTRL2_G"), std::string::npos) << e;
+  EXPECT_NE(e.find("out of range"), std::string::npos) << e;
+  e = errorOf(base + "firmware:\n  registers: { CTRL11_C: 1 }\n");
+  EXPECT_NE(e.find("unknown key"), std::string::npos) << e;
+  e = errorOf(base + "chip: { errors: { gyro_noise: 1 } }\n");
+  EXPECT_NE(e.find("chip.errors.gyro_noise"), std::string::npos) << e;
+  e = errorOf(base + "chip: { address: 0x68 }\n");
+  EXPECT_NE(e.find("0x6A (SA0 low) or 0x6B"), std::string::npos) << e;
+  e = errorOf(base + "chip: { errors: { gyro_bias_corr_s: 0 } }\n");
+  EXPECT_NE(e.find("out of range"), std::string::npos) << e;
+}
