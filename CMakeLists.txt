@@ -41,7 +41,17 @@ target_link_libraries(imubench_sim PUBLIC mujoco_imported Eigen3::Eigen)
 
 # --- estimators/: the firmware library (C++14, float only, no dependency on the rest of the repo) -----------------------
 add_library(imubench_firmware STATIC
-  estimators/lsm6ds3_driver.cpp)
+  estimators/imu_math.cpp
+  estimators/lsm6ds3_driver.cpp
+  estimators/calibration.cpp
+  estimators/accel_tilt.cpp
+  estimators/gyro_integration.cpp
+  estimators/complementary.cpp
+  estimators/madgwick.cpp
+  estimators/mahony.cpp
+  estimators/kalman.cpp
+  estimators/quaternion_filters.cpp
+  estimators/adaptive_ahrs.cpp)
 target_include_directories(imubench_firmware PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 set_target_properties(imubench_firmware PROPERTIES CXX_STANDARD 14 CXX_EXTENSIONS OFF)
 target_compile_options(imubench_firmware PRIVATE -Wdouble-promotion -Wconversion -Werror -fno-exceptions -fno-rtti)
@@ -64,6 +74,7 @@ add_library(imubench_app STATIC
   app/scenario.cc
   app/csv.cc
   app/run_dir.cc
+  app/estimator_bank.cc
   app/runner.cc)
 target_link_libraries(imubench_app PUBLIC imubench_sim imubench_sensors imubench_firmware yaml-cpp)
 target_compile_definitions(imubench_app PUBLIC IMUBENCH_HOME="${IMUBENCH_HOME}")

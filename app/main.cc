@@ -17,8 +17,9 @@ using namespace imubench;
 namespace {
 
 int cmdRun(const std::string& file, const std::string& out, bool force, const std::vector<std::string>& sets_in,
-           const std::string& seed, const std::string& duration) {
+           const std::string& seed, const std::string& duration, const std::string& estimators) {
   std::vector<std::string> sets = sets_in;
+  if (!estimators.empty()) sets.push_back("estimators=[" + estimators + "]");
   if (!seed.empty()) sets.push_back("seed=" + seed);
   if (!duration.empty()) sets.push_back("duration_s=" + duration);
   const Scenario s = loadScenario(file, sets);
@@ -34,6 +35,8 @@ int cmdRun(const std::string& file, const std::string& out, bool force, const st
   std::printf("  truth.csv      %zu rows\n", r.truth_rows);
   std::printf("  imu.csv        %zu rows (%lld gyro, %lld accel samples read from the registers)\n", r.imu_rows,
               r.stats.gyro_samples, r.stats.accel_samples);
+  std::printf("  estimates.csv  %zu rows (%zu estimators; firmware loop %.0f Hz on %s, calibration done at %.3f s)\n",
+              r.estimate_rows, s.estimators.size(), s.loop_hz, s.clock.c_str(), r.stats.calibration_end_s);
   std::printf("chip configuration (decoded from the registers the firmware wrote):\n%s", r.stats.chip_config.c_str());
   return 0;
 }
@@ -68,7 +71,7 @@ int main(int argc, char** argv) {
   CLI::App app{"imubench: a physics-simulated virtual LSM6DS3 testbench for the inertial-sensor course"};
   app.require_subcommand(1);
 
-  std::string file, out, seed, duration;
+  std::string file, out, seed, duration, estimators;
   std::vector<std::string> sets;
   bool force = false, no_video = false;
   CLI::App* run = app.add_subcommand("run", "Run a scenario and write its run directory");
@@ -77,6 +80,7 @@ int main(int argc, char** argv) {
   run->add_option("--seed", seed, "Override the scenario's seed (same as --set seed=N)");
   run->add_option("--duration", duration, "Override duration_s (same as --set duration_s=S)");
   run->add_option("--set", sets, "Override a scenario key: key.path=value (list items by index: motion.1.for_s=3)");
+  run->add_option("--estimators", estimators, "Comma-separated estimators to run (default: the scenario's)");
   run->add_flag("--force", force, "Replace an existing non-empty run directory");
   run->add_flag("--no-video", no_video, "Skip the video (the renderer is not built yet: no run writes one)");
 
@@ -93,7 +97,7 @@ int main(int argc, char** argv) {
 
   installStopSignals();
   try {
-    if (*run) return cmdRun(file, out, force, sets, seed, duration);
+    if (*run) return cmdRun(file, out, force, sets, seed, duration, estimators);
     if (*list) return cmdList(list_dir);
   } catch (const ScenarioError& e) {
     std::fprintf(stderr, "imubench: %s\n", e.what());

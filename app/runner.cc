@@ -9,6 +9,7 @@
 #include "app/csv.h"
 #include "app/run_dir.h"
 #include "app/virtual_bus.h"
+#include "estimators/calibration.h"
 #include "estimators/lsm6ds3_driver.h"
 #include "sensors/potentiometer.h"
 #include "sim/attitude.h"
@@ -39,6 +40,30 @@ const std::vector<std::string>& imuColumns() {
       "gx_dps", "gy_dps",     "gz_dps",     "ax_g",       "ay_g",       "az_g",       "temp_c",     "pot_roll_adc",
       "pot_pitch_adc"};
   return cols;
+}
+
+std::vector<std::string> estimateColumns(const std::vector<EstimatorSpec>& estimators) {
+  std::vector<std::string> cols = {"t_s"};
+  for (const auto& e : estimators)
+    for (const char* suffix : {"_q_w", "_q_x", "_q_y", "_q_z", "_roll_deg", "_pitch_deg", "_yaw_deg"})
+      cols.push_back(e.name + suffix);
+  return cols;
+}
+
+void writeEstimateRow(CsvWriter& csv, const EstimateRow& row) {
+  csv.field(row.t, 6);
+  for (const auto& qf : row.q) {
+    const Eigen::Quaterniond q = canonical(Eigen::Quaterniond(qf.w, qf.x, qf.y, qf.z));
+    const Euler e = eulerFromQuat(q);
+    csv.field(q.w(), 7);
+    csv.field(q.x(), 7);
+    csv.field(q.y(), 7);
+    csv.field(q.z(), 7);
+    csv.field(e.roll / kDeg, 4);
+    csv.field(e.pitch / kDeg, 4);
+    csv.field(e.yaw / kDeg, 4);
+  }
+  csv.endRow();
 }
 
 ChipParams chipParams(const Scenario& s) {
@@ -141,13 +166,63 @@ SimStats simulate(const Scenario& s, const SimHooks& hooks) {
   }
   if (begun != LSM6DS3_OK) throw SimError("lsm6ds3Begin() failed: WHO_AM_I " + std::to_string(dev.whoAmI));
   const bool rig = s.setup == "rig";
+  bool bus_ok = true;
   Potentiometer pot_roll(PotentiometerParams::rigRoll(), s.seed, "roll");
   Potentiometer pot_pitch(PotentiometerParams::rigPitch(), s.seed, "pitch");
+
+  // The sketch's loop(): `if (millis() - t0 >= 1000 / f_ech)`, dt from the measured period (course §9.4.1, §10.3).
+  EstimatorBank bank(s.estimators, s.loop_hz);
+  ImuCalibrationSettings cal_settings = imuCalibrationDefaultSettings;
+  cal_settings.samples = static_cast<uint16_t>(s.calibration_samples);
+  ImuCalibration cal;
+  imuCalibrationInit(&cal, &cal_settings);
+  if (cal.done) stats.calibration_end_s = 0;
+  const long long loop_hz_int = std::max(1LL, static_cast<long long>(s.loop_hz));
+  uint32_t loop_t0 = 0;       // the sketch's t0 (ms or us)
+  double loop_t0_exact = 0;   // exact clock
+  EstimateRow est;
+  est.q.resize(bank.size());
+  double cal_max_rate = 0;  // the truth's largest rate while the firmware calibrates
+  auto firmwareLoop = [&](double t, double true_rate) {
+    float dt = 0;
+    if (s.clock == "exact") {
+      if (t - loop_t0_exact < 1.0 / s.loop_hz - 1e-9) return;
+      dt = static_cast<float>(t - loop_t0_exact);
+      loop_t0_exact = t;
+    } else if (s.clock == "millis") {
+      const uint32_t now = static_cast<uint32_t>(std::floor(t * 1000.0 + 1e-6));
+      const uint32_t elapsed = now - loop_t0;
+      if (elapsed < static_cast<uint32_t>(1000 / loop_hz_int)) return;
+      dt = static_cast<float>(elapsed) / 1000.0f;
+      loop_t0 = now;
+    } else {  // micros: 4 us resolution on a 16 MHz Uno
+      const uint32_t now = 4u * static_cast<uint32_t>(std::floor(t * 250000.0 + 1e-6));
+      const uint32_t elapsed = now - loop_t0;
+      if (elapsed < static_cast<uint32_t>(1000000 / loop_hz_int)) return;
+      dt = static_cast<float>(elapsed) / 1000000.0f;
+      loop_t0 = now;
+    }
+    int16_t g[3], a[3];
+    bus_ok &= lsm6ds3ReadGyroRaw(&dev, g) == LSM6DS3_OK;
+    bus_ok &= lsm6ds3ReadAccelRaw(&dev, a) == LSM6DS3_OK;
+    if (!cal.done) {
+      if (imuCalibrationAdd(&cal, g, a, 1.0f / dev.accelGPerLsb)) stats.calibration_end_s = t;
+      cal_max_rate = std::max(cal_max_rate, true_rate);
+      return;
+    }
+    float gl[3], al[3];
+    imuCalibrationApply(&cal, g, a, gl, al);
+    const ImuVector gyro = {gl[0] * dev.gyroDpsPerLsb, gl[1] * dev.gyroDpsPerLsb, gl[2] * dev.gyroDpsPerLsb};
+    const ImuVector acc = {al[0] * dev.accelGPerLsb, al[1] * dev.accelGPerLsb, al[2] * dev.accelGPerLsb};
+    bank.update(gyro, acc, dt);
+    est.t = t;
+    for (size_t k = 0; k < bank.size(); ++k) est.q[k] = bank.quaternion(k);
+    if (hooks.estimate) hooks.estimate(est);
+  };
 
   const long long n = std::llround(s.duration_s / s.timestep_s);
   TruthSample sample;
   ImuRow row;
-  bool bus_ok = true;
   auto on_event = [&](const ChipEvent& ev) {
     if (!ev.gyro && !ev.accel) return;  // a temperature refresh alone
     uint8_t status = 0;
@@ -184,10 +259,23 @@ SimStats simulate(const Scenario& s, const SimHooks& hooks) {
     in.f = sample.f_body;
     in.temp_c = sample.temp_c;
     chip.feed(in, on_event);
+    firmwareLoop(sample.t, sample.omega_body.norm());
     if ((i & 1023) == 0 && stopRequested()) throw Interrupted("interrupted");
   }
   if (!bus_ok) throw SimError("a bus read of the chip was not acknowledged");
   stats.steps = n;
+  for (int k = 0; k < 6; ++k) stats.offsets_lsb[k] = cal.offset[k];
+  if (cal_max_rate > 0.5 * kDeg) {
+    char msg[200];
+    std::snprintf(msg, sizeof(msg),
+                  "the board moved during the firmware's calibration (up to %.1f deg/s before t = %.2f s): its offsets "
+                  "are wrong; hold the board still for firmware.calibration_samples / loop_hz seconds first",
+                  cal_max_rate / kDeg, stats.calibration_end_s);
+    stats.warnings.emplace_back(msg);
+  }
+  if (!cal.done)
+    stats.warnings.push_back("the firmware's calibration (" + std::to_string(s.calibration_samples) +
+                             " samples) did not finish: no estimates");
   stats.chip_config = describeConfig(chip.registers(), chip.config());
   stats.gyro_samples = chip.samplesGyro();
   stats.accel_samples = chip.samplesAccel();
@@ -237,6 +325,7 @@ RunResult runScenario(const Scenario& s, const RunOptions& o) {
 
   CsvWriter truth(dir.file("truth.csv"), truthColumns());
   CsvWriter imu(dir.file("imu.csv"), imuColumns());
+  CsvWriter estimates(dir.file("estimates.csv"), estimateColumns(s.estimators));
   const double r2d = 1.0 / kDeg, g = kStandardGravity;
   long long step = 0;
   RunResult res;
@@ -258,6 +347,7 @@ RunResult runScenario(const Scenario& s, const RunOptions& o) {
     }
     imu.endRow();
   };
+  hooks.estimate = [&](const EstimateRow& r) { writeEstimateRow(estimates, r); };
   hooks.truth = [&](const TruthSample& t) {
     if (step++ % s.truth_every != 0) return;
     const Euler e = eulerFromQuat(t.q);
@@ -283,8 +373,10 @@ RunResult runScenario(const Scenario& s, const RunOptions& o) {
   res.stats = simulate(s, hooks);
   truth.close();
   imu.close();
+  estimates.close();
   res.truth_rows = truth.rows();
   res.imu_rows = imu.rows();
+  res.estimate_rows = estimates.rows();
   dir.commit();
   res.dir = dir.finalPath();
   return res;

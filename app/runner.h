@@ -31,11 +31,20 @@ struct SimStats {
   std::vector<std::string> warnings;
   std::string chip_config;        // decoded from the registers the firmware wrote
   long long gyro_samples = 0, accel_samples = 0, gyro_clipped = 0, accel_clipped = 0;
+  double calibration_end_s = -1;  // when the firmware's calibration finished (-1: never)
+  float offsets_lsb[6] = {};      // its offsets: gyro X, Y, Z, accel X, Y, Z
+};
+
+// One pass of the firmware loop's estimators (after calibration): the time and every estimator's quaternion.
+struct EstimateRow {
+  double t = 0;
+  std::vector<ImuQuaternion> q;  // in the order of Scenario::estimators
 };
 
 struct SimHooks {
-  std::function<void(const TruthSample&)> truth;  // every physics step
-  std::function<void(const ImuRow&)> imu;         // every chip output sample
+  std::function<void(const TruthSample&)> truth;    // every physics step
+  std::function<void(const ImuRow&)> imu;           // every chip output sample
+  std::function<void(const EstimateRow&)> estimate; // every firmware loop pass that updated the estimators
 };
 
 // The virtual chip's parameters for a scenario (chip.*).
@@ -56,6 +65,7 @@ struct RunResult {
   SimStats stats;
   size_t truth_rows = 0;
   size_t imu_rows = 0;
+  size_t estimate_rows = 0;
 };
 
 // Writes scenario.yaml, truth.csv and imu.csv into a run directory that appears only when complete.
@@ -64,5 +74,10 @@ RunResult runScenario(const Scenario& s, const RunOptions& o);
 // truth.csv's and imu.csv's columns, in order (the output contract).
 const std::vector<std::string>& truthColumns();
 const std::vector<std::string>& imuColumns();
+std::vector<std::string> estimateColumns(const std::vector<EstimatorSpec>& estimators);
+
+// Writes one estimates.csv row (the bench converts each quaternion to the course's Euler convention).
+class CsvWriter;
+void writeEstimateRow(CsvWriter& csv, const EstimateRow& row);
 
 }  // namespace imubench

@@ -391,7 +391,15 @@ void parseChip(const Ctx& c, const YAML::Node& n, Scenario& s) {
 
 void parseFirmware(const Ctx& c, const YAML::Node& n, Scenario& s) {
   requireMap(c, n, "firmware");
-  checkKeys(c, n, "firmware", {"preset", "address", "registers"});
+  checkKeys(c, n, "firmware", {"preset", "address", "registers", "loop_hz", "clock", "calibration_samples"});
+  if (n["loop_hz"]) s.loop_hz = asNumber(c, n["loop_hz"], "firmware.loop_hz", 1, 1000);
+  if (n["clock"]) {
+    s.clock = asString(c, n["clock"], "firmware.clock");
+    if (s.clock != "millis" && s.clock != "micros" && s.clock != "exact")
+      fail(c, n["clock"], "firmware.clock", "expected millis, micros or exact, got '" + s.clock + "'");
+  }
+  if (n["calibration_samples"])
+    s.calibration_samples = static_cast<int>(asInteger(c, n["calibration_samples"], "firmware.calibration_samples", 0, 65535));
   if (n["preset"]) {
     s.firmware_preset = asString(c, n["preset"], "firmware.preset");
     bool found = false;
@@ -416,10 +424,69 @@ void parseFirmware(const Ctx& c, const YAML::Node& n, Scenario& s) {
   }
 }
 
+EstimatorSpec parseEstimator(const Ctx& c, const YAML::Node& key, const YAML::Node& params, const std::string& path) {
+  const std::string name = asString(c, key, path);
+  const EstimatorInfo* info = findEstimator(name);
+  if (!info) {
+    std::string list;
+    for (const auto& e : estimatorCatalogue()) list += (list.empty() ? "" : ", ") + std::string(e.name);
+    fail(c, key, path, "unknown estimator '" + name + "' (expected one of: " + list + ")");
+  }
+  EstimatorSpec spec = defaultSpec(*info);
+  if (!params || params.IsNull()) return spec;
+  const std::string pp = joinPath("estimators", name);
+  requireMap(c, params, pp);
+  std::vector<std::string> allowed;
+  for (const auto& p : info->params) allowed.push_back(p.key);
+  checkKeys(c, params, pp, allowed);
+  for (const auto& p : info->params) {
+    const YAML::Node v = params[p.key];
+    if (!v) continue;
+    const std::string kp = joinPath(pp, p.key);
+    double value = 0;
+    if (p.is_bool) {
+      bool bv = false;
+      if (!v.IsScalar() || !YAML::convert<bool>::decode(v, bv)) fail(c, v, kp, "expected true or false, got " + describe(v));
+      value = bv ? 1 : 0;
+    } else if (p.is_int) {
+      value = static_cast<double>(asInteger(c, v, kp, static_cast<long long>(p.min), static_cast<long long>(p.max)));
+    } else {
+      value = asNumber(c, v, kp, p.min, p.max);
+    }
+    for (auto& kv : spec.params)
+      if (kv.first == p.key) kv.second = value;
+  }
+  return spec;
+}
+
+void parseEstimators(const Ctx& c, const YAML::Node& n, Scenario& s) {
+  s.estimators.clear();
+  auto add = [&](EstimatorSpec spec, const YAML::Node& at, const std::string& path) {
+    for (const auto& e : s.estimators)
+      if (e.name == spec.name) fail(c, at, path, "estimator '" + spec.name + "' listed twice");
+    s.estimators.push_back(std::move(spec));
+  };
+  if (n.IsSequence()) {
+    for (size_t i = 0; i < n.size(); ++i) {
+      const std::string ip = "estimators." + std::to_string(i);
+      add(parseEstimator(c, n[i], YAML::Node(), ip), n[i], ip);
+    }
+  } else if (n.IsMap()) {
+    for (auto it = n.begin(); it != n.end(); ++it) {
+      const std::string ip = joinPath("estimators", it->first.Scalar());
+      add(parseEstimator(c, it->first, it->second, ip), it->first, ip);
+    }
+  } else {
+    fail(c, n, "estimators", "expected a list of names or a mapping name -> parameters, got " + describe(n));
+  }
+  if (s.estimators.empty()) fail(c, n, "estimators", "names no estimator");
+}
+
 void parseRoot(const Ctx& c, const YAML::Node& root, Scenario& s) {
   if (!root.IsMap()) fail(c, root, "(top level)", "a scenario is a mapping, got " + describe(root));
   checkKeys(c, root, "", {"name", "description", "duration_s", "seed", "setup", "temperature", "physics", "motion",
-                          "chip", "firmware", "outputs"});
+                          "chip", "firmware", "estimators", "outputs"});
+  for (const auto& e : estimatorCatalogue()) s.estimators.push_back(defaultSpec(e));
   for (const auto& k : errorKeys()) s.chip_errors.emplace_back(k.key, k.datasheet);
   s.registers = registerPresets().front().second;
   s.name = asString(c, required(c, root, "name", ""), "name");
@@ -460,6 +527,7 @@ void parseRoot(const Ctx& c, const YAML::Node& root, Scenario& s) {
   }
   if (const YAML::Node ch = root["chip"]) parseChip(c, ch, s);
   if (const YAML::Node fw = root["firmware"]) parseFirmware(c, fw, s);
+  if (const YAML::Node es = root["estimators"]) parseEstimators(c, es, s);
   if (const YAML::Node o = root["outputs"]) {
     requireMap(c, o, "outputs");
     checkKeys(c, o, "outputs", {"truth_every"});
@@ -665,7 +733,27 @@ std::string toYaml(const Scenario& s) {
   e << YAML::Key << "address" << YAML::Value << YAML::Hex << s.firmware_address << YAML::Dec;
   e << YAML::Key << "registers" << YAML::Value << YAML::Flow << YAML::BeginMap;
   for (const auto& kv : s.registers) e << YAML::Key << kv.first << YAML::Value << YAML::Hex << kv.second << YAML::Dec;
-  e << YAML::EndMap << YAML::EndMap;
+  e << YAML::EndMap;
+  e << YAML::Key << "loop_hz" << YAML::Value << s.loop_hz;
+  e << YAML::Key << "clock" << YAML::Value << s.clock;
+  e << YAML::Key << "calibration_samples" << YAML::Value << s.calibration_samples;
+  e << YAML::EndMap;
+  e << YAML::Key << "estimators" << YAML::Value << YAML::BeginMap;
+  for (const auto& est : s.estimators) {
+    e << YAML::Key << est.name << YAML::Value << YAML::Flow << YAML::BeginMap;
+    const EstimatorInfo* info = findEstimator(est.name);
+    for (size_t i = 0; i < est.params.size(); ++i) {
+      e << YAML::Key << est.params[i].first << YAML::Value;
+      if (info->params[i].is_bool)
+        e << (est.params[i].second != 0);
+      else if (info->params[i].is_int)
+        e << static_cast<long long>(est.params[i].second);
+      else
+        e << est.params[i].second;
+    }
+    e << YAML::EndMap;
+  }
+  e << YAML::EndMap;
   e << YAML::Key << "outputs" << YAML::Value << YAML::BeginMap << YAML::Key << "truth_every" << YAML::Value
     << s.truth_every << YAML::EndMap;
   e << YAML::EndMap;

@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "app/estimator_bank.h"
 #include "sim/motion.h"
 
 namespace imubench {
@@ -76,6 +77,11 @@ struct Scenario {
   std::string firmware_preset = "rig_sketch";
   int firmware_address = 0x6A;
   std::vector<std::pair<std::string, int>> registers;  // register name -> value, every writable CTRL register
+  double loop_hz = 250;                 // the sketch's f_ech
+  std::string clock = "millis";         // millis | micros | exact: how the loop measures its period
+  int calibration_samples = 500;        // at rest, at the start (0: none)
+  // estimators: which run, with every parameter (defaults filled in).
+  std::vector<EstimatorSpec> estimators;
 
   double chipError(const std::string& key) const;
 

@@ -1,10 +1,10 @@
 name: rig_sweep
 description: On the three-gimbal rig, roll and pitch moved through ±60° one after the other and then together, with some yaw (course §10.2).
-duration_s: 26
+duration_s: 28
 seed: 1
 setup: rig
 motion:
-  - { hold_s: 1 }
+  - { hold_s: 3 }                  # still while the firmware calibrates (500 samples at 250 Hz)
   - { move: { roll_deg: 60 }, for_s: 2 }
   - { move: { roll_deg: -60 }, for_s: 3 }
   - { move: { roll_deg: 0 }, for_s: 2 }

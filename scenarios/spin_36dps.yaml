@@ -3,6 +3,7 @@ description: Board flat on the table turned about Z at 36 °/s, 180° in 5 s (co
 duration_s: 12
 seed: 1
 setup: table
+firmware: { calibration_samples: 375 }   # 1.5 s at 250 Hz: done before the turn starts
 motion:
   - { hold_s: 2 }
   - { rate: { yaw_dps: 36 }, for_s: 5 }

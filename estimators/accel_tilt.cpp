@@ -1,0 +1,47 @@
+/* accel_tilt.cpp - see accel_tilt.h */
+#include "accel_tilt.h"
+
+const AccelTiltSettings accelTiltDefaultSettings = {1};
+
+void accelTiltInit(AccelTilt *f, const AccelTiltSettings *s) {
+    f->settings = *s;
+    if (f->settings.choice < 1 || f->settings.choice > 3) f->settings.choice = 1;
+    f->roll = 0.0f;
+    f->pitch = 0.0f;
+}
+
+void accelTiltAngles(uint8_t choice, ImuVector a, float *roll, float *pitch) {
+    const float sign = a.z >= 0.0f ? 1.0f : -1.0f;
+    const float sxz = sign * sqrtf(a.x * a.x + a.z * a.z);
+    const float syz = sign * sqrtf(a.y * a.y + a.z * a.z);
+    switch (choice) {
+    case 2:
+        *roll = atan2f(a.y, a.z);
+        *pitch = atan2f(-a.x, syz);
+        break;
+    case 3:
+        *roll = atan2f(a.y, sxz);
+        *pitch = atan2f(-a.x, syz);
+        break;
+    default:
+        *roll = atan2f(a.y, sxz);
+        *pitch = atan2f(-a.x, a.z);
+        break;
+    }
+    *roll *= IMU_RAD_TO_DEG;
+    *pitch *= IMU_RAD_TO_DEG;
+}
+
+void accelTiltUpdate(AccelTilt *f, ImuVector a) {
+    if (a.x == 0.0f && a.y == 0.0f && a.z == 0.0f) return; /* free fall: no information */
+    if (!imuIsFinite(a.x) || !imuIsFinite(a.y) || !imuIsFinite(a.z)) return;
+    accelTiltAngles(f->settings.choice, a, &f->roll, &f->pitch);
+}
+
+ImuQuaternion accelTiltQuaternion(const AccelTilt *f) {
+    const float hr = 0.5f * f->roll * IMU_DEG_TO_RAD, hp = 0.5f * f->pitch * IMU_DEG_TO_RAD;
+    const ImuQuaternion qx = {cosf(hr), sinf(hr), 0.0f, 0.0f};
+    const ImuQuaternion qy = {cosf(hp), 0.0f, sinf(hp), 0.0f};
+    /* choice 2 is pitch then roll; 1 and 3 roll then pitch */
+    return f->settings.choice == 2 ? imuQuaternionMultiply(qy, qx) : imuQuaternionMultiply(qx, qy);
+}

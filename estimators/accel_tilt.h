@@ -1,0 +1,35 @@
+/*
+ * accel_tilt.h - roll and pitch from the accelerometer alone (course §8), static only: it reads gravity, so any other
+ * acceleration (shaking, translation) goes straight into the angles.
+ *
+ *   choice 1 (roll then pitch, §8.1):  roll = atan2(ay, +-sqrt(ax^2 + az^2)), pitch = atan2(-ax, az)
+ *   choice 2 (pitch then roll, §8.2):  roll = atan2(ay, az),                  pitch = atan2(-ax, +-sqrt(ay^2 + az^2))
+ *   choice 3 (independent, §8.3):      roll = atan2(ay, +-sqrt(ax^2 + az^2)), pitch = atan2(-ax, +-sqrt(ay^2 + az^2))
+ * The square root takes the sign of az (course §8.4), positive at az = 0. Choice 1 is exactly the course convention
+ * R = Rz Rx Ry without yaw; choice 2 is R = Ry(pitch) Rx(roll); choice 3 is no rotation sequence (its quaternion is built as
+ * choice 1's). The pitch sign is the annex's derivation (tan theta = -ax / ..., §18.2.5): §8.2 and §8.3 print +ax.
+ */
+#ifndef IMUBENCH_ACCEL_TILT_H
+#define IMUBENCH_ACCEL_TILT_H
+
+#include "imu_math.h"
+
+typedef struct AccelTiltSettings {
+    uint8_t choice; /* 1, 2 or 3 (default 1) */
+} AccelTiltSettings;
+
+extern const AccelTiltSettings accelTiltDefaultSettings;
+
+typedef struct AccelTilt {
+    AccelTiltSettings settings;
+    float roll, pitch; /* degrees, last update */
+} AccelTilt;
+
+void accelTiltInit(AccelTilt *filter, const AccelTiltSettings *settings);
+/* Accelerometer in any unit (g); a zero vector keeps the previous angles. */
+void accelTiltUpdate(AccelTilt *filter, ImuVector accel);
+/* The angles of one accelerometer reading for a choice, degrees. */
+void accelTiltAngles(uint8_t choice, ImuVector accel, float *roll, float *pitch);
+ImuQuaternion accelTiltQuaternion(const AccelTilt *filter);
+
+#endif

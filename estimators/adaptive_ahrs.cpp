@@ -1,0 +1,79 @@
+/* adaptive_ahrs.cpp - see adaptive_ahrs.h */
+#include "adaptive_ahrs.h"
+
+#include "quaternion_filters.h"
+
+const AdaptiveAhrsSettings adaptiveAhrsDefaultSettings = {3.0f, 1.0f, 0.002f, 2.0f, 0.03f, 1.0f, 0.1f, 10.0f, 3.0f};
+
+void adaptiveAhrsInit(AdaptiveAhrs *f, const AdaptiveAhrsSettings *s) {
+    f->settings = *s;
+    f->q = imuQuaternionIdentity;
+    f->bias.x = f->bias.y = f->bias.z = 0.0f;
+    f->accLp.x = f->accLp.y = 0.0f;
+    f->accLp.z = 1.0f;
+    f->restTimer = f->rejectTimer = 0.0f;
+    f->started = false;
+    f->atRest = f->rejecting = f->recovering = false;
+}
+
+void adaptiveAhrsUpdate(AdaptiveAhrs *f, ImuVector g, ImuVector a, float dt) {
+    if (!imuIsFinite(g.x) || !imuIsFinite(g.y) || !imuIsFinite(g.z) || !imuIsFinite(a.x) || !imuIsFinite(a.y) ||
+        !imuIsFinite(a.z) || !imuIsFinite(dt) || dt < 0.0f)
+        return;
+    const AdaptiveAhrsSettings *s = &f->settings;
+    const float n = imuVectorNorm(a);
+    if (!f->started) {
+        if (!(n > 0.0f)) return;
+        f->q = quatFromAccel(a);
+        f->accLp = a;
+        f->started = true;
+        return;
+    }
+    ImuVector w = {g.x * IMU_DEG_TO_RAD - f->bias.x, g.y * IMU_DEG_TO_RAD - f->bias.y, g.z * IMU_DEG_TO_RAD - f->bias.z};
+
+    /* Rest detection: small corrected rate and a steady accelerometer, held for restTime. */
+    const float kLp = dt / (0.5f + dt);
+    f->accLp.x += kLp * (a.x - f->accLp.x);
+    f->accLp.y += kLp * (a.y - f->accLp.y);
+    f->accLp.z += kLp * (a.z - f->accLp.z);
+    const ImuVector da = {a.x - f->accLp.x, a.y - f->accLp.y, a.z - f->accLp.z};
+    const float restRate = s->restGyroDps * IMU_DEG_TO_RAD;
+    const bool still = (w.x * w.x + w.y * w.y + w.z * w.z) < restRate * restRate && imuVectorNorm(da) < s->restAccG;
+    f->restTimer = still ? f->restTimer + dt : 0.0f;
+    f->atRest = f->restTimer >= s->restTime;
+    if (f->atRest) {
+        /* At rest the gyro reads its bias: low-pass the raw rate into it. */
+        const float kb = dt / (s->biasTauRest + dt);
+        f->bias.x += kb * (g.x * IMU_DEG_TO_RAD - f->bias.x);
+        f->bias.y += kb * (g.y * IMU_DEG_TO_RAD - f->bias.y);
+        f->bias.z += kb * (g.z * IMU_DEG_TO_RAD - f->bias.z);
+    }
+
+    /* Tilt correction from the accelerometer, unless rejected. */
+    if (n > 0.0f) {
+        const ImuVector m = {a.x / n, a.y / n, a.z / n};
+        const ImuVector v = imuQuaternionGravity(f->q);
+        const ImuVector e = {m.y * v.z - m.z * v.y, m.z * v.x - m.x * v.z, m.x * v.y - m.y * v.x};
+        const float cosAngle = m.x * v.x + m.y * v.y + m.z * v.z;
+        const float gateCos = cosf(s->rejectAngleDeg * IMU_DEG_TO_RAD);
+        const bool reject = (n - 1.0f > s->rejectNormG || 1.0f - n > s->rejectNormG || cosAngle < gateCos) && !f->atRest;
+        f->recovering = reject && f->rejectTimer >= s->recoveryTime;
+        f->rejecting = reject && !f->recovering;
+        f->rejectTimer = reject ? f->rejectTimer + dt : 0.0f;
+        if (!f->rejecting) {
+            float kp = 1.0f / s->tauAcc;
+            if (f->recovering) kp *= 10.0f;
+            w.x += kp * e.x;
+            w.y += kp * e.y;
+            w.z += kp * e.z;
+            if (!f->atRest && !f->recovering) {
+                f->bias.x -= s->biasGainMotion * e.x * dt;
+                f->bias.y -= s->biasGainMotion * e.y * dt;
+                f->bias.z -= s->biasGainMotion * e.z * dt;
+            }
+        }
+    }
+    f->q = quatIntegrate(f->q, w, dt);
+}
+
+ImuQuaternion adaptiveAhrsQuaternion(const AdaptiveAhrs *f) { return f->q; }
