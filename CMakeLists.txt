@@ -75,6 +75,7 @@ add_library(imubench_app STATIC
   app/csv.cc
   app/run_dir.cc
   app/estimator_bank.cc
+  app/replay.cc
   app/runner.cc)
 target_link_libraries(imubench_app PUBLIC imubench_sim imubench_sensors imubench_firmware yaml-cpp)
 target_compile_definitions(imubench_app PUBLIC IMUBENCH_HOME="${IMUBENCH_HOME}")

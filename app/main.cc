@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "app/replay.h"
 #include "app/run_dir.h"
 #include "app/runner.h"
 #include "app/scenario.h"
@@ -38,6 +39,28 @@ int cmdRun(const std::string& file, const std::string& out, bool force, const st
   std::printf("  estimates.csv  %zu rows (%zu estimators; firmware loop %.0f Hz on %s, calibration done at %.3f s)\n",
               r.estimate_rows, s.estimators.size(), s.loop_hz, s.clock.c_str(), r.stats.calibration_end_s);
   std::printf("chip configuration (decoded from the registers the firmware wrote):\n%s", r.stats.chip_config.c_str());
+  return 0;
+}
+
+int cmdReplay(const std::string& input, double rate, const std::string& estimators, const std::vector<std::string>& sets_in,
+              const std::string& out, bool force) {
+  // The estimators' settings use the scenario schema: a minimal scenario carries them through the same validation.
+  std::vector<std::string> sets;
+  if (!estimators.empty()) sets.push_back("estimators=[" + estimators + "]");
+  for (const auto& s : sets_in) {
+    if (s.rfind("estimators", 0) != 0)
+      throw ScenarioError("--set " + s + ": replay takes only estimators.* keys (e.g. estimators.madgwick.beta=0.05)");
+    sets.push_back(s);
+  }
+  const Scenario sc = parseScenario("name: replay\ndescription: replay\nduration_s: 1\nsetup: table\nmotion: []\n",
+                                    "replay", sets);
+  std::string yaml = "input: " + input + "\nrate_hz: " + std::to_string(rate) + "\n";
+  const std::string full = toYaml(sc);
+  const auto at = full.find("estimators:");
+  yaml += full.substr(at, full.find("\noutputs:") - at + 1);
+  const ReplayResult r = runReplay(input, rate, sc.estimators, yaml, out, force);
+  std::printf("replay: %zu samples at %.3f Hz through %zu estimators\nrun directory: %s\n  estimates.csv\n  replay.yaml\n", r.rows,
+              rate, sc.estimators.size(), r.dir.c_str());
   return 0;
 }
 
@@ -84,6 +107,19 @@ int main(int argc, char** argv) {
   run->add_flag("--force", force, "Replace an existing non-empty run directory");
   run->add_flag("--no-video", no_video, "Skip the video (the renderer is not built yet: no run writes one)");
 
+  std::string replay_in, replay_out, replay_est;
+  double replay_rate = 0;
+  std::vector<std::string> replay_sets;
+  bool replay_force = false;
+  CLI::App* replay = app.add_subcommand("replay", "Run logged samples (CSV) through the firmware estimators");
+  replay->add_option("--input", replay_in, "CSV with t_s, gyro_x_dps, gyro_y_dps, gyro_z_dps, acc_x_g, acc_y_g, acc_z_g")
+      ->required();
+  replay->add_option("--rate", replay_rate, "Sample rate of the log [Hz] (dt = 1 / rate)")->required()->check(CLI::Range(0.1, 100000.0));
+  replay->add_option("--estimators", replay_est, "Comma-separated estimators (default: all)");
+  replay->add_option("--set", replay_sets, "An estimator parameter: estimators.NAME.KEY=value");
+  replay->add_option("--out", replay_out, "Output directory")->required();
+  replay->add_flag("--force", replay_force, "Replace an existing non-empty output directory");
+
   std::string list_dir = imubenchHome() + "/scenarios";
   CLI::App* list = app.add_subcommand("list", "List the scenarios with their descriptions");
   list->add_option("--dir", list_dir, "Scenario folder");
@@ -99,7 +135,11 @@ int main(int argc, char** argv) {
   try {
     if (*run) return cmdRun(file, out, force, sets, seed, duration, estimators);
     if (*list) return cmdList(list_dir);
+    if (*replay) return cmdReplay(replay_in, replay_rate, replay_est, replay_sets, replay_out, replay_force);
   } catch (const ScenarioError& e) {
+    std::fprintf(stderr, "imubench: %s\n", e.what());
+    return 2;
+  } catch (const ReplayError& e) {
     std::fprintf(stderr, "imubench: %s\n", e.what());
     return 2;
   } catch (const OutputError& e) {

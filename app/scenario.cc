@@ -607,6 +607,14 @@ Scenario parse(const std::string& text, const std::string& source, const std::ve
       map["kind"] = kind;
       root["setup"] = map;
     }
+    // "estimators: [a, b]" is short for "estimators: { a: {}, b: {} }"; a --set of a parameter needs the long form.
+    if (arg.rfind("estimators.", 0) == 0 && root["estimators"] && root["estimators"].IsSequence()) {
+      YAML::Node list = root["estimators"];
+      YAML::Node map(YAML::NodeType::Map);
+      for (size_t i = 0; i < list.size(); ++i)
+        if (list[i].IsScalar()) map[list[i].Scalar()] = YAML::Node(YAML::NodeType::Map);
+      if (map.size() == list.size()) root["estimators"] = map;
+    }
     applySet(root, arg, c);
   }
   Scenario s;

@@ -11,20 +11,20 @@ void accelTiltInit(AccelTilt *f, const AccelTiltSettings *s) {
 }
 
 void accelTiltAngles(uint8_t choice, ImuVector a, float *roll, float *pitch) {
+    const float rxz = sqrtf(a.x * a.x + a.z * a.z);
+    const float ryz = sqrtf(a.y * a.y + a.z * a.z);
     const float sign = a.z >= 0.0f ? 1.0f : -1.0f;
-    const float sxz = sign * sqrtf(a.x * a.x + a.z * a.z);
-    const float syz = sign * sqrtf(a.y * a.y + a.z * a.z);
     switch (choice) {
     case 2:
         *roll = atan2f(a.y, a.z);
-        *pitch = atan2f(-a.x, syz);
+        *pitch = atan2f(-a.x, ryz);
         break;
     case 3:
-        *roll = atan2f(a.y, sxz);
-        *pitch = atan2f(-a.x, syz);
+        *roll = atan2f(a.y, sign * rxz);
+        *pitch = atan2f(-a.x, sign * ryz);
         break;
     default:
-        *roll = atan2f(a.y, sxz);
+        *roll = atan2f(a.y, rxz);
         *pitch = atan2f(-a.x, a.z);
         break;
     }

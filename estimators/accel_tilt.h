@@ -2,12 +2,14 @@
  * accel_tilt.h - roll and pitch from the accelerometer alone (course §8), static only: it reads gravity, so any other
  * acceleration (shaking, translation) goes straight into the angles.
  *
- *   choice 1 (roll then pitch, §8.1):  roll = atan2(ay, +-sqrt(ax^2 + az^2)), pitch = atan2(-ax, az)
- *   choice 2 (pitch then roll, §8.2):  roll = atan2(ay, az),                  pitch = atan2(-ax, +-sqrt(ay^2 + az^2))
- *   choice 3 (independent, §8.3):      roll = atan2(ay, +-sqrt(ax^2 + az^2)), pitch = atan2(-ax, +-sqrt(ay^2 + az^2))
- * The square root takes the sign of az (course §8.4), positive at az = 0. Choice 1 is exactly the course convention
- * R = Rz Rx Ry without yaw; choice 2 is R = Ry(pitch) Rx(roll); choice 3 is no rotation sequence (its quaternion is built as
- * choice 1's). The pitch sign is the annex's derivation (tan theta = -ax / ..., §18.2.5): §8.2 and §8.3 print +ax.
+ *   choice 1 (roll then pitch, §8.1):  roll = atan2(ay, sqrt(ax^2 + az^2)),    pitch = atan2(-ax, az)
+ *   choice 2 (pitch then roll, §8.2):  roll = atan2(ay, az),                   pitch = atan2(-ax, sqrt(ay^2 + az^2))
+ *   choice 3 (independent, §8.3):      roll = atan2(ay, +-sqrt(ax^2 + az^2)),  pitch = atan2(-ax, +-sqrt(ay^2 + az^2))
+ * Choice 1 is exactly the course convention R = Rz Rx Ry without yaw (roll in [-90, 90], pitch in (-180, 180]); choice 2
+ * is R = Ry(pitch) Rx(roll). In both the middle angle's square root is positive: the course's "sign of az" (§8.4) pairs
+ * with an arctan (not atan2) for the other angle, and with atan2 it would give an inconsistent pair upside down. Choice 3
+ * is no rotation sequence; it keeps the course's sign of az on both roots (positive at az = 0), and its quaternion is
+ * built as choice 1's. The pitch sign is the annex's derivation (tan theta = -ax / ..., §18.2.5): §8.2 and §8.3 print +ax.
  */
 #ifndef IMUBENCH_ACCEL_TILT_H
 #define IMUBENCH_ACCEL_TILT_H

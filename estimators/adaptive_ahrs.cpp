@@ -57,7 +57,10 @@ void adaptiveAhrsUpdate(AdaptiveAhrs *f, ImuVector g, ImuVector a, float dt) {
         const float cosAngle = m.x * v.x + m.y * v.y + m.z * v.z;
         const float gateCos = cosf(s->rejectAngleDeg * IMU_DEG_TO_RAD);
         const bool reject = (n - 1.0f > s->rejectNormG || 1.0f - n > s->rejectNormG || cosAngle < gateCos) && !f->atRest;
-        f->recovering = reject && f->rejectTimer >= s->recoveryTime;
+        /* Recovery, once started, lasts until the estimate is within 1 deg of the accelerometer. */
+        if (reject && f->rejectTimer >= s->recoveryTime) f->recovering = true;
+        if (f->atRest && cosAngle < 0.99939f) f->recovering = true; /* at rest and more than 2 deg off: the estimate is wrong */
+        if (f->recovering && cosAngle > 0.99985f) f->recovering = false; /* cos(1 deg) */
         f->rejecting = reject && !f->recovering;
         f->rejectTimer = reject ? f->rejectTimer + dt : 0.0f;
         if (!f->rejecting) {

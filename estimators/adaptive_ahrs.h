@@ -5,7 +5,8 @@
  *     moves (integral feedback);
  *   - acceleration rejection: an accelerometer reading whose norm is far from 1 g, or whose direction disagrees with the
  *     estimate by more than a gate angle, is not used (shaking, translation); after rejecting for recoveryTime the filter
- *     trusts the accelerometer again with a stronger gain (so a real attitude change is never ignored for long);
+ *     trusts the accelerometer again with a 10x gain until it agrees within 1 deg (so a real attitude change is never
+ *     ignored for long); the same boost applies at rest when the estimate is more than 2 deg off;
  *   - a time constant instead of a raw gain: tilt errors decay as exp(-t / tauAcc); the first accelerometer reading sets
  *     the tilt at once.
  * Float, no heap, about 3x the cost of Mahony's update: it fits the Uno at 100 Hz (README, cycle table).

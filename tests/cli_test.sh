@@ -42,6 +42,30 @@ check "wrong firmware address exits 2" test $? -eq 2
 check "wrong address named" grep -q "firmware.address 0x6B" "$tmp/err"
 check "no run directory for a wrong address" test ! -e "$tmp/addr"
 
+check "estimates.csv exists" test -s "$tmp/spin/estimates.csv"
+check "estimates header: every estimator with units" grep -q '^t_s,accel_tilt_q_w,accel_tilt_q_x,accel_tilt_q_y,accel_tilt_q_z,accel_tilt_roll_deg,accel_tilt_pitch_deg,accel_tilt_yaw_deg,gyro_naive_q_w' "$tmp/spin/estimates.csv"
+check "same scenario, same estimates bytes" cmp -s "$tmp/spin/estimates.csv" "$tmp/spin2/estimates.csv"
+
+# Replay: a truth file replays directly; bad rows are errors naming line and column, and leave nothing.
+"$bin" replay --input "$tmp/spin/truth.csv" --rate 1000 --estimators madgwick,kalman --set estimators.madgwick.beta=0.2 --out "$tmp/rp" >/dev/null 2>"$tmp/err"
+check "replay exits 0" test $? -eq 0
+check "replay writes one row per input row" test "$(wc -l <"$tmp/rp/estimates.csv")" -eq "$(wc -l <"$tmp/spin/truth.csv")"
+check "replay records the parameter" grep -q 'beta: 0.2' "$tmp/rp/replay.yaml"
+printf 't_s,gyro_x_dps,gyro_y_dps,gyro_z_dps,acc_x_g,acc_y_g,acc_z_g\n0,0,0,0,0,0,1\n0.01,0,abc,0,0,0,1\n' >"$tmp/bad.csv"
+"$bin" replay --input "$tmp/bad.csv" --rate 100 --out "$tmp/rpbad" >/dev/null 2>"$tmp/err"
+check "replay of text exits 2" test $? -eq 2
+check "replay names line and column" grep -q "bad.csv:3:3 (gyro_y_dps): expected a number, got 'abc'" "$tmp/err"
+check "no directory for a bad replay" test ! -e "$tmp/rpbad"
+printf 't_s,gyro_x_dps,gyro_y_dps,gyro_z_dps,acc_x_g,acc_y_g\n0,0,0,0,0,0\n' >"$tmp/short.csv"
+"$bin" replay --input "$tmp/short.csv" --rate 100 --out "$tmp/rpbad" >/dev/null 2>"$tmp/err"
+check "missing column named" grep -q "short.csv:1: missing column 'acc_z_g'" "$tmp/err"
+printf 't_s,gyro_x_dps,gyro_y_dps,gyro_z_dps,acc_x_g,acc_y_g,acc_z_g\n0.02,0,0,0,0,0,1\n0.01,0,0,0,0,0,1\n' >"$tmp/back.csv"
+"$bin" replay --input "$tmp/back.csv" --rate 100 --out "$tmp/rpbad" >/dev/null 2>"$tmp/err"
+check "time going back named" grep -q "back.csv:3:1 (t_s): time does not increase" "$tmp/err"
+"$bin" replay --input "$tmp/spin/truth.csv" --rate 100 --estimators nosuch --out "$tmp/rpbad" >/dev/null 2>"$tmp/err"
+check "unknown estimator exits 2" test $? -eq 2
+check "unknown estimator listed" grep -q "unknown estimator 'nosuch'" "$tmp/err"
+
 # An existing non-empty --out is refused unless --force.
 "$bin" run "$src/scenarios/spin_36dps.yaml" --out "$tmp/spin" --duration 0.1 >/dev/null 2>"$tmp/err"
 check "existing --out refused with 2" test $? -eq 2

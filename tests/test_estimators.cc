@@ -1,0 +1,329 @@
+// The firmware library's estimators against analytic results: the course's verification table, constant-rate
+// integration, the Euler-rate formulas, convergence, Madgwick's published equations, finite outputs on hostile inputs.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "app/estimator_bank.h"
+#include "estimators/accel_tilt.h"
+#include "estimators/adaptive_ahrs.h"
+#include "estimators/calibration.h"
+#include "estimators/complementary.h"
+#include "estimators/gyro_integration.h"
+#include "estimators/kalman.h"
+#include "estimators/madgwick.h"
+#include "estimators/mahony.h"
+#include "estimators/quaternion_filters.h"
+#include "sim/attitude.h"
+
+using namespace imubench;
+
+namespace {
+
+// Specific force (g) in the body for a course-convention attitude: the third row of R = Rz Rx Ry.
+ImuVector gravityAt(double roll_deg, double pitch_deg) {
+  const Eigen::Vector3d f = quatFromEuler({roll_deg * kDeg, pitch_deg * kDeg, 0}).conjugate() * Eigen::Vector3d::UnitZ();
+  return ImuVector{static_cast<float>(f.x()), static_cast<float>(f.y()), static_cast<float>(f.z())};
+}
+
+double tiltErrorDeg(const ImuQuaternion& q, double roll_deg, double pitch_deg) {
+  return tiltError(Eigen::Quaterniond(q.w, q.x, q.y, q.z), quatFromEuler({roll_deg * kDeg, pitch_deg * kDeg, 0})) / kDeg;
+}
+
+const ImuVector kZero = {0, 0, 0};
+
+}  // namespace
+
+TEST(AccelTilt, CourseVerificationTableIsExactForEveryChoice) {
+  // Course §8.5.1: rotations of +-45/+-60/+-90 deg about X (roll) and +-45/+-90 about Y (pitch).
+  const double about_x[] = {90, 60, 45, 0, -45, -60, -90};
+  const double about_y[] = {90, 45, -45, -90};
+  for (uint8_t choice = 1; choice <= 3; ++choice) {
+    for (double r : about_x) {
+      float roll = 0, pitch = 0;
+      accelTiltAngles(choice, gravityAt(r, 0), &roll, &pitch);
+      EXPECT_NEAR(roll, r, 0.01) << "choice " << int(choice) << " roll " << r;
+      EXPECT_NEAR(pitch, 0, 0.01) << "choice " << int(choice) << " roll " << r;
+    }
+    for (double p : about_y) {
+      float roll = 0, pitch = 0;
+      accelTiltAngles(choice, gravityAt(0, p), &roll, &pitch);
+      EXPECT_NEAR(pitch, p, 0.01) << "choice " << int(choice) << " pitch " << p;
+      EXPECT_NEAR(roll, 0, 0.01) << "choice " << int(choice) << " pitch " << p;
+    }
+  }
+}
+
+TEST(AccelTilt, ChoiceOneIsTheCourseConventionEverywhere) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> r(-89, 89), p(-179, 179);
+  for (int i = 0; i < 1000; ++i) {
+    const double roll = r(rng), pitch = p(rng);
+    AccelTilt f;
+    accelTiltInit(&f, &accelTiltDefaultSettings);
+    accelTiltUpdate(&f, gravityAt(roll, pitch));
+    ASSERT_NEAR(f.roll, roll, 0.01);
+    ASSERT_NEAR(imuWrap180(f.pitch - static_cast<float>(pitch)), 0, 0.01);
+    ASSERT_LT(tiltErrorDeg(accelTiltQuaternion(&f), roll, pitch), 0.01);
+  }
+}
+
+TEST(GyroIntegration, ConstantRateIntegratesToRateTimesTime) {
+  GyroNaive n;
+  gyroNaiveInit(&n);
+  GyroEuler e;
+  GyroEulerSettings es = gyroEulerDefaultSettings;
+  es.useAccelAngles = false;
+  gyroEulerInit(&e, &es);
+  QuatGyro q;
+  quatGyroInit(&q, &quatGyroDefaultSettings);
+  const ImuVector w = {0, 0, 36};  // deg/s about Z: the course's 180 deg in 5 s
+  for (int i = 0; i < 1250; ++i) {
+    gyroNaiveUpdate(&n, w, 0.004f);
+    gyroEulerUpdate(&e, w, kZero, 0.004f);
+    quatGyroUpdate(&q, w, kZero, 0.004f);
+  }
+  EXPECT_NEAR(n.yaw, 180, 0.01);
+  EXPECT_NEAR(std::fabs(e.yaw), 180, 0.01);  // wrapped: 180 or -180
+  const ImuEuler qe = imuQuaternionToEuler(quatGyroQuaternion(&q));
+  EXPECT_NEAR(std::fabs(qe.yaw), 180, 0.01);
+  // And wrapping past 180 (course §10.4): 200 deg reads -160.
+  for (int i = 0; i < 139; ++i) gyroEulerUpdate(&e, w, kZero, 0.004f);
+  EXPECT_NEAR(e.yaw, -160, 0.02);
+}
+
+TEST(GyroIntegration, EulerRatesMatchFiniteDifferencesOfAnAnalyticMotion) {
+  // phi(t), theta(t), psi(t) analytic; the body rate from R^T dR/dt; the course's §9.5.3 rates must give back the angles'
+  // derivatives.
+  auto angles = [](double t) { return Euler{0.6 * std::sin(1.3 * t), 1.1 * std::sin(0.7 * t + 0.4), 2.0 * std::sin(0.5 * t)}; };
+  const double h = 1e-6;
+  for (double t = 0; t < 10; t += 0.37) {
+    const Eigen::Matrix3d R0 = quatFromEuler(angles(t - h)).toRotationMatrix();
+    const Eigen::Matrix3d R1 = quatFromEuler(angles(t + h)).toRotationMatrix();
+    const Eigen::Matrix3d W = quatFromEuler(angles(t)).toRotationMatrix().transpose() * (R1 - R0) / (2 * h);
+    const ImuVector w = {static_cast<float>(W(2, 1) / kDeg), static_cast<float>(W(0, 2) / kDeg),
+                         static_cast<float>(W(1, 0) / kDeg)};
+    const Euler a = angles(t), a0 = angles(t - h), a1 = angles(t + h);
+    const ImuEuler d = imuEulerRates(static_cast<float>(a.roll / kDeg), static_cast<float>(a.pitch / kDeg), w);
+    EXPECT_NEAR(d.roll, (a1.roll - a0.roll) / (2 * h) / kDeg, 0.01) << t;
+    EXPECT_NEAR(d.pitch, (a1.pitch - a0.pitch) / (2 * h) / kDeg, 0.01) << t;
+    EXPECT_NEAR(d.yaw, (a1.yaw - a0.yaw) / (2 * h) / kDeg, 0.01) << t;
+  }
+}
+
+TEST(Complementary, AlphaFollowsTheCourseFormula) {
+  // §11.3.1: f_ech 50 Hz, f_c 0.5 Hz -> 0.94; 250 Hz -> 0.987.
+  EXPECT_NEAR(complementaryAlpha(0.5f, 1.0f / 50), 50 / (50 + 2 * kPi * 0.5), 1e-6);
+  EXPECT_NEAR(complementaryAlpha(0.5f, 1.0f / 50), 0.94, 0.001);
+  EXPECT_NEAR(complementaryAlpha(0.5f, 1.0f / 250), 0.987, 0.001);
+}
+
+namespace {
+
+// Runs `update` at 100 Hz for `seconds` on a static board tilted (roll, pitch); returns the first time after which the
+// tilt error stays below 1 deg, or -1.
+template <typename F, typename Q>
+double convergenceTime(F update, Q quat, double roll, double pitch, double seconds) {
+  const ImuVector a = gravityAt(roll, pitch);
+  double settled = -1;
+  for (int i = 0; i < static_cast<int>(seconds * 100); ++i) {
+    update(ImuVector{0, 0, 0}, a, 0.01f);
+    const double err = tiltErrorDeg(quat(), roll, pitch);
+    if (err < 1.0) {
+      if (settled < 0) settled = i * 0.01;
+    } else {
+      settled = -1;
+    }
+  }
+  return settled;
+}
+
+}  // namespace
+
+TEST(Fusion, EveryFusedFilterConvergesFrom30DegreesOff) {
+  // Each starts flat (an identity start, or flat data first) and then sees a board tilted 30 deg about X with no rotation
+  // rate: the accelerometer must pull it there. Bounds from the gains: Madgwick turns at beta = 0.1 rad/s (5.7 deg/s);
+  // Mahony's error decays as exp(-Kp t) (Kp = 0.5/s); the adaptive filter's gate rejects the 30 deg jump for its recovery
+  // time (3 s), or detects rest (1 s) and sees it is more than 2 deg off, and then recovers with 10/tau = 3.3/s down to
+  // 1 deg; the complementary and Kalman filters within a few tau.
+  MadgwickState m;
+  madgwickInit(&m, &madgwickDefaultSettings);
+  m.invSampleFreq = 0.01f;
+  const double tm = convergenceTime([&](ImuVector g, ImuVector a, float) { madgwickUpdateImu(&m, g.x, g.y, g.z, a.x, a.y, a.z); },
+                                    [&] { return madgwickQuaternion(&m); }, 30, 0, 20);
+  EXPECT_GE(tm, 0);
+  EXPECT_LT(tm, 30 / 5.73 + 1.0);
+
+  Mahony h;
+  mahonyInit(&h, &mahonyDefaultSettings);
+  const double th = convergenceTime([&](ImuVector g, ImuVector a, float dt) { mahonyUpdate(&h, g, a, dt); },
+                                    [&] { return mahonyQuaternion(&h); }, 30, 0, 20);
+  EXPECT_GE(th, 0);
+  EXPECT_LT(th, std::log(30.0) / 0.5 + 1.0);
+
+  AdaptiveAhrs ad;
+  adaptiveAhrsInit(&ad, &adaptiveAhrsDefaultSettings);
+  adaptiveAhrsUpdate(&ad, kZero, ImuVector{0, 0, 1}, 0.01f);  // starts flat
+  const double ta = convergenceTime([&](ImuVector g, ImuVector a, float dt) { adaptiveAhrsUpdate(&ad, g, a, dt); },
+                                    [&] { return adaptiveAhrsQuaternion(&ad); }, 30, 0, 20);
+  EXPECT_GE(ta, 0);
+  EXPECT_LT(ta, 3.0 + std::log(30.0) / (10 / 3.0) + 1.0);
+
+  Complementary c;
+  complementaryInit(&c, &complementaryDefaultSettings);
+  complementaryUpdate(&c, kZero, ImuVector{0, 0, 1}, 0.01f);
+  const double tc = convergenceTime([&](ImuVector g, ImuVector a, float dt) { complementaryUpdate(&c, g, a, dt); },
+                                    [&] { return complementaryQuaternion(&c); }, 30, 0, 20);
+  EXPECT_GE(tc, 0);
+  EXPECT_LT(tc, 5 * 0.318 + 0.5);  // tau = 1 / (2 pi 0.5 Hz): 30 deg -> 1 deg in ln(30) tau
+
+  Kalman k;
+  kalmanInit(&k, &kalmanDefaultSettings);
+  kalmanUpdate(&k, kZero, ImuVector{0, 0, 1}, 0.01f);
+  const double tk = convergenceTime([&](ImuVector g, ImuVector a, float dt) { kalmanUpdate(&k, g, a, dt); },
+                                    [&] { return kalmanQuaternion(&k); }, 30, 0, 20);
+  EXPECT_GE(tk, 0);
+  EXPECT_LT(tk, 5.0);
+}
+
+TEST(Madgwick, MatchesThePublishedEquationsInMatrixForm) {
+  // Madgwick (2010), IMU case: q_dot = 0.5 q (x) (0, w) - beta grad / |grad|, grad = J^T f,
+  //   f = [2(q1q3 - q0q2) - ax, 2(q0q1 + q2q3) - ay, 2(1/2 - q1^2 - q2^2) - az],
+  //   J = [[-2q2, 2q3, -2q0, 2q1], [2q1, 2q0, 2q3, 2q2], [0, -4q1, -4q2, 0]],
+  // computed here in double precision; the library (exact 1/sqrtf) must agree to float precision.
+  MadgwickSettings st = madgwickDefaultSettings;
+  st.fastInvSqrt = false;
+  MadgwickState m;
+  madgwickInit(&m, &st);
+  Eigen::Vector4d q(1, 0, 0, 0);
+  const double beta = 0.1, dt = 1.0 / 250;
+  m.invSampleFreq = static_cast<float>(dt);
+  std::mt19937 rng(11);
+  std::normal_distribution<double> n(0, 1);
+  double worst = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const double gx = 20 * n(rng), gy = 20 * n(rng), gz = 20 * n(rng);
+    double ax = 0.2 * n(rng), ay = 0.2 * n(rng), az = 1 + 0.2 * n(rng);
+    madgwickUpdateImu(&m, static_cast<float>(gx), static_cast<float>(gy), static_cast<float>(gz), static_cast<float>(ax),
+                      static_cast<float>(ay), static_cast<float>(az));
+    const double w[3] = {gx * 0.0174533, gy * 0.0174533, gz * 0.0174533};
+    Eigen::Vector4d qd(0.5 * (-q[1] * w[0] - q[2] * w[1] - q[3] * w[2]), 0.5 * (q[0] * w[0] + q[2] * w[2] - q[3] * w[1]),
+                       0.5 * (q[0] * w[1] - q[1] * w[2] + q[3] * w[0]), 0.5 * (q[0] * w[2] + q[1] * w[1] - q[2] * w[0]));
+    const double an = std::sqrt(ax * ax + ay * ay + az * az);
+    ax /= an;
+    ay /= an;
+    az /= an;
+    Eigen::Vector3d f(2 * (q[1] * q[3] - q[0] * q[2]) - ax, 2 * (q[0] * q[1] + q[2] * q[3]) - ay,
+                      2 * (0.5 - q[1] * q[1] - q[2] * q[2]) - az);
+    Eigen::Matrix<double, 3, 4> J;
+    J << -2 * q[2], 2 * q[3], -2 * q[0], 2 * q[1], 2 * q[1], 2 * q[0], 2 * q[3], 2 * q[2], 0, -4 * q[1], -4 * q[2], 0;
+    const Eigen::Vector4d grad = J.transpose() * f;
+    qd -= beta * grad.normalized();
+    q = (q + qd * dt).normalized();
+    const ImuQuaternion mq = madgwickQuaternion(&m);
+    worst = std::max(worst, (Eigen::Vector4d(mq.w, mq.x, mq.y, mq.z) - q).norm());
+  }
+  EXPECT_LT(worst, 1e-5);
+}
+
+TEST(Madgwick, ArduinoInterfaceAndAngles) {
+  // The Arduino class: identity start, begin(f), updateIMU in deg/s and g, its ZYX angles and +180 yaw offset.
+  Madgwick filter;
+  filter.begin(100);
+  EXPECT_FLOAT_EQ(filter.getRoll(), 0);
+  EXPECT_FLOAT_EQ(filter.getYaw(), 180);
+  const ImuVector a = gravityAt(20, 0);
+  for (int i = 0; i < 3000; ++i) filter.updateIMU(0, 0, 0, a.x, a.y, a.z);
+  EXPECT_NEAR(filter.getRoll(), 20, 0.1);  // a pure roll reads the same in both conventions
+  EXPECT_NEAR(filter.getPitch(), 0, 0.1);
+  // The fast inverse square root stays within its 0.2 % of 1/sqrt.
+  MadgwickState fast, exact;
+  MadgwickSettings es = madgwickDefaultSettings;
+  es.fastInvSqrt = false;
+  madgwickInit(&fast, &madgwickDefaultSettings);
+  madgwickInit(&exact, &es);
+  for (int i = 0; i < 1000; ++i) {
+    madgwickUpdateImu(&fast, 5, -3, 2, a.x, a.y, a.z);
+    madgwickUpdateImu(&exact, 5, -3, 2, a.x, a.y, a.z);
+  }
+  const ImuQuaternion qf = madgwickQuaternion(&fast), qe = madgwickQuaternion(&exact);
+  EXPECT_NEAR(qf.w, qe.w, 2e-3);
+  EXPECT_NEAR(qf.x, qe.x, 2e-3);
+}
+
+TEST(QuatAcc, MapsTheMeasuredUpDirectionOntoWorldZ) {
+  std::mt19937 rng(5);
+  std::normal_distribution<float> n(0, 1);
+  for (int i = 0; i < 2000; ++i) {
+    const ImuVector a = {n(rng), n(rng), n(rng)};
+    const ImuQuaternion q = quatFromAccel(a);
+    const ImuVector up = imuQuaternionRotate(q, a);
+    const float norm = imuVectorNorm(a);
+    ASSERT_NEAR(up.x / norm, 0, 1e-5);
+    ASSERT_NEAR(up.y / norm, 0, 1e-5);
+    ASSERT_NEAR(up.z / norm, 1, 1e-5);
+    if (a.z >= 0) {
+      ASSERT_NEAR(q.z, 0, 1e-7);  // no yaw in the upper branch
+    }
+  }
+}
+
+TEST(Quaternion, FloatEulerRoundTripAndHostAgreement) {
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<float> r(-85, 85), p(-179, 179);
+  for (int i = 0; i < 5000; ++i) {
+    const ImuEuler e = {r(rng), p(rng), p(rng)};
+    const ImuQuaternion q = imuEulerToQuaternion(e);
+    const ImuEuler b = imuQuaternionToEuler(q);
+    ASSERT_NEAR(b.roll, e.roll, 2e-3);
+    ASSERT_NEAR(imuWrap180(b.pitch - e.pitch), 0, 2e-3);
+    ASSERT_NEAR(imuWrap180(b.yaw - e.yaw), 0, 2e-3);
+    // The firmware's float quaternion is the host's double one.
+    const Eigen::Quaterniond h = quatFromEuler({e.roll * kDeg, e.pitch * kDeg, e.yaw * kDeg});
+    ASSERT_LT(totalError(Eigen::Quaterniond(q.w, q.x, q.y, q.z), h), 1e-5);
+  }
+}
+
+TEST(Estimators, FreeFallGimbalLockAndGarbageStayFinite) {
+  std::vector<EstimatorSpec> all;
+  for (const auto& e : estimatorCatalogue()) all.push_back(defaultSpec(e));
+  EstimatorBank bank(all, 250);
+  std::mt19937 rng(1);
+  std::normal_distribution<float> n(0, 1);
+  const float nan = std::nanf(""), inf = INFINITY;
+  for (int i = 0; i < 20000; ++i) {
+    ImuVector g = {50 * n(rng), 50 * n(rng), 50 * n(rng)}, a = gravityAt(90, 0);  // roll = 90: gimbal lock
+    const int phase = (i / 1000) % 5;
+    if (phase == 1) a = kZero;                                                       // free fall
+    if (phase == 2) a = ImuVector{0, 0, -1};                                         // upside down
+    if (phase == 3) g = ImuVector{2000, -2000, 2000};                                // clipped gyro
+    if (phase == 4 && i % 7 == 0) a = ImuVector{nan, inf, 1};                        // a corrupted sample
+    bank.update(g, a, phase == 4 && i % 11 == 0 ? 0.0f : 0.004f);
+    for (size_t k = 0; k < bank.size(); ++k) {
+      const ImuQuaternion q = bank.quaternion(k);
+      ASSERT_TRUE(std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z))
+          << bank.name(k) << " at step " << i;
+      const ImuEuler e = imuQuaternionToEuler(q);
+      ASSERT_TRUE(std::isfinite(e.roll) && std::isfinite(e.pitch) && std::isfinite(e.yaw)) << bank.name(k);
+    }
+  }
+}
+
+TEST(Calibration, AveragesAndRectifiesGravity) {
+  ImuCalibration c;
+  ImuCalibrationSettings s = imuCalibrationDefaultSettings;
+  s.samples = 4;
+  imuCalibrationInit(&c, &s);
+  const int16_t g[4][3] = {{10, -20, 3}, {12, -22, 5}, {8, -18, 3}, {10, -20, 5}};
+  const int16_t a[4][3] = {{5, 7, 2100}, {5, 7, 2100}, {5, 7, 2096}, {5, 7, 2096}};
+  for (int i = 0; i < 4; ++i) EXPECT_EQ(imuCalibrationAdd(&c, g[i], a[i], 2049.18f), i == 3);
+  EXPECT_FLOAT_EQ(c.offset[0], 10);
+  EXPECT_FLOAT_EQ(c.offset[1], -20);
+  EXPECT_FLOAT_EQ(c.offset[2], 4);
+  EXPECT_FLOAT_EQ(c.offset[5], 2098 - 2049.18f);
+  float go[3], ao[3];
+  imuCalibrationApply(&c, g[0], a[0], go, ao);
+  EXPECT_FLOAT_EQ(go[0], 0);
+  EXPECT_NEAR(ao[2], 2049.18f + 2, 1e-3);  // reads +1 g (plus this sample's 2 LSB above the mean)
+}
