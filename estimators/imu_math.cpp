@@ -59,15 +59,15 @@ ImuEuler imuQuaternionToEuler(ImuQuaternion q) {
     const float r01 = 2.0f * (q.x * q.y - q.w * q.z);
     const float r11 = 1.0f - 2.0f * (q.x * q.x + q.z * q.z);
     ImuEuler e;
-    e.roll = asinf(imuClamp(r21, -1.0f, 1.0f)) * IMU_RAD_TO_DEG;
+    e.roll = (float)asinf(imuClamp(r21, -1.0f, 1.0f)) * IMU_RAD_TO_DEG;
     if (r01 * r01 + r11 * r11 > 1e-12f) {
-        e.pitch = atan2f(-r20, r22) * IMU_RAD_TO_DEG;
-        e.yaw = atan2f(-r01, r11) * IMU_RAD_TO_DEG;
+        e.pitch = (float)atan2f(-r20, r22) * IMU_RAD_TO_DEG;
+        e.yaw = (float)atan2f(-r01, r11) * IMU_RAD_TO_DEG;
     } else {
         const float r00 = 1.0f - 2.0f * (q.y * q.y + q.z * q.z);
         const float r10 = 2.0f * (q.x * q.y + q.w * q.z);
         e.pitch = 0.0f;
-        e.yaw = atan2f(r10, r00) * IMU_RAD_TO_DEG;
+        e.yaw = (float)atan2f(r10, r00) * IMU_RAD_TO_DEG;
     }
     return e;
 }

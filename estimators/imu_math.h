@@ -2,6 +2,8 @@
  * imu_math.h - the small float maths the estimators share: vectors, Hamilton quaternions (w, x, y, z) that rotate body
  * vectors into the world frame (Z up), and the course's Euler convention (§9.5.1, "LACET puis ROULIS puis TANGAGE"):
  * R = Rz(yaw) * Rx(roll) * Ry(pitch), angles in degrees, roll in [-90, 90], pitch and yaw in (-180, 180].
+ * Portability: on AVR, avr-libc's sinf/atan2f/... are its double (32-bit) functions, so their results are cast back to
+ * float wherever they meet a float expression (the build uses -Wdouble-promotion -Werror).
  */
 #ifndef IMUBENCH_IMU_MATH_H
 #define IMUBENCH_IMU_MATH_H

@@ -119,13 +119,13 @@ ImuQuaternion madgwickQuaternion(const MadgwickState *f) {
 }
 
 float madgwickArduinoRoll(const MadgwickState *f) {
-    return atan2f(f->q0 * f->q1 + f->q2 * f->q3, 0.5f - f->q1 * f->q1 - f->q2 * f->q2) * 57.29578f;
+    return (float)atan2f(f->q0 * f->q1 + f->q2 * f->q3, 0.5f - f->q1 * f->q1 - f->q2 * f->q2) * 57.29578f;
 }
 
 float madgwickArduinoPitch(const MadgwickState *f) {
-    return asinf(imuClamp(-2.0f * (f->q1 * f->q3 - f->q0 * f->q2), -1.0f, 1.0f)) * 57.29578f;
+    return (float)asinf(imuClamp(-2.0f * (f->q1 * f->q3 - f->q0 * f->q2), -1.0f, 1.0f)) * 57.29578f;
 }
 
 float madgwickArduinoYaw(const MadgwickState *f) {
-    return atan2f(f->q1 * f->q2 + f->q0 * f->q3, 0.5f - f->q2 * f->q2 - f->q3 * f->q3) * 57.29578f + 180.0f;
+    return (float)atan2f(f->q1 * f->q2 + f->q0 * f->q3, 0.5f - f->q2 * f->q2 - f->q3 * f->q3) * 57.29578f + 180.0f;
 }

@@ -14,3 +14,4 @@ gtest_discover_tests(imubench_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT 
 
 # The CLI as a user meets it: exit codes, messages, the run directory.
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:imubench> ${PROJECT_SOURCE_DIR})
+add_subdirectory(firmware)

@@ -1,0 +1,129 @@
+/*
+ * ImubenchRig - the course rig's sketch (§10.2) rewritten on the imubench library: a Grove LSM6DS3 on I2C (0x6A), read at
+ * 250 Hz on millis(), calibrated at rest (500 samples), and the course's angles printed on the serial monitor:
+ * the potentiometers' "real" roll/pitch, the accelerometer's, the gyro's (Euler rates), the complementary filter's and
+ * Madgwick's (converted to the course convention). D4 recalibrates (board flat and still); D5 picks the fused filter shown.
+ * The same library code runs in the imubench bench, which is how its numbers were checked before flashing.
+ */
+#include <Arduino.h>
+#include <Wire.h>
+#include <imubench.h>
+
+#define F_ECH 250           /* Hz, as the rig's sketch */
+#define CAL_SAMPLES 500
+#define PIN_CALIBRATE 4
+#define PIN_FILTER 5
+
+static bool wireWrite(void *, uint8_t address, uint8_t reg, uint8_t value) {
+    Wire.beginTransmission(address);
+    Wire.write(reg);
+    Wire.write(value);
+    return Wire.endTransmission() == 0;
+}
+
+static bool wireRead(void *, uint8_t address, uint8_t reg, uint8_t count, uint8_t *buffer) {
+    Wire.beginTransmission(address);
+    Wire.write(reg);
+    if (Wire.endTransmission(false) != 0) return false;
+    if (Wire.requestFrom(address, count) != count) return false;
+    for (uint8_t i = 0; i < count; ++i) buffer[i] = (uint8_t)Wire.read();
+    return true;
+}
+
+static const ImuBus bus = {0, wireWrite, wireRead};
+static Lsm6ds3 imu;
+static ImuCalibration calibration;
+static GyroEuler gyro;
+static Complementary complementary;
+static Madgwick madgwick;
+static Kalman kalman;
+static uint8_t shown = 0; /* 0 complementary, 1 Madgwick, 2 Kalman */
+static uint32_t t0;
+
+/* The rig's potentiometers: -90/0/+90 deg read about 875/520/157 (roll, A0) and 153/530/880 (pitch, A1). */
+static float potRoll(int counts) {
+    return counts > 520 ? (float)(counts - 520) * (-90.0f / 355.0f) : (float)(520 - counts) * (90.0f / 363.0f);
+}
+static float potPitch(int counts) {
+    return counts < 530 ? (float)(counts - 530) * (90.0f / 377.0f) : (float)(counts - 530) * (90.0f / 350.0f);
+}
+
+static void startCalibration() {
+    imuCalibrationInit(&calibration, &imuCalibrationDefaultSettings);
+    gyroEulerInit(&gyro, &gyroEulerDefaultSettings);
+    complementaryInit(&complementary, &complementaryDefaultSettings);
+    madgwick = Madgwick();
+    madgwick.begin(F_ECH);
+    kalmanInit(&kalman, &kalmanDefaultSettings);
+    Serial.println(F("calibrating: keep the board flat and still"));
+}
+
+void setup() {
+    Serial.begin(115200);
+    Wire.begin();
+    pinMode(PIN_CALIBRATE, INPUT_PULLUP);
+    pinMode(PIN_FILTER, INPUT_PULLUP);
+    const Lsm6ds3Result r = lsm6ds3Begin(&imu, &bus, &lsm6ds3DefaultSettings);
+    if (r != LSM6DS3_OK) {
+        Serial.print(F("LSM6DS3 not found: error "));
+        Serial.println((int)r);
+        while (true) {
+        }
+    }
+    startCalibration();
+    t0 = millis();
+}
+
+void loop() {
+    if (digitalRead(PIN_CALIBRATE) == LOW) startCalibration();
+    if (digitalRead(PIN_FILTER) == LOW) {
+        shown = (uint8_t)((shown + 1) % 3);
+        delay(200);
+    }
+    const uint32_t tEch = millis() - t0;
+    if (tEch < 1000 / F_ECH) return;
+    t0 = millis();
+    const float dt = (float)tEch / 1000.0f;
+
+    int16_t g[3], a[3];
+    if (lsm6ds3ReadGyroRaw(&imu, g) != LSM6DS3_OK || lsm6ds3ReadAccelRaw(&imu, a) != LSM6DS3_OK) return;
+    if (!calibration.done) {
+        imuCalibrationAdd(&calibration, g, a, 1.0f / imu.accelGPerLsb);
+        return;
+    }
+    float gl[3], al[3];
+    imuCalibrationApply(&calibration, g, a, gl, al);
+    const ImuVector w = {gl[0] * imu.gyroDpsPerLsb, gl[1] * imu.gyroDpsPerLsb, gl[2] * imu.gyroDpsPerLsb};
+    const ImuVector acc = {al[0] * imu.accelGPerLsb, al[1] * imu.accelGPerLsb, al[2] * imu.accelGPerLsb};
+
+    float accRoll, accPitch;
+    accelTiltAngles(1, acc, &accRoll, &accPitch);
+    gyroEulerUpdate(&gyro, w, acc, dt);
+    complementaryUpdate(&complementary, w, acc, dt);
+    madgwick.updateIMU(w.x, w.y, w.z, acc.x, acc.y, acc.z);
+    kalmanUpdate(&kalman, w, acc, dt);
+
+    static uint8_t every = 0;
+    if (++every < 25) return; /* print at 10 Hz */
+    every = 0;
+    ImuEuler fused;
+    if (shown == 0) fused = imuQuaternionToEuler(complementaryQuaternion(&complementary));
+    else if (shown == 1) fused = imuQuaternionToEuler(madgwick.getQuaternion());
+    else fused = imuQuaternionToEuler(kalmanQuaternion(&kalman));
+    Serial.print(F("real "));
+    Serial.print(potRoll(analogRead(A0)), 0);
+    Serial.print(' ');
+    Serial.print(potPitch(analogRead(A1)), 0);
+    Serial.print(F(" | acc "));
+    Serial.print(accRoll, 1);
+    Serial.print(' ');
+    Serial.print(accPitch, 1);
+    Serial.print(F(" | gyro "));
+    Serial.print(gyro.roll, 1);
+    Serial.print(' ');
+    Serial.print(gyro.pitch, 1);
+    Serial.print(shown == 0 ? F(" | complementary ") : shown == 1 ? F(" | madgwick ") : F(" | kalman "));
+    Serial.print(fused.roll, 1);
+    Serial.print(' ');
+    Serial.println(fused.pitch, 1);
+}
