@@ -22,6 +22,7 @@ target_link_libraries(mujoco_imported INTERFACE ${MUJOCO_LIBRARY})
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 find_package(GTest REQUIRED)
 find_package(PkgConfig REQUIRED)
 # OSMesa: the headless GL context for the renderer (found now so that a missing package fails at configure time).
@@ -80,8 +81,10 @@ add_library(imubench_app STATIC
 target_link_libraries(imubench_app PUBLIC imubench_sim imubench_sensors imubench_firmware yaml-cpp)
 target_compile_definitions(imubench_app PUBLIC IMUBENCH_HOME="${IMUBENCH_HOME}")
 
-add_executable(imubench app/main.cc)
-target_link_libraries(imubench PRIVATE imubench_app CLI11::CLI11)
+add_executable(imubench app/main.cc app/bench.cc)
+target_link_libraries(imubench PRIVATE imubench_app CLI11::CLI11 nlohmann_json::nlohmann_json)
+# Where `imubench bench` finds the firmware the build made (tests/firmware).
+target_compile_definitions(imubench PRIVATE IMUBENCH_BUILD_DIR="${CMAKE_BINARY_DIR}")
 # The build tree holds build/imubench next to the launcher's ./imubench; keep the binary's name.
 set_target_properties(imubench PROPERTIES OUTPUT_NAME imubench RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 

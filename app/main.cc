@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "app/bench.h"
 #include "app/replay.h"
 #include "app/run_dir.h"
 #include "app/runner.h"
@@ -120,6 +121,10 @@ int main(int argc, char** argv) {
   replay->add_option("--out", replay_out, "Output directory")->required();
   replay->add_flag("--force", replay_force, "Replace an existing non-empty output directory");
 
+  std::string bench_json;
+  CLI::App* bench = app.add_subcommand("bench", "Performance figures: firmware cycles on the ATmega328p (simavr)");
+  bench->add_option("--json", bench_json, "Also write the figures as JSON");
+
   std::string list_dir = imubenchHome() + "/scenarios";
   CLI::App* list = app.add_subcommand("list", "List the scenarios with their descriptions");
   list->add_option("--dir", list_dir, "Scenario folder");
@@ -135,6 +140,7 @@ int main(int argc, char** argv) {
   try {
     if (*run) return cmdRun(file, out, force, sets, seed, duration, estimators);
     if (*list) return cmdList(list_dir);
+    if (*bench) return runBench(bench_json);
     if (*replay) return cmdReplay(replay_in, replay_rate, replay_est, replay_sets, replay_out, replay_force);
   } catch (const ScenarioError& e) {
     std::fprintf(stderr, "imubench: %s\n", e.what());
