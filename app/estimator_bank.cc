@@ -39,7 +39,7 @@ const std::vector<EstimatorInfo>& estimatorCatalogue() {
        {{"start_from_accel", 0, 0, 1, true, false, "start from the accelerometer quaternion (else identity)"}}},
       {"quat_acc", "accelerometer quaternion, Valenti et al. (§13.1.6)", {}},
       {"adaptive", "modern filter: gyro-bias estimation, rest detection, acceleration rejection",
-       {{"tau_acc_s", 3, 0.01, 1000, false, false, "tilt correction time constant"},
+       {{"tau_acc_s", 1, 0.01, 1000, false, false, "tilt correction time constant"},
         {"bias_tau_rest_s", 1, 0.01, 1000, false, false, "bias learning time constant at rest"},
         {"bias_gain_motion", 0.002, 0, 10, false, false, "integral gain on the tilt error while moving [1/s^2]"},
         {"rest_gyro_dps", 2, 0, 100, false, false, "rest: |gyro - bias| below this"},

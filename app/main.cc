@@ -20,8 +20,9 @@ namespace {
 
 int cmdRun(const std::string& file, const std::string& out, bool force, const std::vector<std::string>& sets_in,
            const std::string& seed, const std::string& duration, const std::string& estimators) {
-  std::vector<std::string> sets = sets_in;
-  if (!estimators.empty()) sets.push_back("estimators=[" + estimators + "]");
+  std::vector<std::string> sets;
+  if (!estimators.empty()) sets.push_back("estimators=[" + estimators + "]");  // first: --set may tune them
+  sets.insert(sets.end(), sets_in.begin(), sets_in.end());
   if (!seed.empty()) sets.push_back("seed=" + seed);
   if (!duration.empty()) sets.push_back("duration_s=" + duration);
   const Scenario s = loadScenario(file, sets);

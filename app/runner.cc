@@ -174,6 +174,7 @@ SimStats simulate(const Scenario& s, const SimHooks& hooks) {
   EstimatorBank bank(s.estimators, s.loop_hz);
   ImuCalibrationSettings cal_settings = imuCalibrationDefaultSettings;
   cal_settings.samples = static_cast<uint16_t>(s.calibration_samples);
+  cal_settings.calibrateAccel = s.calibrate_accel;
   ImuCalibration cal;
   imuCalibrationInit(&cal, &cal_settings);
   if (cal.done) stats.calibration_end_s = 0;

@@ -391,7 +391,12 @@ void parseChip(const Ctx& c, const YAML::Node& n, Scenario& s) {
 
 void parseFirmware(const Ctx& c, const YAML::Node& n, Scenario& s) {
   requireMap(c, n, "firmware");
-  checkKeys(c, n, "firmware", {"preset", "address", "registers", "loop_hz", "clock", "calibration_samples"});
+  checkKeys(c, n, "firmware",
+            {"preset", "address", "registers", "loop_hz", "clock", "calibration_samples", "calibrate_accel"});
+  if (const YAML::Node ca = n["calibrate_accel"]) {
+    if (!ca.IsScalar() || !YAML::convert<bool>::decode(ca, s.calibrate_accel))
+      fail(c, ca, "firmware.calibrate_accel", "expected true or false, got " + describe(ca));
+  }
   if (n["loop_hz"]) s.loop_hz = asNumber(c, n["loop_hz"], "firmware.loop_hz", 1, 1000);
   if (n["clock"]) {
     s.clock = asString(c, n["clock"], "firmware.clock");
@@ -745,6 +750,7 @@ std::string toYaml(const Scenario& s) {
   e << YAML::Key << "loop_hz" << YAML::Value << s.loop_hz;
   e << YAML::Key << "clock" << YAML::Value << s.clock;
   e << YAML::Key << "calibration_samples" << YAML::Value << s.calibration_samples;
+  e << YAML::Key << "calibrate_accel" << YAML::Value << s.calibrate_accel;
   e << YAML::EndMap;
   e << YAML::Key << "estimators" << YAML::Value << YAML::BeginMap;
   for (const auto& est : s.estimators) {

@@ -80,6 +80,7 @@ struct Scenario {
   double loop_hz = 250;                 // the sketch's f_ech
   std::string clock = "millis";         // millis | micros | exact: how the loop measures its period
   int calibration_samples = 500;        // at rest, at the start (0: none)
+  bool calibrate_accel = true;          // false: gyro offsets only (a board that starts tilted, e.g. on a wedge)
   // estimators: which run, with every parameter (defaults filled in).
   std::vector<EstimatorSpec> estimators;
 

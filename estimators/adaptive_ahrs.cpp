@@ -3,7 +3,7 @@
 
 #include "quaternion_filters.h"
 
-const AdaptiveAhrsSettings adaptiveAhrsDefaultSettings = {3.0f, 1.0f, 0.002f, 2.0f, 0.03f, 1.0f, 0.1f, 10.0f, 3.0f};
+const AdaptiveAhrsSettings adaptiveAhrsDefaultSettings = {1.0f, 1.0f, 0.002f, 2.0f, 0.03f, 1.0f, 0.1f, 10.0f, 3.0f};
 
 void adaptiveAhrsInit(AdaptiveAhrs *f, const AdaptiveAhrsSettings *s) {
     f->settings = *s;

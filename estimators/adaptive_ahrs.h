@@ -19,7 +19,7 @@
 #include "imu_math.h"
 
 typedef struct AdaptiveAhrsSettings {
-    float tauAcc;             /* tilt correction time constant [s]: 3 */
+    float tauAcc;             /* tilt correction time constant [s]: 1 */
     float biasTauRest;        /* bias learning time constant at rest [s]: 1 */
     float biasGainMotion;     /* integral gain on the tilt error while moving [1/s^2]: 0.002 */
     float restGyroDps;        /* rest: |gyro - bias| below this [deg/s]: 2 */

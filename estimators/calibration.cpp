@@ -1,7 +1,7 @@
 /* calibration.cpp - see calibration.h */
 #include "calibration.h"
 
-const ImuCalibrationSettings imuCalibrationDefaultSettings = {500, true};
+const ImuCalibrationSettings imuCalibrationDefaultSettings = {500, true, true};
 
 void imuCalibrationInit(ImuCalibration *c, const ImuCalibrationSettings *s) {
     c->settings = *s;
@@ -23,6 +23,7 @@ bool imuCalibrationAdd(ImuCalibration *c, const int16_t g[3], const int16_t a[3]
     if (c->count < c->settings.samples) return false;
     for (uint8_t i = 0; i < 6; ++i) c->offset[i] = (float)c->sum[i] / (float)c->count;
     if (c->settings.rectifyGravityZ) c->offset[5] -= accelLsbPerG;
+    if (!c->settings.calibrateAccel) c->offset[3] = c->offset[4] = c->offset[5] = 0.0f;
     c->done = true;
     return true;
 }

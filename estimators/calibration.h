@@ -12,6 +12,7 @@
 typedef struct ImuCalibrationSettings {
     uint16_t samples;     /* 500 on the rig (the course says 1000); 0: no calibration, offsets stay 0 */
     bool rectifyGravityZ; /* true: the board lies flat, Z up, during calibration */
+    bool calibrateAccel;  /* true; false: gyro offsets only (the board may be tilted while it calibrates) */
 } ImuCalibrationSettings;
 
 extern const ImuCalibrationSettings imuCalibrationDefaultSettings;

@@ -3,5 +3,6 @@ description: Board resting against the ledge of the 45° wedge face (course §5.
 duration_s: 5
 seed: 1
 setup: { kind: wedge, wedge_deg: 45 }
+firmware: { calibrate_accel: false }   # the board is on the wedge from the start: calibrate the gyro only
 motion:
   - { hold_s: 5 }

@@ -3,5 +3,6 @@ description: Board resting against the ledge of the 90° wedge face (course §5.
 duration_s: 5
 seed: 1
 setup: { kind: wedge, wedge_deg: 90 }
+firmware: { calibrate_accel: false }   # the board is on the wedge from the start: calibrate the gyro only
 motion:
   - { hold_s: 5 }

@@ -145,7 +145,7 @@ TEST(Fusion, EveryFusedFilterConvergesFrom30DegreesOff) {
   // Each starts flat (an identity start, or flat data first) and then sees a board tilted 30 deg about X with no rotation
   // rate: the accelerometer must pull it there. Bounds from the gains: Madgwick turns at beta = 0.1 rad/s (5.7 deg/s);
   // Mahony's error decays as exp(-Kp t) (Kp = 0.5/s); the adaptive filter's gate rejects the 30 deg jump for its recovery
-  // time (3 s), or detects rest (1 s) and sees it is more than 2 deg off, and then recovers with 10/tau = 3.3/s down to
+  // time (3 s), or detects rest (1 s) and sees it is more than 2 deg off, and then recovers with 10/tau = 10/s down to
   // 1 deg; the complementary and Kalman filters within a few tau.
   MadgwickState m;
   madgwickInit(&m, &madgwickDefaultSettings);
@@ -168,7 +168,7 @@ TEST(Fusion, EveryFusedFilterConvergesFrom30DegreesOff) {
   const double ta = convergenceTime([&](ImuVector g, ImuVector a, float dt) { adaptiveAhrsUpdate(&ad, g, a, dt); },
                                     [&] { return adaptiveAhrsQuaternion(&ad); }, 30, 0, 20);
   EXPECT_GE(ta, 0);
-  EXPECT_LT(ta, 3.0 + std::log(30.0) / (10 / 3.0) + 1.0);
+  EXPECT_LT(ta, 3.0 + std::log(30.0) / (10 / 1.0) + 1.0);
 
   Complementary c;
   complementaryInit(&c, &complementaryDefaultSettings);
