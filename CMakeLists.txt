@@ -77,8 +77,11 @@ add_library(imubench_app STATIC
   app/run_dir.cc
   app/estimator_bank.cc
   app/replay.cc
+  app/metrics.cc
+  app/plots.cc
+  app/report.cc
   app/runner.cc)
-target_link_libraries(imubench_app PUBLIC imubench_sim imubench_sensors imubench_firmware yaml-cpp)
+target_link_libraries(imubench_app PUBLIC imubench_sim imubench_sensors imubench_firmware yaml-cpp nlohmann_json::nlohmann_json)
 target_compile_definitions(imubench_app PUBLIC IMUBENCH_HOME="${IMUBENCH_HOME}")
 
 add_executable(imubench app/main.cc app/bench.cc)

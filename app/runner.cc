@@ -7,6 +7,9 @@
 #include <fstream>
 
 #include "app/csv.h"
+#include "app/metrics.h"
+#include "app/plots.h"
+#include "app/report.h"
 #include "app/run_dir.h"
 #include "app/virtual_bus.h"
 #include "estimators/calibration.h"
@@ -183,7 +186,10 @@ SimStats simulate(const Scenario& s, const SimHooks& hooks) {
   double loop_t0_exact = 0;   // exact clock
   EstimateRow est;
   est.q.resize(bank.size());
-  double cal_max_rate = 0;  // the truth's largest rate while the firmware calibrates
+  double cal_rate_sum = 0;  // the truth's rate while the firmware calibrates: its mean biases the gyro offsets
+  long long cal_rate_n = 0;
+  TruthSample sample;
+  ImuRow row;
   auto firmwareLoop = [&](double t, double true_rate) {
     float dt = 0;
     if (s.clock == "exact") {
@@ -208,7 +214,8 @@ SimStats simulate(const Scenario& s, const SimHooks& hooks) {
     bus_ok &= lsm6ds3ReadAccelRaw(&dev, a) == LSM6DS3_OK;
     if (!cal.done) {
       if (imuCalibrationAdd(&cal, g, a, 1.0f / dev.accelGPerLsb)) stats.calibration_end_s = t;
-      cal_max_rate = std::max(cal_max_rate, true_rate);
+      cal_rate_sum += true_rate;
+      ++cal_rate_n;
       return;
     }
     float gl[3], al[3];
@@ -217,13 +224,12 @@ SimStats simulate(const Scenario& s, const SimHooks& hooks) {
     const ImuVector acc = {al[0] * dev.accelGPerLsb, al[1] * dev.accelGPerLsb, al[2] * dev.accelGPerLsb};
     bank.update(gyro, acc, dt);
     est.t = t;
+    est.truth = sample;
     for (size_t k = 0; k < bank.size(); ++k) est.q[k] = bank.quaternion(k);
     if (hooks.estimate) hooks.estimate(est);
   };
 
   const long long n = std::llround(s.duration_s / s.timestep_s);
-  TruthSample sample;
-  ImuRow row;
   auto on_event = [&](const ChipEvent& ev) {
     if (!ev.gyro && !ev.accel) return;  // a temperature refresh alone
     uint8_t status = 0;
@@ -266,18 +272,39 @@ SimStats simulate(const Scenario& s, const SimHooks& hooks) {
   if (!bus_ok) throw SimError("a bus read of the chip was not acknowledged");
   stats.steps = n;
   for (int k = 0; k < 6; ++k) stats.offsets_lsb[k] = cal.offset[k];
-  if (cal_max_rate > 0.5 * kDeg) {
-    char msg[200];
+  const double cal_mean_rate = cal_rate_n ? cal_rate_sum / cal_rate_n : 0;
+  if (cal_mean_rate > 0.1 * kDeg) {
+    char msg[240];
     std::snprintf(msg, sizeof(msg),
-                  "the board moved during the firmware's calibration (up to %.1f deg/s before t = %.2f s): its offsets "
-                  "are wrong; hold the board still for firmware.calibration_samples / loop_hz seconds first",
-                  cal_max_rate / kDeg, stats.calibration_end_s);
+                  "the board moved during the firmware's calibration (mean rate %.2f deg/s before t = %.2f s): its "
+                  "offsets are wrong; hold the board still for firmware.calibration_samples / loop_hz seconds first",
+                  cal_mean_rate / kDeg, stats.calibration_end_s);
     stats.warnings.emplace_back(msg);
   }
   if (!cal.done)
     stats.warnings.push_back("the firmware's calibration (" + std::to_string(s.calibration_samples) +
                              " samples) did not finish: no estimates");
   stats.chip_config = describeConfig(chip.registers(), chip.config());
+  stats.gyro_fs_dps = chip.config().fs_g_dps;
+  stats.accel_fs_g = chip.config().fs_xl_g;
+  stats.odr_xl_hz = chip.config().odr_xl_hz;
+  {
+    const TriadDraw& g = chip.gyroErrors().draw();
+    const TriadDraw& a = chip.accelErrors().draw();
+    char buf[600];
+    std::snprintf(buf, sizeof(buf),
+                  "gyro turn-on bias (X, Y, Z): %+.3f, %+.3f, %+.3f dps; sensitivity error %+.3f, %+.3f, %+.3f %%\n"
+                  "accel turn-on bias (X, Y, Z): %+.2f, %+.2f, %+.2f mg; sensitivity error %+.3f, %+.3f, %+.3f %%\n"
+                  "gyro bias drift %+.4f, %+.4f, %+.4f dps/degC; accel bias drift %+.3f, %+.3f, %+.3f mg/degC\n"
+                  "temperature sensor offset %+.2f degC\n",
+                  g.bias[0] / kDeg, g.bias[1] / kDeg, g.bias[2] / kDeg, 100 * (g.gain(0, 0) - 1), 100 * (g.gain(1, 1) - 1),
+                  100 * (g.gain(2, 2) - 1), a.bias[0] / kStandardGravity * 1e3, a.bias[1] / kStandardGravity * 1e3,
+                  a.bias[2] / kStandardGravity * 1e3, 100 * (a.gain(0, 0) - 1), 100 * (a.gain(1, 1) - 1),
+                  100 * (a.gain(2, 2) - 1), g.bias_tempco[0] / kDeg, g.bias_tempco[1] / kDeg, g.bias_tempco[2] / kDeg,
+                  a.bias_tempco[0] / kStandardGravity * 1e3, a.bias_tempco[1] / kStandardGravity * 1e3,
+                  a.bias_tempco[2] / kStandardGravity * 1e3, chip.tempOffset());
+    stats.chip_draw = buf;
+  }
   stats.gyro_samples = chip.samplesGyro();
   stats.accel_samples = chip.samplesAccel();
   stats.gyro_clipped = chip.clippedGyro();
@@ -327,11 +354,31 @@ RunResult runScenario(const Scenario& s, const RunOptions& o) {
   CsvWriter truth(dir.file("truth.csv"), truthColumns());
   CsvWriter imu(dir.file("imu.csv"), imuColumns());
   CsvWriter estimates(dir.file("estimates.csv"), estimateColumns(s.estimators));
+  std::vector<std::string> err_cols = {"t_s"}, names;
+  for (const auto& e : s.estimators) {
+    err_cols.push_back(e.name + "_tilt_err_deg");
+    err_cols.push_back(e.name + "_heading_err_deg");
+    names.push_back(e.name);
+  }
+  CsvWriter errors(dir.file("errors.csv"), err_cols);
+  MetricsAccumulator metrics(names);
+  // The course's table on the wedge: means over the last second.
+  ReportExtras extras;
+  double table_sum[7] = {};
+  long long table_n = 0, table_imu_n = 0;
+  double imu_sum[3] = {};
+  size_t accel_tilt_index = s.estimators.size();
+  for (size_t k = 0; k < s.estimators.size(); ++k)
+    if (s.estimators[k].name == "accel_tilt") accel_tilt_index = k;
   const double r2d = 1.0 / kDeg, g = kStandardGravity;
   long long step = 0;
   RunResult res;
   SimHooks hooks;
   hooks.imu = [&](const ImuRow& r) {
+    if (r.t > s.duration_s - 1.0) {
+      for (int k = 0; k < 3; ++k) imu_sum[k] += r.a_g[k];
+      ++table_imu_n;
+    }
     imu.field(r.t, 6);
     for (int k = 0; k < 3; ++k) imu.field(static_cast<long long>(r.raw_g[k]));
     for (int k = 0; k < 3; ++k) imu.field(static_cast<long long>(r.raw_a[k]));
@@ -348,7 +395,26 @@ RunResult runScenario(const Scenario& s, const RunOptions& o) {
     }
     imu.endRow();
   };
-  hooks.estimate = [&](const EstimateRow& r) { writeEstimateRow(estimates, r); };
+  hooks.estimate = [&](const EstimateRow& r) {
+    writeEstimateRow(estimates, r);
+    errors.field(r.t, 6);
+    for (size_t k = 0; k < r.q.size(); ++k) {
+      AttitudeError e;
+      metrics.add(k, Eigen::Quaterniond(r.q[k].w, r.q[k].x, r.q[k].y, r.q[k].z), r.truth.q, &e);
+      errors.field(e.tilt, 4);
+      errors.field(e.heading, 4);
+    }
+    errors.endRow();
+    if (r.t > s.duration_s - 1.0 && accel_tilt_index < r.q.size()) {
+      const ImuQuaternion& q = r.q[accel_tilt_index];
+      const Euler ea = eulerFromQuat(Eigen::Quaterniond(q.w, q.x, q.y, q.z)), et = eulerFromQuat(r.truth.q);
+      table_sum[3] += ea.roll / kDeg;
+      table_sum[4] += ea.pitch / kDeg;
+      table_sum[5] += et.roll / kDeg;
+      table_sum[6] += et.pitch / kDeg;
+      ++table_n;
+    }
+  };
   hooks.truth = [&](const TruthSample& t) {
     if (step++ % s.truth_every != 0) return;
     const Euler e = eulerFromQuat(t.q);
@@ -375,6 +441,23 @@ RunResult runScenario(const Scenario& s, const RunOptions& o) {
   truth.close();
   imu.close();
   estimates.close();
+  errors.close();
+  const std::vector<EstimatorMetrics> m = metrics.result();
+  writeText(dir.file("metrics.json"), metricsJson(s, m));
+  bool is_static = true;
+  for (const auto& seg : s.motion) is_static &= seg.kind == "hold";
+  if (s.plots) {
+    extras.has_allan = is_static && writeAllanCsv(dir.file("imu.csv"), res.stats.odr_xl_hz, dir.file("allan.csv"));
+    drawPlots(dir.file(""), s, extras.has_allan, res.stats.gyro_fs_dps, res.stats.accel_fs_g);
+    extras.has_plots = true;
+  }
+  if (s.setup == "wedge" && table_n > 0 && table_imu_n > 0) {
+    extras.has_table = true;
+    for (int k = 0; k < 3; ++k) extras.table[k] = imu_sum[k] / table_imu_n;
+    for (int k = 3; k < 7; ++k) extras.table[k] = table_sum[k] / table_n;
+  }
+  if (s.report) writeText(dir.file("report.md"), reportMarkdown(s, res.stats, m, extras));
+  res.metrics = m;
   res.truth_rows = truth.rows();
   res.imu_rows = imu.rows();
   res.estimate_rows = estimates.rows();

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "app/metrics.h"
 #include "app/scenario.h"
 #include "sensors/lsm6ds3.h"
 #include "sim/truth.h"
@@ -32,6 +33,8 @@ struct SimStats {
   std::string chip_config;        // decoded from the registers the firmware wrote
   long long gyro_samples = 0, accel_samples = 0, gyro_clipped = 0, accel_clipped = 0;
   double calibration_end_s = -1;  // when the firmware's calibration finished (-1: never)
+  std::string chip_draw;          // this device's error-model draw, one line per term
+  double gyro_fs_dps = 0, accel_fs_g = 0, odr_xl_hz = 0;
   float offsets_lsb[6] = {};      // its offsets: gyro X, Y, Z, accel X, Y, Z
 };
 
@@ -39,6 +42,7 @@ struct SimStats {
 struct EstimateRow {
   double t = 0;
   std::vector<ImuQuaternion> q;  // in the order of Scenario::estimators
+  TruthSample truth;             // the truth at the same instant
 };
 
 struct SimHooks {
@@ -66,6 +70,7 @@ struct RunResult {
   size_t truth_rows = 0;
   size_t imu_rows = 0;
   size_t estimate_rows = 0;
+  std::vector<EstimatorMetrics> metrics;
 };
 
 // Writes scenario.yaml, truth.csv and imu.csv into a run directory that appears only when complete.

@@ -535,8 +535,50 @@ void parseRoot(const Ctx& c, const YAML::Node& root, Scenario& s) {
   if (const YAML::Node es = root["estimators"]) parseEstimators(c, es, s);
   if (const YAML::Node o = root["outputs"]) {
     requireMap(c, o, "outputs");
-    checkKeys(c, o, "outputs", {"truth_every"});
+    checkKeys(c, o, "outputs", {"truth_every", "plots", "report", "video"});
     if (o["truth_every"]) s.truth_every = static_cast<int>(asInteger(c, o["truth_every"], "outputs.truth_every", 1, 1000000));
+    auto boolean = [&](const YAML::Node& n, const std::string& path, bool& out) {
+      if (!n) return;
+      if (!n.IsScalar() || !YAML::convert<bool>::decode(n, out)) fail(c, n, path, "expected true or false, got " + describe(n));
+    };
+    boolean(o["plots"], "outputs.plots", s.plots);
+    boolean(o["report"], "outputs.report", s.report);
+    if (const YAML::Node v = o["video"]) {
+      if (v.IsScalar()) {
+        boolean(v, "outputs.video", s.video.enabled);
+      } else {
+        requireMap(c, v, "outputs.video");
+        checkKeys(c, v, "outputs.video", {"enabled", "width", "height", "fps", "camera", "azimuth_deg", "elevation_deg",
+                                          "distance_m", "track", "ghost", "quality"});
+        boolean(v["enabled"], "outputs.video.enabled", s.video.enabled);
+        if (v["width"]) s.video.width = static_cast<int>(asInteger(c, v["width"], "outputs.video.width", 16, 1920));
+        if (v["height"]) s.video.height = static_cast<int>(asInteger(c, v["height"], "outputs.video.height", 16, 1080));
+        if (s.video.width % 2 || s.video.height % 2)
+          fail(c, v, "outputs.video", "width and height must be even (H.264 with yuv420p)");
+        if (v["fps"]) s.video.fps = static_cast<int>(asInteger(c, v["fps"], "outputs.video.fps", 1, 120));
+        if (v["camera"]) s.video.camera = asString(c, v["camera"], "outputs.video.camera");
+        if (v["azimuth_deg"]) s.video.azimuth_deg = asNumber(c, v["azimuth_deg"], "outputs.video.azimuth_deg", -360, 360);
+        if (v["elevation_deg"]) s.video.elevation_deg = asNumber(c, v["elevation_deg"], "outputs.video.elevation_deg", -90, 90);
+        if (v["distance_m"]) s.video.distance_m = asNumber(c, v["distance_m"], "outputs.video.distance_m", 0.01, 10, true);
+        boolean(v["track"], "outputs.video.track", s.video.track);
+        if (v["ghost"]) s.video.ghost = asString(c, v["ghost"], "outputs.video.ghost");
+        if (v["quality"]) {
+          s.video.quality = asString(c, v["quality"], "outputs.video.quality");
+          if (s.video.quality != "fast" && s.video.quality != "high")
+            fail(c, v["quality"], "outputs.video.quality", "expected fast or high, got '" + s.video.quality + "'");
+        }
+      }
+    }
+  }
+  if (s.video.ghost != "none") {
+    bool found = false;
+    for (const auto& e : s.estimators) found |= e.name == s.video.ghost;
+    if (!found) {
+      if (root["outputs"] && root["outputs"]["video"] && root["outputs"]["video"].IsMap() && root["outputs"]["video"]["ghost"])
+        fail(c, root["outputs"]["video"]["ghost"], "outputs.video.ghost",
+             "estimator '" + s.video.ghost + "' does not run in this scenario (estimators)");
+      s.video.ghost = s.estimators.back().name;  // the default's estimator is not run: pose the ghost by the last one
+    }
   }
   const double steps = s.duration_s / s.timestep_s;
   if (steps < 1) fail(c, root["duration_s"], "duration_s", "shorter than one physics step");
@@ -769,7 +811,15 @@ std::string toYaml(const Scenario& s) {
   }
   e << YAML::EndMap;
   e << YAML::Key << "outputs" << YAML::Value << YAML::BeginMap << YAML::Key << "truth_every" << YAML::Value
-    << s.truth_every << YAML::EndMap;
+    << s.truth_every << YAML::Key << "plots" << YAML::Value << s.plots << YAML::Key << "report" << YAML::Value << s.report;
+  e << YAML::Key << "video" << YAML::Value << YAML::Flow << YAML::BeginMap;
+  e << YAML::Key << "enabled" << YAML::Value << s.video.enabled << YAML::Key << "width" << YAML::Value << s.video.width
+    << YAML::Key << "height" << YAML::Value << s.video.height << YAML::Key << "fps" << YAML::Value << s.video.fps
+    << YAML::Key << "camera" << YAML::Value << s.video.camera << YAML::Key << "azimuth_deg" << YAML::Value
+    << s.video.azimuth_deg << YAML::Key << "elevation_deg" << YAML::Value << s.video.elevation_deg << YAML::Key
+    << "distance_m" << YAML::Value << s.video.distance_m << YAML::Key << "track" << YAML::Value << s.video.track
+    << YAML::Key << "ghost" << YAML::Value << s.video.ghost << YAML::Key << "quality" << YAML::Value << s.video.quality;
+  e << YAML::EndMap << YAML::EndMap;
   e << YAML::EndMap;
   return std::string(e.c_str()) + "\n";
 }

@@ -68,6 +68,19 @@ struct Scenario {
   std::vector<MotionSpec> motion;
   int truth_every = 1;
 
+  // outputs
+  bool plots = true;    // angles.png, errors.png, raw.png (and allan.png for static scenarios), via gnuplot
+  bool report = true;   // report.md
+  struct Video {
+    bool enabled = true;
+    int width = 640, height = 480, fps = 30;
+    std::string camera = "front";     // a camera of the model, or "free" (azimuth/elevation/distance below)
+    double azimuth_deg = 135, elevation_deg = -25, distance_m = 0.35;
+    bool track = false;               // a free camera that follows the board
+    std::string ghost = "adaptive";   // the estimator whose attitude poses the translucent ghost board ("none": no ghost)
+    std::string quality = "fast";     // fast (no MSAA, no shadows) | high (4x MSAA, shadows, reflections)
+  } video;
+
   // chip: the virtual LSM6DS3 (variant, I2C address, ODR clock error, error-model values in the units of their keys).
   std::string chip_variant = "lsm6ds3";   // lsm6ds3 (WHO_AM_I 0x69) | lsm6ds3trc (0x6A)
   int chip_address = 0x6A;                // SA0 low 0x6A, high 0x6B

@@ -1,0 +1,69 @@
+#include "app/metrics.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "sim/attitude.h"
+
+namespace imubench {
+
+AttitudeError attitudeError(const Eigen::Quaterniond& est, const Eigen::Quaterniond& truth) {
+  AttitudeError e;
+  e.tilt = tiltError(est, truth) / kDeg;
+  e.total = totalError(est, truth) / kDeg;
+  const Eigen::Quaterniond d = canonical(est.normalized() * truth.normalized().conjugate());
+  e.heading = std::remainder(2.0 * std::atan2(d.z(), d.w()), 2 * kPi) / kDeg;
+  const Euler a = eulerFromQuat(est), b = eulerFromQuat(truth);
+  e.roll = std::remainder(a.roll - b.roll, 2 * kPi) / kDeg;
+  e.pitch = std::remainder(a.pitch - b.pitch, 2 * kPi) / kDeg;
+  e.yaw = std::remainder(a.yaw - b.yaw, 2 * kPi) / kDeg;
+  return e;
+}
+
+MetricsAccumulator::MetricsAccumulator(const std::vector<std::string>& names) : names_(names), sums_(names.size()) {}
+
+void MetricsAccumulator::add(size_t i, const Eigen::Quaterniond& est, const Eigen::Quaterniond& truth, AttitudeError* out) {
+  Sums& s = sums_[i];
+  if (!est.coeffs().allFinite() || est.norm() < 1e-9) {
+    ++s.nan;
+    if (out) *out = AttitudeError{NAN, NAN, NAN, NAN, NAN, NAN};
+    return;
+  }
+  const AttitudeError e = attitudeError(est, truth);
+  s.tilt2 += e.tilt * e.tilt;
+  s.tilt_max = std::max(s.tilt_max, e.tilt);
+  s.total2 += e.total * e.total;
+  s.heading2 += e.heading * e.heading;
+  s.roll2 += e.roll * e.roll;
+  s.pitch2 += e.pitch * e.pitch;
+  s.yaw2 += e.yaw * e.yaw;
+  s.final_tilt = e.tilt;
+  ++s.n;
+  if (out) *out = e;
+}
+
+std::vector<EstimatorMetrics> MetricsAccumulator::result() const {
+  std::vector<EstimatorMetrics> out;
+  for (size_t i = 0; i < names_.size(); ++i) {
+    const Sums& s = sums_[i];
+    EstimatorMetrics m;
+    m.name = names_[i];
+    m.samples = s.n;
+    m.nan_count = s.nan;
+    if (s.n > 0) {
+      const double n = static_cast<double>(s.n);
+      m.tilt_rms_deg = std::sqrt(s.tilt2 / n);
+      m.tilt_max_deg = s.tilt_max;
+      m.total_rms_deg = std::sqrt(s.total2 / n);
+      m.heading_rms_deg = std::sqrt(s.heading2 / n);
+      m.roll_rms_deg = std::sqrt(s.roll2 / n);
+      m.pitch_rms_deg = std::sqrt(s.pitch2 / n);
+      m.yaw_rms_deg = std::sqrt(s.yaw2 / n);
+      m.final_tilt_deg = s.final_tilt;
+    }
+    out.push_back(m);
+  }
+  return out;
+}
+
+}  // namespace imubench

@@ -1,0 +1,43 @@
+// Accuracy of the estimators against the truth, over the scored part of a run (every firmware loop pass after
+// calibration). Convention-free errors: tilt (angle between the true and estimated gravity directions in the body),
+// heading (the twist about world Z of q_est * q_true^-1), total (geodesic angle of q_est * q_true^-1); and the course
+// convention's roll, pitch, yaw differences (wrapped to +-180 deg). All in degrees.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <string>
+#include <vector>
+
+namespace imubench {
+
+struct AttitudeError {
+  double tilt = 0, heading = 0, total = 0, roll = 0, pitch = 0, yaw = 0;  // deg
+};
+
+AttitudeError attitudeError(const Eigen::Quaterniond& est, const Eigen::Quaterniond& truth);
+
+struct EstimatorMetrics {
+  std::string name;
+  double tilt_rms_deg = 0, tilt_max_deg = 0, total_rms_deg = 0, heading_rms_deg = 0;
+  double roll_rms_deg = 0, pitch_rms_deg = 0, yaw_rms_deg = 0, final_tilt_deg = 0;
+  long long nan_count = 0;
+  long long samples = 0;
+};
+
+class MetricsAccumulator {
+ public:
+  explicit MetricsAccumulator(const std::vector<std::string>& names);
+  // One estimate of estimator i against the truth; a non-finite estimate counts as NaN and is not scored.
+  void add(size_t i, const Eigen::Quaterniond& est, const Eigen::Quaterniond& truth, AttitudeError* out = nullptr);
+  std::vector<EstimatorMetrics> result() const;
+
+ private:
+  struct Sums {
+    double tilt2 = 0, tilt_max = 0, total2 = 0, heading2 = 0, roll2 = 0, pitch2 = 0, yaw2 = 0, final_tilt = 0;
+    long long n = 0, nan = 0;
+  };
+  std::vector<std::string> names_;
+  std::vector<Sums> sums_;
+};
+
+}  // namespace imubench

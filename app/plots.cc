@@ -1,0 +1,117 @@
+#include "app/plots.h"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "sensors/allan.h"
+
+namespace imubench {
+
+bool writeAllanCsv(const std::string& imu_csv, double odr_hz, const std::string& out_csv) {
+  std::ifstream in(imu_csv);
+  std::string line;
+  if (!std::getline(in, line)) return false;
+  std::vector<double> v[6];
+  while (std::getline(in, line)) {
+    std::stringstream ss(line);
+    std::string f;
+    int col = 0;
+    while (std::getline(ss, f, ',')) {
+      if (col >= 8 && col <= 13) v[col - 8].push_back(std::stod(f));  // gx_dps .. az_g
+      ++col;
+    }
+  }
+  const double T = v[0].size() / odr_hz;
+  if (T < 20) return false;
+  std::ofstream out(out_csv);
+  out << "tau_s,gyro_x_dps,gyro_y_dps,gyro_z_dps,acc_x_g,acc_y_g,acc_z_g\n";
+  for (double tau = 4.0 / odr_hz; tau <= T / 9; tau *= std::pow(10.0, 0.1)) {
+    char buf[64];
+    std::snprintf(buf, sizeof(buf), "%.6g", tau);
+    out << buf;
+    for (int k = 0; k < 6; ++k) {
+      std::snprintf(buf, sizeof(buf), ",%.6g", allanDeviation(v[k], odr_hz, tau));
+      out << buf;
+    }
+    out << "\n";
+  }
+  out.close();
+  if (!out) throw std::runtime_error(out_csv + ": write error");
+  return true;
+}
+
+void drawPlots(const std::string& dir, const Scenario& s, bool allan, double gyro_fs_dps, double accel_fs_g) {
+  std::ostringstream g;
+  g << "set datafile separator ','\nset terminal pngcairo size 1400,1000 font 'DejaVu Sans,10' noenhanced\n"
+    << "set grid\nset key outside right top\nset xlabel 't [s]'\n";
+  // Eleven distinguishable colours for the estimators; the truth is black.
+  const char* colours[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b",
+                           "#e377c2", "#7f7f7f", "#bcbd22", "#17becf", "#0000aa", "#aa5500"};
+  for (int i = 0; i < 12; ++i) g << "set linetype " << i + 1 << " lc rgb '" << colours[i] << "' lw 1.5\n";
+  const char* angle[3] = {"roll", "pitch", "yaw"};
+  const int truth_col[3] = {6, 7, 8};
+  // angles.png
+  g << "set output 'angles.png'\nset multiplot layout 3,1 title '" << s.name
+    << ": angles, course convention (R = Rz(yaw) Rx(roll) Ry(pitch))'\n";
+  for (int a = 0; a < 3; ++a) {
+    g << "set ylabel '" << angle[a] << " [deg]'\nplot ";
+    for (size_t e = 0; e < s.estimators.size(); ++e)
+      g << "'estimates.csv' using 1:" << 2 + 7 * e + 4 + a << " with lines lt " << e + 1 << " title '"
+        << s.estimators[e].name << "', ";
+    g << "'truth.csv' every " << std::max(1, 10 / s.truth_every) << " using 1:" << truth_col[a]
+      << " with lines lw 2.5 dt 2 lc rgb 'black' title 'truth'\n";
+  }
+  g << "unset multiplot\n";
+  // errors.png
+  g << "set output 'errors.png'\nset multiplot layout 2,1 title '" << s.name << ": errors against the truth'\n";
+  g << "set ylabel 'tilt error [deg]'\nset logscale y\nset yrange [0.001:*]\nplot ";
+  for (size_t e = 0; e < s.estimators.size(); ++e)
+    g << (e ? ", " : "") << "'errors.csv' using 1:($" << 2 + 2 * e << "+1e-6) with lines title '" << s.estimators[e].name << "'";
+  g << "\nunset logscale y\nset yrange [*:*]\nset ylabel 'heading error [deg]'\nplot ";
+  for (size_t e = 0; e < s.estimators.size(); ++e)
+    g << (e ? ", " : "") << "'errors.csv' using 1:" << 3 + 2 * e << " with lines title '" << s.estimators[e].name << "'";
+  g << "\nunset multiplot\n";
+  // raw.png
+  g << "set output 'raw.png'\nset multiplot layout 2,1 title '" << s.name
+    << ": raw register values (int16) as the firmware read them'\n";
+  g << "set ylabel 'gyro [LSB]  (+-" << gyro_fs_dps << " dps)'\nplot 'imu.csv' using 1:2 with lines title 'raw gx', '' using 1:3 "
+    << "with lines title 'raw gy', '' using 1:4 with lines title 'raw gz', 32767 with lines dt 2 lc rgb 'red' title "
+    << "'int16 limits', -32768 with lines dt 2 lc rgb 'red' notitle\n";
+  g << "set ylabel 'accel [LSB]  (+-" << accel_fs_g << " g)'\nplot 'imu.csv' using 1:5 with lines title 'raw ax', '' using 1:6 "
+    << "with lines title 'raw ay', '' using 1:7 with lines title 'raw az', 32767 with lines dt 2 lc rgb 'red' title "
+    << "'int16 limits', -32768 with lines dt 2 lc rgb 'red' notitle\nunset multiplot\n";
+  if (allan) {
+    const double ng = s.chipError("gyro_noise_dps_rthz"), na = s.chipError("accel_noise_g_rthz");
+    g << "set output 'allan.png'\nset multiplot layout 1,2 title '" << s.name
+      << ": Allan deviation (overlapping) with the datasheet noise density N / sqrt(tau)'\nset logscale xy\n"
+      << "set xlabel 'tau [s]'\nset format y '%g'\nset ylabel 'gyro [dps]'\nplot 'allan.csv' using 1:2 with linespoints "
+      << "title 'x', '' using 1:3 with linespoints title 'y', '' using 1:4 with linespoints title 'z', " << ng
+      << "/sqrt(x) with lines dt 2 lw 2 lc rgb 'black' title 'datasheet " << ng * 1000 << " mdps/sqrt(Hz)'\n"
+      << "set ylabel 'accel [g]'\nplot 'allan.csv' using 1:5 with linespoints title 'x', '' using 1:6 with linespoints "
+      << "title 'y', '' using 1:7 with linespoints title 'z', " << na << "/sqrt(x) with lines dt 2 lw 2 lc rgb 'black' "
+      << "title 'datasheet " << na * 1e6 << " ug/sqrt(Hz)'\nunset multiplot\n";
+  }
+  const std::string script = dir + "/.plots.gp";
+  {
+    std::ofstream f(script);
+    f << g.str();
+    if (!f) throw std::runtime_error(script + ": write error");
+  }
+  const std::string cmd = "cd '" + dir + "' && gnuplot .plots.gp 2> .plots.log";
+  const int rc = std::system(cmd.c_str());
+  std::string log;
+  {
+    std::ifstream l(dir + "/.plots.log");
+    std::stringstream b;
+    b << l.rdbuf();
+    log = b.str();
+  }
+  std::remove(script.c_str());
+  std::remove((dir + "/.plots.log").c_str());
+  if (rc != 0) throw std::runtime_error("gnuplot failed (" + std::to_string(rc) + "): " + log);
+}
+
+}  // namespace imubench

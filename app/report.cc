@@ -1,0 +1,86 @@
+#include "app/report.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <sstream>
+
+namespace imubench {
+
+std::string metricsJson(const Scenario& s, const std::vector<EstimatorMetrics>& m) {
+  nlohmann::ordered_json j;
+  j["scenario"] = s.name;
+  j["seed"] = s.seed;
+  j["duration_s"] = s.duration_s;
+  j["estimators"] = nlohmann::ordered_json::object();
+  auto r = [](double v) { return std::round(v * 1e6) / 1e6; };
+  for (const auto& e : m) {
+    nlohmann::ordered_json o;
+    o["tilt_rms_deg"] = r(e.tilt_rms_deg);
+    o["tilt_max_deg"] = r(e.tilt_max_deg);
+    o["total_rms_deg"] = r(e.total_rms_deg);
+    o["heading_rms_deg"] = r(e.heading_rms_deg);
+    o["roll_rms_deg"] = r(e.roll_rms_deg);
+    o["pitch_rms_deg"] = r(e.pitch_rms_deg);
+    o["yaw_rms_deg"] = r(e.yaw_rms_deg);
+    o["final_tilt_deg"] = r(e.final_tilt_deg);
+    o["nan_count"] = e.nan_count;
+    o["samples"] = e.samples;
+    j["estimators"][e.name] = o;
+  }
+  return j.dump(2) + "\n";
+}
+
+std::string reportMarkdown(const Scenario& s, const SimStats& st, const std::vector<EstimatorMetrics>& m,
+                           const ReportExtras& x) {
+  std::ostringstream r;
+  char buf[512];
+  r << "# " << s.name << "\n\n" << s.description << "\n\n";
+  std::snprintf(buf, sizeof(buf), "Setup `%s`%s, %.1f s, seed %llu, physics step %.4g s, firmware loop %.0f Hz on %s.\n\n",
+                s.setup.c_str(), s.setup == "wedge" ? (" (" + std::to_string(s.wedge_deg) + "°)").c_str() : "",
+                s.duration_s, static_cast<unsigned long long>(s.seed), s.timestep_s, s.loop_hz, s.clock.c_str());
+  r << buf;
+  if (x.has_video) r << "Video: [video.mp4](video.mp4) (the translucent board is `" << s.video.ghost << "`'s attitude).\n\n";
+  r << "## Chip configuration (decoded from the registers the firmware wrote)\n\n```\n" << st.chip_config << "```\n\n";
+  r << "## This device's error draw\n\n```\n" << st.chip_draw << "```\n\n";
+  r << "## Calibration\n\n";
+  if (s.calibration_samples == 0) {
+    r << "None (`firmware.calibration_samples: 0`).\n\n";
+  } else {
+    std::snprintf(buf, sizeof(buf),
+                  "%d samples at rest%s, done at t = %.3f s. Offsets (LSB): gyro %.2f, %.2f, %.2f; accel %.2f, %.2f, %.2f "
+                  "(Z rectified to +1 g).\n\n",
+                  s.calibration_samples, s.calibrate_accel ? "" : " (gyro only)", st.calibration_end_s, st.offsets_lsb[0],
+                  st.offsets_lsb[1], st.offsets_lsb[2], st.offsets_lsb[3], st.offsets_lsb[4], st.offsets_lsb[5]);
+    r << buf;
+  }
+  r << "## Metrics (after calibration, against the truth)\n\n"
+    << "| estimator | tilt RMS [°] | tilt max [°] | heading RMS [°] | total RMS [°] | roll RMS [°] | pitch RMS [°] | "
+       "yaw RMS [°] | final tilt [°] | NaN |\n|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& e : m) {
+    std::snprintf(buf, sizeof(buf), "| `%s` | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %lld |\n",
+                  e.name.c_str(), e.tilt_rms_deg, e.tilt_max_deg, e.heading_rms_deg, e.total_rms_deg, e.roll_rms_deg,
+                  e.pitch_rms_deg, e.yaw_rms_deg, e.final_tilt_deg, e.nan_count);
+    r << buf;
+  }
+  r << "\nTilt: angle between the true and estimated gravity directions; heading: rotation about the vertical; total: "
+       "the whole attitude error. Roll, pitch, yaw: course convention R = Rz(yaw) Rx(roll) Ry(pitch).\n\n";
+  if (x.has_table) {
+    r << "## The course's verification table (§5.1, §8.5.1)\n\n| position | Ax [g] | Ay [g] | Az [g] | ROULIS acc [°] | "
+         "TANGAGE acc [°] | ROULIS true [°] | TANGAGE true [°] |\n|---|---|---|---|---|---|---|---|\n";
+    std::snprintf(buf, sizeof(buf), "| wedge %d° | %.3f | %.3f | %.3f | %.2f | %.2f | %.2f | %.2f |\n\n", s.wedge_deg,
+                  x.table[0], x.table[1], x.table[2], x.table[3], x.table[4], x.table[5], x.table[6]);
+    r << buf << "Means over the last second; Ax, Ay, Az as the firmware converted them (calibrated), the angles from "
+                "`accel_tilt` (choice 1). Expected on the wedge: g·(−sin θ, 0, cos θ).\n\n";
+  }
+  if (x.has_plots) {
+    r << "## Plots\n\n![angles](angles.png)\n\n![errors](errors.png)\n\n![raw register values](raw.png)\n\n";
+    if (x.has_allan) r << "![Allan deviation](allan.png)\n\n";
+  }
+  r << "## Warnings\n\n";
+  if (st.warnings.empty()) r << "None.\n";
+  for (const auto& w : st.warnings) r << "- " << w << "\n";
+  return r.str();
+}
+
+}  // namespace imubench

@@ -1,0 +1,28 @@
+// report.md: what a teacher reads after a run. The scenario, the chip configuration decoded from the registers the
+// firmware wrote, this device's error draw, the calibration, the metrics table, the plots, the warnings, and for the
+// wedge the course's verification table (§5.1, §8.5.1) filled in.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "app/metrics.h"
+#include "app/runner.h"
+#include "app/scenario.h"
+
+namespace imubench {
+
+struct ReportExtras {
+  bool has_allan = false;
+  bool has_plots = false;
+  bool has_video = false;
+  // The course's table (wedge): Ax, Ay, Az as the firmware read them (g), accel_tilt's roll/pitch and the truth's.
+  bool has_table = false;
+  double table[7] = {};  // ax, ay, az, roll_acc, pitch_acc, roll_true, pitch_true
+};
+
+std::string reportMarkdown(const Scenario& s, const SimStats& st, const std::vector<EstimatorMetrics>& m,
+                           const ReportExtras& x);
+std::string metricsJson(const Scenario& s, const std::vector<EstimatorMetrics>& m);
+
+}  // namespace imubench
