@@ -40,8 +40,7 @@ int cmdRun(const std::string& file, const std::string& out, bool force, const st
               r.stats.gyro_samples, r.stats.accel_samples);
   std::printf("  estimates.csv  %zu rows (%zu estimators; firmware loop %.0f Hz on %s, calibration done at %.3f s)\n",
               r.estimate_rows, s.estimators.size(), s.loop_hz, s.clock.c_str(), r.stats.calibration_end_s);
-  std::printf("  metrics.json, errors.csv%s%s\n", s.plots ? ", angles.png, errors.png, raw.png" : "",
-              s.report ? ", report.md" : "");
+  std::printf("  metrics.json, errors.csv%s%s\n", s.plots ? ", plots (PNG)" : "", s.report ? ", report.md" : "");
   std::printf("%-14s %10s %10s %12s\n", "estimator", "tilt RMS", "tilt max", "heading RMS");
   for (const auto& e : r.metrics)
     std::printf("%-14s %9.3f° %9.3f° %11.3f°\n", e.name.c_str(), e.tilt_rms_deg, e.tilt_max_deg, e.heading_rms_deg);

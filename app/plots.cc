@@ -43,7 +43,9 @@ bool writeAllanCsv(const std::string& imu_csv, double odr_hz, const std::string&
   return true;
 }
 
-void drawPlots(const std::string& dir, const Scenario& s, bool allan, double gyro_fs_dps, double accel_fs_g) {
+std::vector<std::string> drawPlots(const std::string& dir, const Scenario& s, bool allan, double gyro_fs_dps,
+                                   double accel_fs_g, bool has_estimates, bool has_imu) {
+  std::vector<std::string> files = {"angles.png"};
   std::ostringstream g;
   g << "set datafile separator ','\nset terminal pngcairo size 1400,1000 font 'DejaVu Sans,10' noenhanced\n"
     << "set grid\nset key outside right top\nset xlabel 't [s]'\n";
@@ -58,7 +60,7 @@ void drawPlots(const std::string& dir, const Scenario& s, bool allan, double gyr
     << ": angles, course convention (R = Rz(yaw) Rx(roll) Ry(pitch))'\n";
   for (int a = 0; a < 3; ++a) {
     g << "set ylabel '" << angle[a] << " [deg]'\nplot ";
-    for (size_t e = 0; e < s.estimators.size(); ++e)
+    for (size_t e = 0; has_estimates && e < s.estimators.size(); ++e)
       g << "'estimates.csv' using 1:" << 2 + 7 * e + 4 + a << " with lines lt " << e + 1 << " title '"
         << s.estimators[e].name << "', ";
     g << "'truth.csv' every " << std::max(1, 10 / s.truth_every) << " using 1:" << truth_col[a]
@@ -66,6 +68,8 @@ void drawPlots(const std::string& dir, const Scenario& s, bool allan, double gyr
   }
   g << "unset multiplot\n";
   // errors.png
+  if (has_estimates) {
+  files.push_back("errors.png");
   g << "set output 'errors.png'\nset multiplot layout 2,1 title '" << s.name << ": errors against the truth'\n";
   g << "set ylabel 'tilt error [deg]'\nset logscale y\nset yrange [0.001:*]\nplot ";
   for (size_t e = 0; e < s.estimators.size(); ++e)
@@ -74,7 +78,10 @@ void drawPlots(const std::string& dir, const Scenario& s, bool allan, double gyr
   for (size_t e = 0; e < s.estimators.size(); ++e)
     g << (e ? ", " : "") << "'errors.csv' using 1:" << 3 + 2 * e << " with lines title '" << s.estimators[e].name << "'";
   g << "\nunset multiplot\n";
+  }
   // raw.png
+  if (has_imu) {
+  files.push_back("raw.png");
   g << "set output 'raw.png'\nset multiplot layout 2,1 title '" << s.name
     << ": raw register values (int16) as the firmware read them'\n";
   g << "set ylabel 'gyro [LSB]  (+-" << gyro_fs_dps << " dps)'\nplot 'imu.csv' using 1:2 with lines title 'raw gx', '' using 1:3 "
@@ -83,7 +90,9 @@ void drawPlots(const std::string& dir, const Scenario& s, bool allan, double gyr
   g << "set ylabel 'accel [LSB]  (+-" << accel_fs_g << " g)'\nplot 'imu.csv' using 1:5 with lines title 'raw ax', '' using 1:6 "
     << "with lines title 'raw ay', '' using 1:7 with lines title 'raw az', 32767 with lines dt 2 lc rgb 'red' title "
     << "'int16 limits', -32768 with lines dt 2 lc rgb 'red' notitle\nunset multiplot\n";
+  }
   if (allan) {
+    files.push_back("allan.png");
     const double ng = s.chipError("gyro_noise_dps_rthz"), na = s.chipError("accel_noise_g_rthz");
     g << "set output 'allan.png'\nset multiplot layout 1,2 title '" << s.name
       << ": Allan deviation (overlapping) with the datasheet noise density N / sqrt(tau)'\nset logscale xy\n"
@@ -112,6 +121,7 @@ void drawPlots(const std::string& dir, const Scenario& s, bool allan, double gyr
   std::remove(script.c_str());
   std::remove((dir + "/.plots.log").c_str());
   if (rc != 0) throw std::runtime_error("gnuplot failed (" + std::to_string(rc) + "): " + log);
+  return files;
 }
 
 }  // namespace imubench

@@ -15,6 +15,9 @@ bool writeAllanCsv(const std::string& imu_csv, double odr_hz, const std::string&
 
 // Runs gnuplot in `dir` (which holds truth.csv, estimates.csv, errors.csv, imu.csv and, if `allan`, allan.csv).
 // Throws std::runtime_error if gnuplot fails.
-void drawPlots(const std::string& dir, const Scenario& s, bool allan, double gyro_fs_dps, double accel_fs_g);
+// Without estimates (calibration never finished) angles.png shows the truth alone and errors.png is not drawn; without
+// chip samples (power-down) raw.png is not drawn. Returns the PNG files written.
+std::vector<std::string> drawPlots(const std::string& dir, const Scenario& s, bool allan, double gyro_fs_dps,
+                                   double accel_fs_g, bool has_estimates, bool has_imu);
 
 }  // namespace imubench

@@ -73,9 +73,9 @@ std::string reportMarkdown(const Scenario& s, const SimStats& st, const std::vec
     r << buf << "Means over the last second; Ax, Ay, Az as the firmware converted them (calibrated), the angles from "
                 "`accel_tilt` (choice 1). Expected on the wedge: g·(−sin θ, 0, cos θ).\n\n";
   }
-  if (x.has_plots) {
-    r << "## Plots\n\n![angles](angles.png)\n\n![errors](errors.png)\n\n![raw register values](raw.png)\n\n";
-    if (x.has_allan) r << "![Allan deviation](allan.png)\n\n";
+  if (!x.plots.empty()) {
+    r << "## Plots\n\n";
+    for (const auto& p : x.plots) r << "![" << p.substr(0, p.size() - 4) << "](" << p << ")\n\n";
   }
   r << "## Warnings\n\n";
   if (st.warnings.empty()) r << "None.\n";

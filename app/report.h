@@ -14,7 +14,7 @@ namespace imubench {
 
 struct ReportExtras {
   bool has_allan = false;
-  bool has_plots = false;
+  std::vector<std::string> plots;  // the PNGs drawn
   bool has_video = false;
   // The course's table (wedge): Ax, Ay, Az as the firmware read them (g), accel_tilt's roll/pitch and the truth's.
   bool has_table = false;

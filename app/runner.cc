@@ -447,9 +447,9 @@ RunResult runScenario(const Scenario& s, const RunOptions& o) {
   bool is_static = true;
   for (const auto& seg : s.motion) is_static &= seg.kind == "hold";
   if (s.plots) {
-    extras.has_allan = is_static && writeAllanCsv(dir.file("imu.csv"), res.stats.odr_xl_hz, dir.file("allan.csv"));
-    drawPlots(dir.file(""), s, extras.has_allan, res.stats.gyro_fs_dps, res.stats.accel_fs_g);
-    extras.has_plots = true;
+    extras.has_allan = is_static && imu.rows() > 0 && writeAllanCsv(dir.file("imu.csv"), res.stats.odr_xl_hz, dir.file("allan.csv"));
+    extras.plots = drawPlots(dir.file(""), s, extras.has_allan, res.stats.gyro_fs_dps, res.stats.accel_fs_g,
+                             estimates.rows() > 0, imu.rows() > 0);
   }
   if (s.setup == "wedge" && table_n > 0 && table_imu_n > 0) {
     extras.has_table = true;
