@@ -40,6 +40,11 @@ add_library(imubench_sim STATIC
 target_include_directories(imubench_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(imubench_sim PUBLIC mujoco_imported Eigen3::Eigen)
 
+# --- sim/render: offscreen rendering (OSMesa) and the video pipe; only this library links GL ----------------------------
+add_library(imubench_render STATIC sim/render.cc)
+target_include_directories(imubench_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(imubench_render PUBLIC mujoco_imported PkgConfig::OSMESA)
+
 # --- estimators/: the firmware library (C++14, float only, no dependency on the rest of the repo) -----------------------
 add_library(imubench_firmware STATIC
   estimators/imu_math.cpp
@@ -81,7 +86,8 @@ add_library(imubench_app STATIC
   app/plots.cc
   app/report.cc
   app/runner.cc)
-target_link_libraries(imubench_app PUBLIC imubench_sim imubench_sensors imubench_firmware yaml-cpp nlohmann_json::nlohmann_json)
+target_link_libraries(imubench_app PUBLIC imubench_sim imubench_render imubench_sensors imubench_firmware yaml-cpp
+                      nlohmann_json::nlohmann_json)
 target_compile_definitions(imubench_app PUBLIC IMUBENCH_HOME="${IMUBENCH_HOME}")
 
 add_executable(imubench app/main.cc app/bench.cc)

@@ -18,7 +18,7 @@ using namespace imubench;
 
 namespace {
 
-int cmdRun(const std::string& file, const std::string& out, bool force, const std::vector<std::string>& sets_in,
+int cmdRun(const std::string& file, const std::string& out, bool force, bool no_video, const std::vector<std::string>& sets_in,
            const std::string& seed, const std::string& duration, const std::string& estimators) {
   std::vector<std::string> sets;
   if (!estimators.empty()) sets.push_back("estimators=[" + estimators + "]");  // first: --set may tune them
@@ -29,6 +29,7 @@ int cmdRun(const std::string& file, const std::string& out, bool force, const st
   RunOptions o;
   o.out = out;
   o.force = force;
+  o.video = !no_video;
   const RunResult r = runScenario(s, o);
   for (const auto& w : r.stats.warnings) std::fprintf(stderr, "imubench: warning: %s\n", w.c_str());
   std::printf("%s: %.3f s simulated, %lld physics steps in %.2f s wall (%.0f steps/s)\n", s.name.c_str(), s.duration_s,
@@ -41,6 +42,9 @@ int cmdRun(const std::string& file, const std::string& out, bool force, const st
   std::printf("  estimates.csv  %zu rows (%zu estimators; firmware loop %.0f Hz on %s, calibration done at %.3f s)\n",
               r.estimate_rows, s.estimators.size(), s.loop_hz, s.clock.c_str(), r.stats.calibration_end_s);
   std::printf("  metrics.json, errors.csv%s%s\n", s.plots ? ", plots (PNG)" : "", s.report ? ", report.md" : "");
+  if (r.video_frames)
+    std::printf("  video.mp4      %lld frames %dx%d at %d fps (rendered at %.0f fps)\n", r.video_frames, s.video.width,
+                s.video.height, s.video.fps, r.render_fps);
   std::printf("%-14s %10s %10s %12s\n", "estimator", "tilt RMS", "tilt max", "heading RMS");
   for (const auto& e : r.metrics)
     std::printf("%-14s %9.3f° %9.3f° %11.3f°\n", e.name.c_str(), e.tilt_rms_deg, e.tilt_max_deg, e.heading_rms_deg);
@@ -111,7 +115,7 @@ int main(int argc, char** argv) {
   run->add_option("--set", sets, "Override a scenario key: key.path=value (list items by index: motion.1.for_s=3)");
   run->add_option("--estimators", estimators, "Comma-separated estimators to run (default: the scenario's)");
   run->add_flag("--force", force, "Replace an existing non-empty run directory");
-  run->add_flag("--no-video", no_video, "Skip the video (the renderer is not built yet: no run writes one)");
+  run->add_flag("--no-video", no_video, "Skip the video (no GL context is made)");
 
   std::string replay_in, replay_out, replay_est;
   double replay_rate = 0;
@@ -143,7 +147,7 @@ int main(int argc, char** argv) {
 
   installStopSignals();
   try {
-    if (*run) return cmdRun(file, out, force, sets, seed, duration, estimators);
+    if (*run) return cmdRun(file, out, force, no_video, sets, seed, duration, estimators);
     if (*list) return cmdList(list_dir);
     if (*bench) return runBench(bench_json);
     if (*replay) return cmdReplay(replay_in, replay_rate, replay_est, replay_sets, replay_out, replay_force);

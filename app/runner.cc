@@ -12,6 +12,9 @@
 #include "app/report.h"
 #include "app/run_dir.h"
 #include "app/virtual_bus.h"
+#include "sim/render.h"
+
+#include <unistd.h>
 #include "estimators/calibration.h"
 #include "estimators/lsm6ds3_driver.h"
 #include "sensors/potentiometer.h"
@@ -230,6 +233,7 @@ SimStats simulate(const Scenario& s, const SimHooks& hooks) {
   };
 
   const long long n = std::llround(s.duration_s / s.timestep_s);
+  double next_frame = 0;
   auto on_event = [&](const ChipEvent& ev) {
     if (!ev.gyro && !ev.accel) return;  // a temperature refresh alone
     uint8_t status = 0;
@@ -267,6 +271,12 @@ SimStats simulate(const Scenario& s, const SimHooks& hooks) {
     in.temp_c = sample.temp_c;
     chip.feed(in, on_event);
     firmwareLoop(sample.t, sample.omega_body.norm());
+    if (hooks.frame) {
+      while (sample.t + 1e-9 >= next_frame) {
+        hooks.frame(w, sample);
+        next_frame += 1.0 / hooks.frame_hz;
+      }
+    }
     if ((i & 1023) == 0 && stopRequested()) throw Interrupted("interrupted");
   }
   if (!bus_ok) throw SimError("a bus read of the chip was not acknowledged");
@@ -437,7 +447,110 @@ RunResult runScenario(const Scenario& s, const RunOptions& o) {
     truth.field(t.temp_c, 4);
     truth.endRow();
   };
+  // The video: frames at outputs.video.fps in simulated time, the ghost board posed by one estimator, a HUD like the
+  // rig's LCD. The GL context is made at the first frame, never when the video is off.
+  std::unique_ptr<Renderer> renderer;
+  std::unique_ptr<VideoEncoder> encoder;
+  EstimateRow last_est;
+  bool have_est = false;
+  int16_t last_raw[6] = {};
+  size_t ghost = s.estimators.size(), at_index = s.estimators.size(), ge_index = s.estimators.size();
+  for (size_t k = 0; k < s.estimators.size(); ++k) {
+    if (s.estimators[k].name == s.video.ghost) ghost = k;
+    if (s.estimators[k].name == "accel_tilt") at_index = k;
+    if (s.estimators[k].name == "gyro_euler") ge_index = k;
+  }
+  const long long total_frames = static_cast<long long>(std::ceil(s.duration_s * s.video.fps - 1e-9));
+  const bool tty = ::isatty(STDOUT_FILENO);
+  double render_wall = 0;
+  const bool video = s.video.enabled && o.video;
+  if (video) {
+    hooks.frame_hz = s.video.fps;
+    hooks.frame = [&](World& w, const TruthSample& t) {
+      const auto t0 = std::chrono::steady_clock::now();
+      if (!renderer) {
+        RenderSettings rs;
+        rs.width = s.video.width;
+        rs.height = s.video.height;
+        rs.camera = s.video.track ? "track" : s.video.camera;
+        rs.azimuth_deg = s.video.azimuth_deg;
+        rs.elevation_deg = s.video.elevation_deg;
+        rs.distance_m = s.video.distance_m;
+        rs.high_quality = s.video.quality == "high";
+        renderer = std::make_unique<Renderer>(w.m.get(), rs);
+        encoder = std::make_unique<VideoEncoder>(dir.file("video.mp4"), rs.width, rs.height, s.video.fps);
+      }
+      auto angles = [&](size_t k, char* out, size_t n) {
+        if (!have_est || k >= last_est.q.size()) {
+          std::snprintf(out, n, "-");
+          return;
+        }
+        const ImuQuaternion& q = last_est.q[k];
+        const Euler e = eulerFromQuat(Eigen::Quaterniond(q.w, q.x, q.y, q.z));
+        std::snprintf(out, n, "%+6.1f  %+6.1f", e.roll / kDeg, e.pitch / kDeg);
+      };
+      const Euler te = eulerFromQuat(t.q);
+      char tv[64], av[48], gv[48], fv[48];
+      std::snprintf(tv, sizeof(tv), "%+6.1f  %+6.1f", te.roll / kDeg, te.pitch / kDeg);
+      angles(at_index, av, sizeof(av));
+      angles(ge_index, gv, sizeof(gv));
+      angles(ghost, fv, sizeof(fv));
+      char values[400];
+      std::snprintf(values, sizeof(values), "%.2f s\n%s\n%s\n%s\n%s", t.t, tv, av, gv, fv);
+      const std::string labels = "time\ntrue roll, pitch\naccel\ngyro (Euler)\n" +
+                                 (ghost < s.estimators.size() ? s.estimators[ghost].name + " (ghost)" : std::string("-"));
+      std::string warning;
+      bool gclip = false, aclip = false;
+      for (int k = 0; k < 3; ++k) {
+        gclip |= last_raw[k] == 32767 || last_raw[k] == -32768;
+        aclip |= last_raw[3 + k] == 32767 || last_raw[3 + k] == -32768;
+      }
+      if (gclip || aclip) warning = std::string("SATURATED:") + (gclip ? " gyro" : "") + (aclip ? " accel" : "");
+      double gq[4], gp[3];
+      const bool show_ghost = have_est && ghost < last_est.q.size();
+      if (show_ghost) {
+        const ImuQuaternion& q = last_est.q[ghost];
+        gq[0] = q.w;
+        gq[1] = q.x;
+        gq[2] = q.y;
+        gq[3] = q.z;
+        const int site = mj_name2id(w.m.get(), mjOBJ_SITE, "imu");
+        for (int k = 0; k < 3; ++k) gp[k] = w.d->site_xpos[3 * site + k];
+      }
+      std::vector<unsigned char> rgb;
+      renderer->render(w.m.get(), w.d.get(), show_ghost ? gq : nullptr, gp, labels, values, warning, rgb);
+      encoder->write(rgb);
+      render_wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      if (tty && (encoder->frames() % 10 == 0 || encoder->frames() == total_frames)) {
+        const double fps = encoder->frames() / std::max(render_wall, 1e-9);
+        std::printf("\rvideo: frame %lld/%lld  %.0f fps  ETA %.0f s   ", encoder->frames(), total_frames, fps,
+                    (total_frames - encoder->frames()) / std::max(fps, 1e-9));
+        std::fflush(stdout);
+      }
+    };
+  }
+  auto previous_estimate = hooks.estimate;
+  hooks.estimate = [&](const EstimateRow& r) {
+    previous_estimate(r);
+    last_est = r;
+    have_est = true;
+  };
+  auto previous_imu = hooks.imu;
+  hooks.imu = [&](const ImuRow& r) {
+    previous_imu(r);
+    for (int k = 0; k < 3; ++k) {
+      last_raw[k] = r.raw_g[k];
+      last_raw[3 + k] = r.raw_a[k];
+    }
+  };
   res.stats = simulate(s, hooks);
+  if (encoder) {
+    encoder->close();
+    res.video_frames = encoder->frames();
+    res.render_fps = res.video_frames / std::max(render_wall, 1e-9);
+    if (tty) std::printf("\n");
+  }
+  extras.has_video = res.video_frames > 0;
   truth.close();
   imu.close();
   estimates.close();

@@ -49,6 +49,8 @@ struct SimHooks {
   std::function<void(const TruthSample&)> truth;    // every physics step
   std::function<void(const ImuRow&)> imu;           // every chip output sample
   std::function<void(const EstimateRow&)> estimate; // every firmware loop pass that updated the estimators
+  double frame_hz = 0;                              // > 0: call `frame` at these instants of simulated time
+  std::function<void(World&, const TruthSample&)> frame;
 };
 
 // The virtual chip's parameters for a scenario (chip.*).
@@ -62,6 +64,7 @@ SimStats simulate(const Scenario& s, const std::function<void(const TruthSample&
 struct RunOptions {
   std::string out;     // run directory; empty: runs/<name>-<UTC timestamp> under the current directory
   bool force = false;  // replace an existing non-empty directory
+  bool video = true;   // false (--no-video): no video.mp4 and no GL context, whatever the scenario says
 };
 
 struct RunResult {
@@ -71,6 +74,8 @@ struct RunResult {
   size_t imu_rows = 0;
   size_t estimate_rows = 0;
   std::vector<EstimatorMetrics> metrics;
+  long long video_frames = 0;
+  double render_fps = 0;  // frames rendered (and encoded) per second of wall time
 };
 
 // Writes scenario.yaml, truth.csv and imu.csv into a run directory that appears only when complete.

@@ -6,7 +6,7 @@
     <light name="key" pos="0.3 -0.4 0.8" dir="-0.3 0.4 -0.8" diffuse="0.8 0.8 0.8" castshadow="true"/>
     <light name="fill" pos="-0.4 0.3 0.6" dir="0.4 -0.3 -0.6" diffuse="0.3 0.3 0.3" castshadow="false"/>
     <geom name="table" type="plane" size="0.5 0.5 0.01" material="table"/>
-    <camera name="front" pos="0.22 -0.22 0.22" xyaxes="0.71 0.71 0 -0.40 0.40 0.82"/>
+    <camera name="front" pos="0.13 -0.13 0.16" xyaxes="0.71 0.71 0 -0.45 0.45 0.77"/>
     <camera name="top" pos="0 0 0.40" xyaxes="1 0 0 0 1 0"/>
     <body name="motor" pos="0 0 0">
       <geom class="part" type="box" size="0.040 0.040 0.003" pos="0 0 0.003" material="pla_black"/>

@@ -7,7 +7,7 @@
     <light name="key" pos="0.3 -0.4 0.8" dir="-0.3 0.4 -0.8" diffuse="0.8 0.8 0.8" castshadow="true"/>
     <light name="fill" pos="-0.4 0.3 0.6" dir="0.4 -0.3 -0.6" diffuse="0.3 0.3 0.3" castshadow="false"/>
     <geom name="table" type="plane" size="0.6 0.6 0.01" material="table"/>
-    <camera name="front" pos="0.22 -0.22 0.18" xyaxes="0.71 0.71 0 -0.36 0.36 0.86"/>
+    <camera name="front" pos="0.11 -0.11 0.09" xyaxes="0.71 0.71 0 -0.36 0.36 0.86"/>
     <camera name="top" pos="0 0 0.35" xyaxes="1 0 0 0 1 0"/>
     <body name="carriage_x" pos="0 0 0">
       <inertial pos="0 0 0" mass="0.005" diaginertia="1e-7 1e-7 1e-7"/>

@@ -8,7 +8,8 @@ add_executable(imubench_tests
   test_registers.cc
   test_chip.cc
   test_driver.cc
-  test_estimators.cc)
+  test_estimators.cc
+  test_render.cc)
 target_link_libraries(imubench_tests PRIVATE imubench_app GTest::gtest_main)
 gtest_discover_tests(imubench_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "IMUBENCH_HOME=${PROJECT_SOURCE_DIR}")
 

@@ -66,6 +66,27 @@ check "time going back named" grep -q "back.csv:3:1 (t_s): time does not increas
 check "unknown estimator exits 2" test $? -eq 2
 check "unknown estimator listed" grep -q "unknown estimator 'nosuch'" "$tmp/err"
 
+# Video, plots, report: a 2 s run at 10 fps gives a 2 s MP4 of 20 frames at the configured size; the PNGs decode.
+"$bin" run "$src/scenarios/rig_sweep.yaml" --out "$tmp/vid" --duration 2 --set outputs.video.fps=10 \
+  --set outputs.video.width=320 --set outputs.video.height=240 --set firmware.calibration_samples=100 >/dev/null 2>&1
+check "video run exits 0" test $? -eq 0
+probe="$(ffprobe -v error -select_streams v:0 -count_frames -show_entries stream=width,height,nb_read_frames,codec_name,pix_fmt -show_entries format=duration -of default=nw=1 "$tmp/vid/video.mp4" 2>&1)"
+check "video is H.264" grep -q '^codec_name=h264$' <<<"$probe"
+check "video is yuv420p" grep -q '^pix_fmt=yuv420p$' <<<"$probe"
+check "video is 320x240" bash -c "grep -q '^width=320$' <<<'$probe' && grep -q '^height=240$' <<<'$probe'"
+check "video has 20 frames" grep -q '^nb_read_frames=20$' <<<"$probe"
+check "video lasts 2 s" grep -q '^duration=2.0' <<<"$probe"
+for png in angles errors raw; do
+  check "$png.png decodes" bash -c "ffprobe -v error -show_entries stream=codec_name -of csv=p=0 '$tmp/vid/$png.png' | grep -q png"
+done
+check "report has the metrics table" grep -q '^| estimator | tilt RMS' "$tmp/vid/report.md"
+check "report shows the plots" grep -q '!\[angles\](angles.png)' "$tmp/vid/report.md"
+check "metrics.json names every estimator" grep -q '"adaptive": {' "$tmp/vid/metrics.json"
+"$bin" run "$src/scenarios/rig_sweep.yaml" --out "$tmp/novid" --duration 1 --no-video >/dev/null 2>&1
+check "--no-video writes no MP4" test ! -e "$tmp/novid/video.mp4"
+"$bin" run "$src/scenarios/static_flat.yaml" --out "$tmp/allan" --duration 30 --set motion.0.hold_s=30 --no-video >/dev/null 2>&1
+check "static run draws allan.png" bash -c "ffprobe -v error -show_entries stream=codec_name -of csv=p=0 '$tmp/allan/allan.png' | grep -q png"
+
 # An existing non-empty --out is refused unless --force.
 "$bin" run "$src/scenarios/spin_36dps.yaml" --out "$tmp/spin" --duration 0.1 >/dev/null 2>"$tmp/err"
 check "existing --out refused with 2" test $? -eq 2
