@@ -487,17 +487,17 @@ RunResult runScenario(const Scenario& s, const RunOptions& o) {
         }
         const ImuQuaternion& q = last_est.q[k];
         const Euler e = eulerFromQuat(Eigen::Quaterniond(q.w, q.x, q.y, q.z));
-        std::snprintf(out, n, "%+6.1f  %+6.1f", e.roll / kDeg, e.pitch / kDeg);
+        std::snprintf(out, n, "%+6.1f  %+6.1f  %+7.1f", e.roll / kDeg, e.pitch / kDeg, e.yaw / kDeg);
       };
       const Euler te = eulerFromQuat(t.q);
       char tv[64], av[48], gv[48], fv[48];
-      std::snprintf(tv, sizeof(tv), "%+6.1f  %+6.1f", te.roll / kDeg, te.pitch / kDeg);
+      std::snprintf(tv, sizeof(tv), "%+6.1f  %+6.1f  %+7.1f", te.roll / kDeg, te.pitch / kDeg, te.yaw / kDeg);
       angles(at_index, av, sizeof(av));
       angles(ge_index, gv, sizeof(gv));
       angles(ghost, fv, sizeof(fv));
       char values[400];
       std::snprintf(values, sizeof(values), "%.2f s\n%s\n%s\n%s\n%s", t.t, tv, av, gv, fv);
-      const std::string labels = "time\ntrue roll, pitch\naccel\ngyro (Euler)\n" +
+      const std::string labels = "time\ntrue roll, pitch, yaw\naccel\ngyro (Euler)\n" +
                                  (ghost < s.estimators.size() ? s.estimators[ghost].name + " (ghost)" : std::string("-"));
       std::string warning;
       bool gclip = false, aclip = false;
