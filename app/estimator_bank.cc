@@ -47,7 +47,8 @@ const std::vector<EstimatorInfo>& estimatorCatalogue() {
         {"rest_time_s", 1, 0, 100, false, false, "rest: held this long"},
         {"reject_norm_g", 0.1, 0, 10, false, false, "reject |accel| further than this from 1 g"},
         {"reject_angle_deg", 10, 0, 180, false, false, "reject accel directions further than this from the estimate"},
-        {"recovery_time_s", 3, 0, 1000, false, false, "after rejecting this long, trust the accelerometer again"}}},
+        {"recovery_time_s", 3, 0, 1000, false, false, "after rejecting this long, trust the accelerometer again"},
+        {"min_correction_dps", 1, 0, 100, false, false, "constant-rate part of the tilt correction"}}},
   };
   return cat;
 }
@@ -158,6 +159,7 @@ EstimatorBank::EstimatorBank(const std::vector<EstimatorSpec>& specs, double loo
       st.rejectNormG = f("reject_norm_g");
       st.rejectAngleDeg = f("reject_angle_deg");
       st.recoveryTime = f("recovery_time_s");
+      st.minCorrectionDps = f("min_correction_dps");
       adaptiveAhrsInit(&s->adaptive, &st);
       s->kind = 11;
     } else {

@@ -88,10 +88,10 @@ int cmdList(const std::string& dir) {
   for (const auto& f : files) {
     try {
       const Scenario s = loadScenario(f.string());
-      std::printf("%-22s %-12s %7.1f s  %s\n", f.filename().string().c_str(), s.setup.c_str(), s.duration_s,
+      std::printf("%-26s %-12s %7.1f s  %s\n", f.filename().string().c_str(), s.setup.c_str(), s.duration_s,
                   s.description.c_str());
     } catch (const ScenarioError& e) {
-      std::printf("%-22s INVALID: %s\n", f.filename().string().c_str(), e.what());
+      std::printf("%-26s INVALID: %s\n", f.filename().string().c_str(), e.what());
       ++bad;
     }
   }

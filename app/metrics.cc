@@ -22,10 +22,14 @@ AttitudeError attitudeError(const Eigen::Quaterniond& est, const Eigen::Quaterni
 
 MetricsAccumulator::MetricsAccumulator(const std::vector<std::string>& names) : names_(names), sums_(names.size()) {}
 
-void MetricsAccumulator::add(size_t i, const Eigen::Quaterniond& est, const Eigen::Quaterniond& truth, AttitudeError* out) {
+void MetricsAccumulator::add(size_t i, double t, const Eigen::Quaterniond& est, const Eigen::Quaterniond& truth,
+                             AttitudeError* out) {
   Sums& s = sums_[i];
+  if (s.n == 0 && s.nan == 0) s.first_t = t;
+  s.last_t = t;
   if (!est.coeffs().allFinite() || est.norm() < 1e-9) {
     ++s.nan;
+    s.last_bad_t = t;
     if (out) *out = AttitudeError{NAN, NAN, NAN, NAN, NAN, NAN};
     return;
   }
@@ -38,6 +42,7 @@ void MetricsAccumulator::add(size_t i, const Eigen::Quaterniond& est, const Eige
   s.pitch2 += e.pitch * e.pitch;
   s.yaw2 += e.yaw * e.yaw;
   s.final_tilt = e.tilt;
+  if (e.tilt >= 1.0) s.last_bad_t = t;
   ++s.n;
   if (out) *out = e;
 }
@@ -60,6 +65,7 @@ std::vector<EstimatorMetrics> MetricsAccumulator::result() const {
       m.pitch_rms_deg = std::sqrt(s.pitch2 / n);
       m.yaw_rms_deg = std::sqrt(s.yaw2 / n);
       m.final_tilt_deg = s.final_tilt;
+      m.converge_s = s.last_bad_t < 0 ? 0 : (s.last_bad_t >= s.last_t ? -1 : s.last_bad_t - s.first_t);
     }
     out.push_back(m);
   }

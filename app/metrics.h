@@ -22,19 +22,21 @@ struct EstimatorMetrics {
   double roll_rms_deg = 0, pitch_rms_deg = 0, yaw_rms_deg = 0, final_tilt_deg = 0;
   long long nan_count = 0;
   long long samples = 0;
+  double converge_s = -1;  // from the first scored estimate until the tilt error stays below 1 deg (-1: it never does)
 };
 
 class MetricsAccumulator {
  public:
   explicit MetricsAccumulator(const std::vector<std::string>& names);
   // One estimate of estimator i against the truth; a non-finite estimate counts as NaN and is not scored.
-  void add(size_t i, const Eigen::Quaterniond& est, const Eigen::Quaterniond& truth, AttitudeError* out = nullptr);
+  void add(size_t i, double t, const Eigen::Quaterniond& est, const Eigen::Quaterniond& truth, AttitudeError* out = nullptr);
   std::vector<EstimatorMetrics> result() const;
 
  private:
   struct Sums {
     double tilt2 = 0, tilt_max = 0, total2 = 0, heading2 = 0, roll2 = 0, pitch2 = 0, yaw2 = 0, final_tilt = 0;
     long long n = 0, nan = 0;
+    double first_t = 0, last_bad_t = -1, last_t = 0;
   };
   std::vector<std::string> names_;
   std::vector<Sums> sums_;

@@ -25,6 +25,7 @@ std::string metricsJson(const Scenario& s, const std::vector<EstimatorMetrics>& 
     o["yaw_rms_deg"] = r(e.yaw_rms_deg);
     o["final_tilt_deg"] = r(e.final_tilt_deg);
     o["nan_count"] = e.nan_count;
+    o["converge_s"] = r(e.converge_s);
     o["samples"] = e.samples;
     j["estimators"][e.name] = o;
   }
@@ -56,22 +57,31 @@ std::string reportMarkdown(const Scenario& s, const SimStats& st, const std::vec
   }
   r << "## Metrics (after calibration, against the truth)\n\n"
     << "| estimator | tilt RMS [°] | tilt max [°] | heading RMS [°] | total RMS [°] | roll RMS [°] | pitch RMS [°] | "
-       "yaw RMS [°] | final tilt [°] | NaN |\n|---|---|---|---|---|---|---|---|---|---|\n";
+       "yaw RMS [°] | final tilt [°] | converged [s] | NaN |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& e : m) {
-    std::snprintf(buf, sizeof(buf), "| `%s` | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %lld |\n",
+    char conv[32];
+    if (e.converge_s < 0)
+      std::snprintf(conv, sizeof(conv), "never");
+    else
+      std::snprintf(conv, sizeof(conv), "%.2f", e.converge_s);
+    std::snprintf(buf, sizeof(buf), "| `%s` | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %s | %lld |\n",
                   e.name.c_str(), e.tilt_rms_deg, e.tilt_max_deg, e.heading_rms_deg, e.total_rms_deg, e.roll_rms_deg,
-                  e.pitch_rms_deg, e.yaw_rms_deg, e.final_tilt_deg, e.nan_count);
+                  e.pitch_rms_deg, e.yaw_rms_deg, e.final_tilt_deg, conv, e.nan_count);
     r << buf;
   }
-  r << "\nTilt: angle between the true and estimated gravity directions; heading: rotation about the vertical; total: "
+  r << "\nConverged: time after calibration until the tilt error stays below 1°. Tilt: angle between the true and estimated gravity directions; heading: rotation about the vertical; total: "
        "the whole attitude error. Roll, pitch, yaw: course convention R = Rz(yaw) Rx(roll) Ry(pitch).\n\n";
-  if (x.has_table) {
-    r << "## The course's verification table (§5.1, §8.5.1)\n\n| position | Ax [g] | Ay [g] | Az [g] | ROULIS acc [°] | "
-         "TANGAGE acc [°] | ROULIS true [°] | TANGAGE true [°] |\n|---|---|---|---|---|---|---|---|\n";
-    std::snprintf(buf, sizeof(buf), "| wedge %d° | %.3f | %.3f | %.3f | %.2f | %.2f | %.2f | %.2f |\n\n", s.wedge_deg,
-                  x.table[0], x.table[1], x.table[2], x.table[3], x.table[4], x.table[5], x.table[6]);
-    r << buf << "Means over the last second; Ax, Ay, Az as the firmware converted them (calibrated), the angles from "
-                "`accel_tilt` (choice 1). Expected on the wedge: g·(−sin θ, 0, cos θ).\n\n";
+  if (!x.table.empty()) {
+    r << "## The course's verification table (§5.1, §8.5.1)\n\n| position (true roll, pitch) | Ax [g] | Ay [g] | Az [g] | "
+         "ROULIS acc [°] | TANGAGE acc [°] |\n|---|---|---|---|---|---|\n";
+    for (const auto& row : x.table) {
+      std::snprintf(buf, sizeof(buf), "| %+.1f°, %+.1f° | %.3f | %.3f | %.3f | %.2f | %.2f |\n", row.v[5], row.v[6],
+                    row.v[0], row.v[1], row.v[2], row.v[3], row.v[4]);
+      r << buf;
+    }
+    r << "\nOne row per hold of at least 2 s: means over its last second. Ax, Ay, Az as the driver converted the raw values "
+         "(before calibration), ROULIS/TANGAGE from `accel_tilt` (choice 1, after calibration). Expected: g·(−cos φ sin θ, "
+         "sin φ, cos φ cos θ); on a wedge of angle θ, g·(−sin θ, 0, cos θ).\n\n";
   }
   if (!x.plots.empty()) {
     r << "## Plots\n\n";

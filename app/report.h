@@ -16,9 +16,12 @@ struct ReportExtras {
   bool has_allan = false;
   std::vector<std::string> plots;  // the PNGs drawn
   bool has_video = false;
-  // The course's table (wedge): Ax, Ay, Az as the firmware read them (g), accel_tilt's roll/pitch and the truth's.
-  bool has_table = false;
-  double table[7] = {};  // ax, ay, az, roll_acc, pitch_acc, roll_true, pitch_true
+  // The course's verification table: one row per hold of at least 2 s, means over its last second of Ax, Ay, Az as the
+  // driver converted them (g), accel_tilt's roll/pitch and the truth's (deg).
+  struct TableRow {
+    double v[7] = {};  // ax, ay, az, roll_acc, pitch_acc, roll_true, pitch_true
+  };
+  std::vector<TableRow> table;
 };
 
 std::string reportMarkdown(const Scenario& s, const SimStats& st, const std::vector<EstimatorMetrics>& m,

@@ -162,6 +162,9 @@ SimStats simulate(const Scenario& s, const SimHooks& hooks) {
   const ImuBus bus = vbus.bus();
   const Lsm6ds3Settings settings = firmwareSettings(s);
   Lsm6ds3 dev;
+  // setup(): begin() at firmware.boot_s (the board's reset and bootloader; until then the chip is in power-down).
+  bool booted = false;
+  auto boot = [&]() {
   const Lsm6ds3Result begun = lsm6ds3Begin(&dev, &bus, &settings);
   if (begun == LSM6DS3_ERROR_BUS) {
     char msg[200];
@@ -171,6 +174,9 @@ SimStats simulate(const Scenario& s, const SimHooks& hooks) {
     throw ScenarioError(msg);
   }
   if (begun != LSM6DS3_OK) throw SimError("lsm6ds3Begin() failed: WHO_AM_I " + std::to_string(dev.whoAmI));
+  booted = true;
+  };
+  if (s.boot_s <= 0) boot();
   const bool rig = s.setup == "rig";
   bool bus_ok = true;
   Potentiometer pot_roll(PotentiometerParams::rigRoll(), s.seed, "roll");
@@ -193,7 +199,17 @@ SimStats simulate(const Scenario& s, const SimHooks& hooks) {
   long long cal_rate_n = 0;
   TruthSample sample;
   ImuRow row;
+  double busy_until = 0;  // the loop is still busy with its previous pass (firmware.loop_cost_us)
   auto firmwareLoop = [&](double t, double true_rate) {
+    if (!booted) {
+      if (t + 1e-9 < s.boot_s) return;
+      boot();
+      loop_t0 = static_cast<uint32_t>(std::floor(t * 1000.0 + 1e-6));
+      if (s.clock == "micros") loop_t0 = 4u * static_cast<uint32_t>(std::floor(t * 250000.0 + 1e-6));
+      loop_t0_exact = t;
+      return;
+    }
+    if (t + 1e-9 < busy_until) return;
     float dt = 0;
     if (s.clock == "exact") {
       if (t - loop_t0_exact < 1.0 / s.loop_hz - 1e-9) return;
@@ -212,6 +228,7 @@ SimStats simulate(const Scenario& s, const SimHooks& hooks) {
       dt = static_cast<float>(elapsed) / 1000000.0f;
       loop_t0 = now;
     }
+    busy_until = t + s.loop_cost_us * 1e-6;
     int16_t g[3], a[3];
     bus_ok &= lsm6ds3ReadGyroRaw(&dev, g) == LSM6DS3_OK;
     bus_ok &= lsm6ds3ReadAccelRaw(&dev, a) == LSM6DS3_OK;
@@ -374,9 +391,24 @@ RunResult runScenario(const Scenario& s, const RunOptions& o) {
   MetricsAccumulator metrics(names);
   // The course's table on the wedge: means over the last second.
   ReportExtras extras;
-  double table_sum[7] = {};
-  long long table_n = 0, table_imu_n = 0;
-  double imu_sum[3] = {};
+  struct Window {
+    double t0, t1;
+    double sum[7] = {};
+    long long n_imu = 0, n_est = 0;
+  };
+  std::vector<Window> windows;
+  {
+    double t = 0;
+    for (const auto& seg : s.motion) {
+      t += seg.duration_s;
+      if (seg.kind == "hold" && seg.duration_s >= 2 && t <= s.duration_s + 1e-9) windows.push_back({t - 1.0, t});
+    }
+  }
+  auto windowAt = [&](double t) -> Window* {
+    for (auto& w : windows)
+      if (t >= w.t0 && t < w.t1) return &w;
+    return nullptr;
+  };
   size_t accel_tilt_index = s.estimators.size();
   for (size_t k = 0; k < s.estimators.size(); ++k)
     if (s.estimators[k].name == "accel_tilt") accel_tilt_index = k;
@@ -385,9 +417,9 @@ RunResult runScenario(const Scenario& s, const RunOptions& o) {
   RunResult res;
   SimHooks hooks;
   hooks.imu = [&](const ImuRow& r) {
-    if (r.t > s.duration_s - 1.0) {
-      for (int k = 0; k < 3; ++k) imu_sum[k] += r.a_g[k];
-      ++table_imu_n;
+    if (Window* w = windowAt(r.t)) {
+      for (int k = 0; k < 3; ++k) w->sum[k] += r.a_g[k];
+      ++w->n_imu;
     }
     imu.field(r.t, 6);
     for (int k = 0; k < 3; ++k) imu.field(static_cast<long long>(r.raw_g[k]));
@@ -410,19 +442,20 @@ RunResult runScenario(const Scenario& s, const RunOptions& o) {
     errors.field(r.t, 6);
     for (size_t k = 0; k < r.q.size(); ++k) {
       AttitudeError e;
-      metrics.add(k, Eigen::Quaterniond(r.q[k].w, r.q[k].x, r.q[k].y, r.q[k].z), r.truth.q, &e);
+      metrics.add(k, r.t, Eigen::Quaterniond(r.q[k].w, r.q[k].x, r.q[k].y, r.q[k].z), r.truth.q, &e);
       errors.field(e.tilt, 4);
       errors.field(e.heading, 4);
     }
     errors.endRow();
-    if (r.t > s.duration_s - 1.0 && accel_tilt_index < r.q.size()) {
+    Window* w = windowAt(r.t);
+    if (w && accel_tilt_index < r.q.size()) {
       const ImuQuaternion& q = r.q[accel_tilt_index];
       const Euler ea = eulerFromQuat(Eigen::Quaterniond(q.w, q.x, q.y, q.z)), et = eulerFromQuat(r.truth.q);
-      table_sum[3] += ea.roll / kDeg;
-      table_sum[4] += ea.pitch / kDeg;
-      table_sum[5] += et.roll / kDeg;
-      table_sum[6] += et.pitch / kDeg;
-      ++table_n;
+      w->sum[3] += ea.roll / kDeg;
+      w->sum[4] += ea.pitch / kDeg;
+      w->sum[5] += et.roll / kDeg;
+      w->sum[6] += et.pitch / kDeg;
+      ++w->n_est;
     }
   };
   hooks.truth = [&](const TruthSample& t) {
@@ -564,10 +597,12 @@ RunResult runScenario(const Scenario& s, const RunOptions& o) {
     extras.plots = drawPlots(dir.file(""), s, extras.has_allan, res.stats.gyro_fs_dps, res.stats.accel_fs_g,
                              estimates.rows() > 0, imu.rows() > 0);
   }
-  if (s.setup == "wedge" && table_n > 0 && table_imu_n > 0) {
-    extras.has_table = true;
-    for (int k = 0; k < 3; ++k) extras.table[k] = imu_sum[k] / table_imu_n;
-    for (int k = 3; k < 7; ++k) extras.table[k] = table_sum[k] / table_n;
+  for (const auto& w : windows) {
+    if (w.n_imu == 0 || w.n_est == 0) continue;  // before calibration ended
+    ReportExtras::TableRow row;
+    for (int k = 0; k < 3; ++k) row.v[k] = w.sum[k] / w.n_imu;
+    for (int k = 3; k < 7; ++k) row.v[k] = w.sum[k] / w.n_est;
+    extras.table.push_back(row);
   }
   if (s.report) writeText(dir.file("report.md"), reportMarkdown(s, res.stats, m, extras));
   res.metrics = m;

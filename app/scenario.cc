@@ -392,7 +392,10 @@ void parseChip(const Ctx& c, const YAML::Node& n, Scenario& s) {
 void parseFirmware(const Ctx& c, const YAML::Node& n, Scenario& s) {
   requireMap(c, n, "firmware");
   checkKeys(c, n, "firmware",
-            {"preset", "address", "registers", "loop_hz", "clock", "calibration_samples", "calibrate_accel"});
+            {"preset", "address", "registers", "loop_hz", "clock", "calibration_samples", "calibrate_accel",
+             "loop_cost_us", "boot_s"});
+  if (n["boot_s"]) s.boot_s = asNumber(c, n["boot_s"], "firmware.boot_s", 0, 3600);
+  if (n["loop_cost_us"]) s.loop_cost_us = asNumber(c, n["loop_cost_us"], "firmware.loop_cost_us", 0, 1e6);
   if (const YAML::Node ca = n["calibrate_accel"]) {
     if (!ca.IsScalar() || !YAML::convert<bool>::decode(ca, s.calibrate_accel))
       fail(c, ca, "firmware.calibrate_accel", "expected true or false, got " + describe(ca));
@@ -793,6 +796,8 @@ std::string toYaml(const Scenario& s) {
   e << YAML::Key << "clock" << YAML::Value << s.clock;
   e << YAML::Key << "calibration_samples" << YAML::Value << s.calibration_samples;
   e << YAML::Key << "calibrate_accel" << YAML::Value << s.calibrate_accel;
+  e << YAML::Key << "loop_cost_us" << YAML::Value << s.loop_cost_us;
+  e << YAML::Key << "boot_s" << YAML::Value << s.boot_s;
   e << YAML::EndMap;
   e << YAML::Key << "estimators" << YAML::Value << YAML::BeginMap;
   for (const auto& est : s.estimators) {

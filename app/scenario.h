@@ -94,6 +94,8 @@ struct Scenario {
   std::string clock = "millis";         // millis | micros | exact: how the loop measures its period
   int calibration_samples = 500;        // at rest, at the start (0: none)
   bool calibrate_accel = true;          // false: gyro offsets only (a board that starts tilted, e.g. on a wedge)
+  double boot_s = 0;                    // when setup() runs (begin(), then the loop); the chip is off before
+  double loop_cost_us = 0;              // CPU time of one loop pass (Serial prints...): the next check waits for it
   // estimators: which run, with every parameter (defaults filled in).
   std::vector<EstimatorSpec> estimators;
 

@@ -3,7 +3,7 @@
 
 #include "quaternion_filters.h"
 
-const AdaptiveAhrsSettings adaptiveAhrsDefaultSettings = {1.0f, 1.0f, 0.002f, 2.0f, 0.03f, 1.0f, 0.1f, 10.0f, 3.0f};
+const AdaptiveAhrsSettings adaptiveAhrsDefaultSettings = {1.0f, 1.0f, 0.002f, 2.0f, 0.03f, 1.0f, 0.1f, 10.0f, 3.0f, 1.0f};
 
 void adaptiveAhrsInit(AdaptiveAhrs *f, const AdaptiveAhrsSettings *s) {
     f->settings = *s;
@@ -66,9 +66,11 @@ void adaptiveAhrsUpdate(AdaptiveAhrs *f, ImuVector g, ImuVector a, float dt) {
         if (!f->rejecting) {
             float kp = 1.0f / s->tauAcc;
             if (f->recovering) kp *= 10.0f;
-            w.x += kp * e.x;
-            w.y += kp * e.y;
-            w.z += kp * e.z;
+            const float en = imuVectorNorm(e);
+            const float kc = en > 1e-9f ? s->minCorrectionDps * IMU_DEG_TO_RAD / en : 0.0f;
+            w.x += (kp + kc) * e.x;
+            w.y += (kp + kc) * e.y;
+            w.z += (kp + kc) * e.z;
             if (!f->atRest && !f->recovering) {
                 f->bias.x -= s->biasGainMotion * e.x * dt;
                 f->bias.y -= s->biasGainMotion * e.y * dt;

@@ -28,6 +28,8 @@ typedef struct AdaptiveAhrsSettings {
     float rejectNormG;        /* reject accelerometer readings whose norm differs from 1 g by more [g]: 0.1 */
     float rejectAngleDeg;     /* ... or whose direction is further from the estimate [deg]: 10 */
     float recoveryTime;       /* after rejecting this long, trust the accelerometer again [s]: 3 */
+    float minCorrectionDps;   /* a constant-rate part of the correction [deg/s]: 1 (small errors still get pulled in, as
+                                 Madgwick's normalised step does, so a gyro's cross-axis leak cannot park the tilt) */
 } AdaptiveAhrsSettings;
 
 extern const AdaptiveAhrsSettings adaptiveAhrsDefaultSettings;

@@ -1,7 +1,10 @@
 name: static_flat
-description: Board flat on the table at rest, course §5.1 and §10.5 (what every estimator does when nothing moves).
-duration_s: 60
+description: Board flat on the table at rest for 10 minutes (course §10.5, stability over time); gyro integrals drift, fused filters must not.
+duration_s: 600
 seed: 1
 setup: table
 motion:
-  - { hold_s: 60 }
+  - { hold_s: 600 }
+outputs:
+  truth_every: 10      # 100 Hz truth: 60,000 rows instead of 600,000
+  video: false         # nothing moves

@@ -9,9 +9,10 @@ add_executable(imubench_tests
   test_chip.cc
   test_driver.cc
   test_estimators.cc
-  test_render.cc)
+  test_render.cc
+  test_accuracy.cc)
 target_link_libraries(imubench_tests PRIVATE imubench_app GTest::gtest_main)
-gtest_discover_tests(imubench_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "IMUBENCH_HOME=${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(imubench_tests DISCOVERY_TIMEOUT 120 PROPERTIES ENVIRONMENT "IMUBENCH_HOME=${PROJECT_SOURCE_DIR}")
 
 # The CLI as a user meets it: exit codes, messages, the run directory.
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:imubench> ${PROJECT_SOURCE_DIR})

@@ -1,0 +1,9 @@
+name: shake
+description: Vigorous shaking along X on the table (course §5.1), 5 Hz, 3 cm, peaks of 3 g - nothing clips at the library's +-16 g; with CTRL1_XL 0x60 (+-2 g) it does.
+duration_s: 10
+seed: 1
+setup: table
+motion:
+  - { hold_s: 3 }
+  - { sine: { x_m: 0.03 }, freq_hz: 5, for_s: 5 }
+  - { hold_s: 2 }
