@@ -85,8 +85,10 @@ add_library(imubench_app STATIC
   app/metrics.cc
   app/plots.cc
   app/report.cc
+  app/batch.cc
   app/runner.cc)
-target_link_libraries(imubench_app PUBLIC imubench_sim imubench_render imubench_sensors imubench_firmware yaml-cpp
+find_package(Threads REQUIRED)
+target_link_libraries(imubench_app PUBLIC Threads::Threads imubench_sim imubench_render imubench_sensors imubench_firmware yaml-cpp
                       nlohmann_json::nlohmann_json)
 target_compile_definitions(imubench_app PUBLIC IMUBENCH_HOME="${IMUBENCH_HOME}")
 

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "app/batch.h"
 #include "app/bench.h"
 #include "app/replay.h"
 #include "app/run_dir.h"
@@ -134,6 +135,23 @@ int main(int argc, char** argv) {
   CLI::App* bench = app.add_subcommand("bench", "Performance figures: firmware cycles on the ATmega328p (simavr)");
   bench->add_option("--json", bench_json, "Also write the figures as JSON");
 
+  SweepOptions sw;
+  CLI::App* sweep = app.add_subcommand("sweep", "Run a parameter grid over seeds in parallel; sweep.csv, sweep.png, best value");
+  sweep->add_option("scenario", sw.scenario, "Scenario file")->required();
+  sweep->add_option("--param", sw.param, "key.path=lo:hi:n (e.g. estimators.complementary.alpha=0.90:0.999:20)")->required();
+  sweep->add_option("--seeds", sw.seeds, "Seeds per value (1..N)");
+  sweep->add_option("--jobs", sw.jobs, "Parallel runs (default: all cores)");
+  sweep->add_option("--metric", sw.metric, "tilt_rms_deg (default), tilt_max_deg, heading_rms_deg, total_rms_deg, final_tilt_deg");
+  sweep->add_option("--out", sw.out, "Output directory (default runs/sweep-<name>-<UTC timestamp>)");
+  sweep->add_flag("--force", sw.force, "Replace an existing non-empty output directory");
+
+  CatalogueOptions cat;
+  cat.dir = imubenchHome() + "/scenarios";
+  CLI::App* report_all = app.add_subcommand("report-all", "Run the whole catalogue: estimator x scenario tilt RMS table");
+  report_all->add_option("--dir", cat.dir, "Scenario folder");
+  report_all->add_option("--jobs", cat.jobs, "Parallel runs (default: all cores)");
+  report_all->add_option("--out", cat.out, "Also write the Markdown table to this file");
+
   std::string list_dir = imubenchHome() + "/scenarios";
   CLI::App* list = app.add_subcommand("list", "List the scenarios with their descriptions");
   list->add_option("--dir", list_dir, "Scenario folder");
@@ -150,6 +168,8 @@ int main(int argc, char** argv) {
     if (*run) return cmdRun(file, out, force, no_video, sets, seed, duration, estimators);
     if (*list) return cmdList(list_dir);
     if (*bench) return runBench(bench_json);
+    if (*sweep) return runSweep(sw);
+    if (*report_all) return runCatalogue(cat);
     if (*replay) return cmdReplay(replay_in, replay_rate, replay_est, replay_sets, replay_out, replay_force);
   } catch (const ScenarioError& e) {
     std::fprintf(stderr, "imubench: %s\n", e.what());

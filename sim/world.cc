@@ -51,7 +51,11 @@ World loadWorld(const std::string& model_path) {
   World w;
   w.model_path = model_path;
   char error[1024] = "";
-  w.m.reset(mj_loadXML(model_path.c_str(), nullptr, error, sizeof(error)));
+  {
+    static std::mutex load_mutex;  // MuJoCo's XML parser is not documented as thread-safe: one load at a time
+    std::lock_guard<std::mutex> lock(load_mutex);
+    w.m.reset(mj_loadXML(model_path.c_str(), nullptr, error, sizeof(error)));
+  }
   if (!w.m) {
     std::string msg = error;  // MuJoCo's message spans lines; keep one
     for (auto& ch : msg)

@@ -87,6 +87,19 @@ check "--no-video writes no MP4" test ! -e "$tmp/novid/video.mp4"
 "$bin" run "$src/scenarios/static_flat.yaml" --out "$tmp/allan" --duration 30 --set motion.0.hold_s=30 --no-video >/dev/null 2>&1
 check "static run draws allan.png" bash -c "ffprobe -v error -show_entries stream=codec_name -of csv=p=0 '$tmp/allan/allan.png' | grep -q png"
 
+# Sweep: the same grid gives the same bytes whatever --jobs; the PNG decodes; the best value is printed.
+"$bin" sweep "$src/scenarios/spin_36dps.yaml" --param estimators.complementary.cutoff_hz=0.1:1:3 --seeds 2 --jobs 1 --out "$tmp/sw1" >"$tmp/sw1.out" 2>&1
+check "sweep exits 0" test $? -eq 0
+"$bin" sweep "$src/scenarios/spin_36dps.yaml" --param estimators.complementary.cutoff_hz=0.1:1:3 --seeds 2 --jobs 2 --out "$tmp/sw2" >/dev/null 2>&1
+check "sweep: same bytes with 1 or 2 jobs" cmp -s "$tmp/sw1/sweep.csv" "$tmp/sw2/sweep.csv"
+check "sweep: 3 values x 2 seeds" test "$(($(wc -l <"$tmp/sw1/sweep.csv") - 1))" -eq 6
+check "sweep prints the best value" grep -q '^best estimators.complementary.cutoff_hz = ' "$tmp/sw1.out"
+check "sweep.png decodes" bash -c "ffprobe -v error -show_entries stream=codec_name -of csv=p=0 '$tmp/sw1/sweep.png' | grep -q png"
+"$bin" sweep "$src/scenarios/spin_36dps.yaml" --param estimators.complementary.cutoff_hz=-1:1:3 --out "$tmp/swbad" >/dev/null 2>"$tmp/err"
+check "sweep with an out-of-range value exits 2" test $? -eq 2
+check "sweep names the bad value" grep -q "estimators.complementary.cutoff_hz" "$tmp/err"
+check "no sweep directory for a bad grid" test ! -e "$tmp/swbad"
+
 # An existing non-empty --out is refused unless --force.
 "$bin" run "$src/scenarios/spin_36dps.yaml" --out "$tmp/spin" --duration 0.1 >/dev/null 2>"$tmp/err"
 check "existing --out refused with 2" test $? -eq 2

@@ -1,0 +1,225 @@
+#include "app/batch.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include <unistd.h>
+
+#include "app/csv.h"
+#include "app/metrics.h"
+#include "app/run_dir.h"
+#include "app/runner.h"
+#include "app/scenario.h"
+
+namespace imubench {
+
+namespace {
+
+// Runs a scenario without files and returns its metrics.
+std::vector<EstimatorMetrics> metricsOf(const Scenario& s) {
+  std::vector<std::string> names;
+  for (const auto& e : s.estimators) names.push_back(e.name);
+  MetricsAccumulator acc(names);
+  SimHooks h;
+  h.estimate = [&](const EstimateRow& r) {
+    for (size_t k = 0; k < r.q.size(); ++k) acc.add(k, r.t, Eigen::Quaterniond(r.q[k].w, r.q[k].x, r.q[k].y, r.q[k].z), r.truth.q);
+  };
+  simulate(s, h);
+  return acc.result();
+}
+
+double metricValue(const EstimatorMetrics& m, const std::string& key) {
+  if (key == "tilt_rms_deg") return m.tilt_rms_deg;
+  if (key == "tilt_max_deg") return m.tilt_max_deg;
+  if (key == "heading_rms_deg") return m.heading_rms_deg;
+  if (key == "total_rms_deg") return m.total_rms_deg;
+  if (key == "final_tilt_deg") return m.final_tilt_deg;
+  throw ScenarioError("--metric " + key + ": expected tilt_rms_deg, tilt_max_deg, heading_rms_deg, total_rms_deg or final_tilt_deg");
+}
+
+// Runs `n` tasks on `jobs` threads; the first exception is rethrown after all have stopped.
+template <typename F>
+void parallel(size_t n, int jobs, F task) {
+  const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
+  const size_t threads = std::min<size_t>(n, jobs > 0 ? static_cast<size_t>(jobs) : hw);
+  std::atomic<size_t> next{0};
+  std::mutex m;
+  std::exception_ptr error;
+  std::vector<std::thread> pool;
+  for (size_t t = 0; t < threads; ++t)
+    pool.emplace_back([&] {
+      for (;;) {
+        const size_t i = next++;
+        if (i >= n) return;
+        try {
+          task(i);
+        } catch (...) {
+          std::lock_guard<std::mutex> lock(m);
+          if (!error) error = std::current_exception();
+          next = n;
+        }
+      }
+    });
+  for (auto& t : pool) t.join();
+  if (error) std::rethrow_exception(error);
+}
+
+std::string stamp() {
+  const std::time_t now = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&now, &tm);
+  char b[32];
+  std::strftime(b, sizeof(b), "%Y%m%dT%H%M%SZ", &tm);
+  return b;
+}
+
+}  // namespace
+
+int runSweep(const SweepOptions& o) {
+  const auto eq = o.param.find('=');
+  std::vector<std::string> range;
+  if (eq != std::string::npos) {
+    std::stringstream ss(o.param.substr(eq + 1));
+    for (std::string part; std::getline(ss, part, ':');) range.push_back(part);
+  }
+  if (eq == std::string::npos || range.size() != 3)
+    throw ScenarioError("--param " + o.param + ": expected key.path=lo:hi:n (e.g. estimators.complementary.alpha=0.9:0.999:20)");
+  const std::string key = o.param.substr(0, eq);
+  double lo = 0, hi = 0;
+  long n = 0;
+  try {
+    lo = std::stod(range[0]);
+    hi = std::stod(range[1]);
+    n = std::stol(range[2]);
+  } catch (...) {
+    throw ScenarioError("--param " + o.param + ": lo, hi and n must be numbers");
+  }
+  if (n < 1 || n > 10000 || !(hi >= lo)) throw ScenarioError("--param " + o.param + ": need lo <= hi and 1 <= n <= 10000");
+  if (o.seeds < 1 || o.seeds > 10000) throw ScenarioError("--seeds: 1..10000");
+  // The metric belongs to the estimator the parameter tunes (estimators.NAME.KEY), else to every estimator's first.
+  std::string estimator;
+  if (key.rfind("estimators.", 0) == 0) estimator = key.substr(11, key.find('.', 11) - 11);
+  std::vector<double> values(n);
+  for (long i = 0; i < n; ++i) values[i] = n == 1 ? lo : lo + (hi - lo) * i / (n - 1);
+  // Validate every point up front: a bad value is an error before any work.
+  std::vector<Scenario> runs;
+  for (double v : values)
+    for (int seed = 1; seed <= o.seeds; ++seed) {
+      char sv[64];
+      std::snprintf(sv, sizeof(sv), "%.10g", v);
+      runs.push_back(loadScenario(o.scenario, {key + "=" + sv, "seed=" + std::to_string(seed), "outputs.video=false"}));
+    }
+  if (estimator.empty()) estimator = runs.front().estimators.front().name;
+  RunDir dir(o.out.empty() ? "runs/sweep-" + runs.front().name + "-" + stamp() : o.out, o.force);
+  std::vector<double> result(runs.size());
+  std::atomic<size_t> done{0};
+  parallel(runs.size(), o.jobs, [&](size_t i) {
+    for (const auto& m : metricsOf(runs[i]))
+      if (m.name == estimator) result[i] = metricValue(m, o.metric);
+    const size_t d = ++done;
+    if (::isatty(STDERR_FILENO)) std::fprintf(stderr, "\rsweep: %zu/%zu runs", d, runs.size());
+    if (stopRequested()) throw Interrupted("interrupted");
+  });
+  if (::isatty(STDERR_FILENO)) std::fprintf(stderr, "\n");
+  CsvWriter csv(dir.file("sweep.csv"), {key, "seed", estimator + "_" + o.metric});
+  CsvWriter stats(dir.file("sweep_stats.csv"), {key, "mean_" + o.metric, "min_" + o.metric, "max_" + o.metric});
+  double best = 0, best_mean = INFINITY;
+  for (long i = 0; i < n; ++i) {
+    double sum = 0, mn = INFINITY, mx = -INFINITY;
+    for (int s = 0; s < o.seeds; ++s) {
+      const double r = result[i * o.seeds + s];
+      csv.field(values[i], 8);
+      csv.field(static_cast<long long>(s + 1));
+      csv.field(r, 6);
+      csv.endRow();
+      sum += r;
+      mn = std::min(mn, r);
+      mx = std::max(mx, r);
+    }
+    const double mean = sum / o.seeds;
+    stats.field(values[i], 8);
+    stats.field(mean, 6);
+    stats.field(mn, 6);
+    stats.field(mx, 6);
+    stats.endRow();
+    if (mean < best_mean) {
+      best_mean = mean;
+      best = values[i];
+    }
+  }
+  csv.close();
+  stats.close();
+  {
+    std::ofstream g(dir.file(".sweep.gp"));
+    g << "set datafile separator ','\nset terminal pngcairo size 1000,600 font 'DejaVu Sans,10' noenhanced\n"
+      << "set output 'sweep.png'\nset grid\nset xlabel '" << key << "'\nset ylabel '" << estimator << " " << o.metric
+      << "'\nset title '" << runs.front().name << ": " << o.seeds << " seed(s) per value, mean and min..max'\n"
+      << "plot 'sweep_stats.csv' using 1:2:3:4 with yerrorlines lw 2 title 'mean (min..max)'\n";
+  }
+  const std::string cmd = "cd '" + dir.file("") + "' && gnuplot .sweep.gp 2>/dev/null";
+  const int rc = std::system(cmd.c_str());
+  std::remove(dir.file(".sweep.gp").c_str());
+  if (rc != 0) throw std::runtime_error("gnuplot failed drawing sweep.png");
+  dir.commit();
+  std::printf("best %s = %.6g: mean %s %s = %.4f over %d seed(s)\nsweep directory: %s (sweep.csv, sweep_stats.csv, sweep.png)\n",
+              key.c_str(), best, estimator.c_str(), o.metric.c_str(), best_mean, o.seeds, dir.finalPath().c_str());
+  return 0;
+}
+
+int runCatalogue(const CatalogueOptions& o) {
+  std::vector<std::filesystem::path> files;
+  for (const auto& e : std::filesystem::directory_iterator(o.dir))
+    if (e.path().extension() == ".yaml") files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  std::vector<Scenario> scenarios;
+  for (const auto& f : files) scenarios.push_back(loadScenario(f.string(), {"outputs.video=false"}));
+  std::vector<std::vector<EstimatorMetrics>> res(scenarios.size());
+  std::atomic<size_t> done{0};
+  parallel(scenarios.size(), o.jobs, [&](size_t i) {
+    res[i] = metricsOf(scenarios[i]);
+    const size_t d = ++done;
+    if (::isatty(STDERR_FILENO)) std::fprintf(stderr, "\rreport-all: %zu/%zu scenarios", d, scenarios.size());
+  });
+  if (::isatty(STDERR_FILENO)) std::fprintf(stderr, "\n");
+  std::vector<std::string> names;
+  for (const auto& e : estimatorCatalogue()) names.push_back(e.name);
+  std::ostringstream md;
+  md << "Tilt RMS [°] after calibration, seed of each scenario file (`./imubench report-all`).\n\n| scenario |";
+  for (const auto& n : names) md << " `" << n << "` |";
+  md << "\n|---|";
+  for (size_t k = 0; k < names.size(); ++k) md << "---|";
+  md << "\n";
+  for (size_t i = 0; i < scenarios.size(); ++i) {
+    md << "| `" << scenarios[i].name << "` |";
+    for (const auto& n : names) {
+      bool found = false;
+      for (const auto& m : res[i])
+        if (m.name == n) {
+          char b[32];
+          std::snprintf(b, sizeof(b), " %.2f |", m.tilt_rms_deg);
+          md << b;
+          found = true;
+        }
+      if (!found) md << " - |";
+    }
+    md << "\n";
+  }
+  std::printf("%s", md.str().c_str());
+  if (!o.out.empty()) {
+    std::ofstream f(o.out);
+    f << md.str();
+    if (!f) throw OutputError(o.out + ": cannot write");
+  }
+  return 0;
+}
+
+}  // namespace imubench
