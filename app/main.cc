@@ -13,6 +13,7 @@
 #include "app/run_dir.h"
 #include "app/runner.h"
 #include "app/scenario.h"
+#include "sim/world.h"
 
 namespace fs = std::filesystem;
 using namespace imubench;
@@ -159,8 +160,9 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    const int rc = app.exit(e);
-    return rc == 0 ? 0 : 2;
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help
+    std::fprintf(stderr, "imubench: %s (see --help)\n", e.what());
+    return 2;
   }
 
   installStopSignals();
@@ -172,6 +174,9 @@ int main(int argc, char** argv) {
     if (*report_all) return runCatalogue(cat);
     if (*replay) return cmdReplay(replay_in, replay_rate, replay_est, replay_sets, replay_out, replay_force);
   } catch (const ScenarioError& e) {
+    std::fprintf(stderr, "imubench: %s\n", e.what());
+    return 2;
+  } catch (const ModelError& e) {
     std::fprintf(stderr, "imubench: %s\n", e.what());
     return 2;
   } catch (const ReplayError& e) {

@@ -11,6 +11,7 @@
 #include <set>
 #include <sstream>
 
+#include "sensors/registers.h"
 #include "sim/attitude.h"
 
 namespace imubench {
@@ -116,6 +117,35 @@ std::string describe(const YAML::Node& n) {
   }
 }
 
+// Edit distance, for "did you mean" suggestions.
+size_t editDistance(const std::string& a, const std::string& b) {
+  std::vector<size_t> row(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    size_t diag = row[0];
+    row[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+std::string suggestion(const std::string& key, const std::vector<std::string>& allowed) {
+  std::string best;
+  size_t best_d = std::max<size_t>(2, key.size() / 3) + 1;
+  for (const auto& a : allowed) {
+    const size_t d = editDistance(key, a);
+    if (d < best_d) {
+      best_d = d;
+      best = a;
+    }
+  }
+  return best.empty() ? "" : "did you mean '" + best + "'? ";
+}
+
 // A mapping whose keys must all be in `allowed`; duplicate keys are errors too.
 void checkKeys(const Ctx& c, const YAML::Node& map, const std::string& path, const std::vector<std::string>& allowed) {
   std::set<std::string> seen;
@@ -125,7 +155,7 @@ void checkKeys(const Ctx& c, const YAML::Node& map, const std::string& path, con
     if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
       std::string list;
       for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-      fail(c, it->first, kp, "unknown key (expected one of: " + list + ")");
+      fail(c, it->first, kp, "unknown key; " + suggestion(key, allowed) + "(expected one of: " + list + ")");
     }
     if (!seen.insert(key).second) fail(c, it->first, kp, "duplicate key");
   }
@@ -427,8 +457,31 @@ void parseFirmware(const Ctx& c, const YAML::Node& n, Scenario& s) {
     std::vector<std::string> allowed;
     for (const auto& kv : s.registers) allowed.push_back(kv.first);
     checkKeys(c, r, "firmware.registers", allowed);
-    for (auto& kv : s.registers)
-      if (const YAML::Node v = r[kv.first]) kv.second = registerValue(c, v, "firmware.registers." + kv.first);
+    for (auto& kv : s.registers) {
+      const YAML::Node v = r[kv.first];
+      if (!v) continue;
+      const std::string kp = "firmware.registers." + kv.first;
+      kv.second = registerValue(c, v, kp);
+      const int address = registerAddress(kv.first);
+      const uint8_t reserved = reservedBits(static_cast<uint8_t>(address)) & static_cast<uint8_t>(kv.second);
+      char msg[200];
+      if (reserved) {
+        std::snprintf(msg, sizeof(msg), "value 0x%02X sets reserved bits 0x%02X (they must be 0, datasheet §9)", kv.second,
+                      reserved);
+        fail(c, v, kp, msg);
+      }
+      // ODR fields the datasheet does not list: ODR_XL 1011..1111, ODR_G 1001..1111.
+      if (kv.first == "CTRL1_XL" && (kv.second >> 4) > 10) {
+        std::snprintf(msg, sizeof(msg), "ODR_XL %d is not in the datasheet's list (0 power-down, 1..10 = 13..6660 Hz)",
+                      kv.second >> 4);
+        fail(c, v, kp, msg);
+      }
+      if (kv.first == "CTRL2_G" && (kv.second >> 4) > 8) {
+        std::snprintf(msg, sizeof(msg), "ODR_G %d is not in the datasheet's list (0 power-down, 1..8 = 13..1660 Hz)",
+                      kv.second >> 4);
+        fail(c, v, kp, msg);
+      }
+    }
   }
 }
 

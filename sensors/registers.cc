@@ -88,6 +88,11 @@ const RegInfo* info(uint8_t address) {
 
 }  // namespace
 
+uint8_t reservedBits(uint8_t address) {
+  const RegInfo* r = info(address);
+  return r ? r->reserved : 0;
+}
+
 const char* registerName(uint8_t address) {
   const RegInfo* r = info(address);
   return r ? r->name : "";

@@ -37,6 +37,9 @@ constexpr uint8_t kBoot = 0x80, kBdu = 0x40, kIfInc = 0x04, kBle = 0x02, kSwRese
 // STATUS_REG bits.
 constexpr uint8_t kXlda = 0x01, kGda = 0x02, kTda = 0x04;
 
+// The bits of a register that must be written 0 (0 for an unknown address).
+uint8_t reservedBits(uint8_t address);
+
 // The name of a register address ("CTRL1_XL"), or "" for a reserved address.
 const char* registerName(uint8_t address);
 // The address of a register name; -1 if unknown.

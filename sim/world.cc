@@ -60,7 +60,7 @@ World loadWorld(const std::string& model_path) {
     std::string msg = error;  // MuJoCo's message spans lines; keep one
     for (auto& ch : msg)
       if (ch == '\n') ch = ' ';
-    throw SimError(model_path + ": cannot load model: " + msg);
+    throw ModelError(model_path + ": cannot load model: " + msg);
   }
   w.d.reset(mj_makeData(w.m.get()));
   if (!w.d) throw SimError(model_path + ": cannot allocate mjData");

@@ -16,6 +16,11 @@ struct SimError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A model file that is missing or does not load (bad input: exit code 2).
+struct ModelError : SimError {
+  using SimError::SimError;
+};
+
 // Routes MuJoCo's errors and warnings away from its defaults (which wait for Enter and write MUJOCO_LOG.TXT):
 // errors print "imubench: MuJoCo error: ..." and exit(1) after the registered cleanup; warnings are collected.
 // Idempotent; called by loadWorld.

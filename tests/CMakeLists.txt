@@ -17,3 +17,6 @@ gtest_discover_tests(imubench_tests DISCOVERY_TIMEOUT 120 PROPERTIES ENVIRONMENT
 # The CLI as a user meets it: exit codes, messages, the run directory.
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:imubench> ${PROJECT_SOURCE_DIR})
 add_subdirectory(firmware)
+
+# The bad-input catalogue (each case: exit 2, one message naming file/line/key, no directory left).
+add_test(NAME bad_inputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bad_input_test.sh $<TARGET_FILE:imubench> ${PROJECT_SOURCE_DIR})

@@ -33,10 +33,10 @@ check "same scenario, same imu bytes" cmp -s "$tmp/spin/imu.csv" "$tmp/spin2/imu
 check "another seed, other noise" bash -c "! cmp -s '$tmp/spin/imu.csv' '$tmp/spin3/imu.csv'"
 check "another seed, same truth" cmp -s "$tmp/spin/truth.csv" "$tmp/spin3/truth.csv"
 
-# Register misuse is reported as a warning; a wrong firmware address is an error naming the key.
+# A register value with reserved bits is refused before the run; a wrong firmware address is an error naming the key.
 "$bin" run "$src/scenarios/spin_36dps.yaml" --out "$tmp/misuse" --duration 0.2 --set firmware.registers.CTRL2_G=0x6D >/dev/null 2>"$tmp/err"
-check "misuse run still completes" test -s "$tmp/misuse/imu.csv"
-check "reserved bit reported" grep -q "warning: register misuse: write of reserved bits 0x01 in CTRL2_G" "$tmp/err"
+check "reserved bits refused with 2" test $? -eq 2
+check "reserved bits named" grep -q "firmware.registers.CTRL2_G.*reserved bits 0x01" "$tmp/err"
 "$bin" run "$src/scenarios/spin_36dps.yaml" --out "$tmp/addr" --duration 0.2 --set firmware.address=0x6B >/dev/null 2>"$tmp/err"
 check "wrong firmware address exits 2" test $? -eq 2
 check "wrong address named" grep -q "firmware.address 0x6B" "$tmp/err"

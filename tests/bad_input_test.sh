@@ -1,0 +1,100 @@
+#!/usr/bin/env bash
+# The bad-input catalogue: every case must exit 2 (not 0, not a signal), print one message naming the file and line and
+# key (or line and column), and leave no run directory, partial or not. Usage: bad_input_test.sh BUILT_IMUBENCH SOURCE_DIR
+set -u
+bin="$1"; src="$2"
+export IMUBENCH_HOME="$src"
+tmp="$(mktemp -d)"; trap 'rm -rf "$tmp"' EXIT
+passes=0; fails=0
+good='name: t
+description: d
+duration_s: 1
+setup: table
+motion:
+  - { hold_s: 1 }
+'
+# case NAME EXPECTED_FRAGMENT -- COMMAND...  (the scenario text is in $tmp/s.yaml when the command uses it)
+case_() {
+  local name="$1" want="$2"; shift 3
+  rm -rf "$tmp/out"
+  "$@" >"$tmp/stdout" 2>"$tmp/stderr"
+  local rc=$?
+  local ok=1
+  [ "$rc" -eq 2 ] || { echo "FAIL [$name]: exit $rc, expected 2"; ok=0; }
+  [ "$(wc -l <"$tmp/stderr")" -eq 1 ] || { echo "FAIL [$name]: $(wc -l <"$tmp/stderr") lines on stderr"; ok=0; }
+  grep -qF -- "$want" "$tmp/stderr" || { echo "FAIL [$name]: message lacks '$want': $(cat "$tmp/stderr")"; ok=0; }
+  [ ! -e "$tmp/out" ] && [ -z "$(ls -A "$tmp" | grep -E 'partial|\.old-')" ] || { echo "FAIL [$name]: left a directory"; ok=0; }
+  if [ $ok -eq 1 ]; then passes=$((passes+1)); else fails=$((fails+1)); fi
+}
+scenario() { printf '%s' "$1" >"$tmp/s.yaml"; }
+run() { "$bin" run "$tmp/s.yaml" --out "$tmp/out" --no-video "$@"; }
+
+scenario 'name: t
+description: [unclosed
+'; case_ "malformed YAML" "s.yaml:3:1: not valid YAML" -- run
+scenario ''; case_ "empty file" "s.yaml: a scenario is a YAML mapping" -- run
+scenario "$good"'motoin: []
+'; case_ "unknown key with suggestion" "s.yaml:7:1: key 'motoin': unknown key; did you mean 'motion'?" -- run
+scenario "${good/duration_s: 1/duration_s: one}"; case_ "wrong type" "s.yaml:3:13: key 'duration_s': expected a number, got 'one'" -- run
+scenario "${good/duration_s: 1/duration_s: -1}"; case_ "negative duration" "s.yaml:3:13: key 'duration_s': value -1 is out of range" -- run
+scenario "${good/setup: table/setup: tabel}"; case_ "unknown setup" "s.yaml:4:8: key 'setup': unknown setup 'tabel'" -- run
+scenario "$good"'estimators: [madgwik]
+'; case_ "unknown estimator" "key 'estimators.0': unknown estimator 'madgwik'" -- run
+scenario "$good"'estimators: { madgwick: { beta: -1 } }
+'; case_ "estimator parameter out of range" "key 'estimators.madgwick.beta': value -1 is out of range" -- run
+scenario "$good"'estimators: { madgwick: { bta: 1 } }
+'; case_ "unknown estimator parameter" "did you mean 'beta'?" -- run
+scenario "$good"'firmware: { registers: { CTRL2_G: 0x6D } }
+'; case_ "register reserved bit" "key 'firmware.registers.CTRL2_G': value 0x6D sets reserved bits 0x01" -- run
+scenario "$good"'firmware: { registers: { CTRL1_XL: 0xB4 } }
+'; case_ "ODR not in the datasheet" "ODR_XL 11 is not in the datasheet's list" -- run
+scenario "$good"'firmware: { registers: { CTRL2_G: 0x9C } }
+'; case_ "gyro ODR not in the datasheet" "ODR_G 9 is not in the datasheet's list" -- run
+scenario "$good"'firmware: { registers: { CTRL1_XL: 300 } }
+'; case_ "register value over 255" "key 'firmware.registers.CTRL1_XL': value 300 is out of range" -- run
+scenario "$good"'firmware: { registers: { CTRL12: 1 } }
+'; case_ "unknown register" "key 'firmware.registers.CTRL12': unknown key" -- run
+scenario "$good"'firmware: { clock: sundial }
+'; case_ "unknown clock" "key 'firmware.clock': expected millis, micros or exact" -- run
+scenario "$good"'firmware: { loop_hz: 0 }
+'; case_ "loop rate zero" "key 'firmware.loop_hz': value 0 is out of range" -- run
+scenario "$good"'chip: { variant: lsm9ds1 }
+'; case_ "unknown chip variant" "key 'chip.variant': expected 'lsm6ds3' or 'lsm6ds3trc'" -- run
+scenario "$good"'chip: { errors: { gyro_noise_dps_rthz: .nan } }
+'; case_ "NaN noise density" "key 'chip.errors.gyro_noise_dps_rthz': expected a number" -- run
+seg() { printf 'name: t\ndescription: d\nduration_s: 1\nsetup: %s\nmotion:\n  - %s\n' "$1" "$2" >"$tmp/s.yaml"; }
+seg table '{ move: { roll_deg: 10 }, for_s: 1 }'; case_ "joint the setup lacks" "setup 'table' has no joint 'roll'" -- run
+seg table '{ rate: { yaw_m: 1 }, for_s: 1 }'; case_ "unit that does not fit" "unit 'm' does not fit hinge joint 'yaw'" -- run
+seg table '{ sine: { x_m: 0.01 }, for_s: 1 }'; case_ "sine without frequency" "key 'motion.0.freq_hz': missing" -- run
+seg table '{ hold_s: 1, move: { yaw_deg: 3 } }'; case_ "two kinds in a segment" "this one has hold_s and move" -- run
+seg '{ kind: rig, locked: [roll] }' '{ move: { roll_deg: 5 }, for_s: 1 }'; case_ "moving a locked joint" "joint 'roll' is locked" -- run
+seg '{ kind: wedge, wedge_deg: 30 }' '{ hold_s: 1 }'; case_ "wedge angle not built" "the wedges have faces at 45, 60, 75 and 90 degrees" -- run
+scenario "$good"'outputs: { video: { width: 641 } }
+'; case_ "odd video width" "width and height must be even" -- run
+scenario "$good"'outputs: { video: { ghost: kalmann } }
+'; case_ "ghost not running" "key 'outputs.video.ghost': estimator 'kalmann' does not run" -- run
+scenario "$good"'duration_s: 2
+'; case_ "duplicate key" "key 'duration_s': duplicate key" -- run
+scenario "$good"; case_ "--set on a key that does not exist" "--set physics.timestep=0.002: key 'physics.timestep': unknown key" -- run --set physics.timestep=0.002
+scenario "$good"; case_ "--set into a list past its end" "--set motion.5.hold_s=1: 'motion' is a list of 1 items" -- run --set motion.5.hold_s=1
+scenario "$good"; case_ "--set without =" "--set seed: expected key.path=value" -- run --set seed
+scenario "$good"; case_ "--seed negative" "--set seed=-4: key 'seed': value -4 is out of range" -- run --seed -4
+case_ "missing scenario file" "nothere.yaml: cannot read scenario file" -- "$bin" run "$tmp/nothere.yaml" --out "$tmp/out"
+scenario "$good"; mkdir -p "$tmp/full" && touch "$tmp/full/x"
+case_ "existing output directory" "exists and is not empty (use --force to replace it)" -- "$bin" run "$tmp/s.yaml" --out "$tmp/full" --no-video
+scenario "$good"; case_ "unwritable output directory" "cannot create directory" -- "$bin" run "$tmp/s.yaml" --out /proc/imubench/out --no-video
+scenario "$good"; mkdir -p "$tmp/home/scenarios"
+case_ "missing model file" "models/table.xml: cannot load model" -- env IMUBENCH_HOME="$tmp/home" "$bin" run "$tmp/s.yaml" --out "$tmp/out" --no-video
+printf 't_s,gyro_x_dps,gyro_y_dps,gyro_z_dps,acc_x_g,acc_y_g,acc_z_g\n0,0,0,0,0,0,1\n0.01,0,nan,0,0,0,1\n' >"$tmp/r.csv"
+case_ "replay NaN" "r.csv:3:3 (gyro_y_dps): nan is not a finite number" -- "$bin" replay --input "$tmp/r.csv" --rate 100 --out "$tmp/out"
+printf 't_s,gyro_x_dps,gyro_y_dps,gyro_z_dps,acc_x_g,acc_y_g,acc_z_g\n0,0,0,0,0,0,1\n0.01,0,0\n' >"$tmp/r.csv"
+case_ "replay short row" "r.csv:3:4 (gyro_z_dps): the row has 3 fields" -- "$bin" replay --input "$tmp/r.csv" --rate 100 --out "$tmp/out"
+printf 't_s,gyro_x_dps\n0,0\n' >"$tmp/r.csv"
+case_ "replay missing columns" "r.csv:1: missing column 'gyro_y_dps'" -- "$bin" replay --input "$tmp/r.csv" --rate 100 --out "$tmp/out"
+printf 't_s,gyro_x_dps,gyro_y_dps,gyro_z_dps,acc_x_g,acc_y_g,acc_z_g\n0,0,0,0,0,0,1\n0,0,0,0,0,0,1\n' >"$tmp/r.csv"
+case_ "replay time not increasing" "r.csv:3:1 (t_s): time does not increase" -- "$bin" replay --input "$tmp/r.csv" --rate 100 --out "$tmp/out"
+case_ "replay --set outside estimators" "replay takes only estimators.* keys" -- "$bin" replay --input "$tmp/r.csv" --rate 100 --set seed=3 --out "$tmp/out"
+case_ "unknown verb option" "The following argument was not expected" -- "$bin" run "$tmp/s.yaml" --bogus
+
+echo "bad input: $passes passed, $fails failed"
+test $fails -eq 0
