@@ -93,7 +93,8 @@ target_link_libraries(imubench_app PUBLIC Threads::Threads imubench_sim imubench
 target_compile_definitions(imubench_app PUBLIC IMUBENCH_HOME="${IMUBENCH_HOME}")
 
 add_executable(imubench app/main.cc app/bench.cc)
-target_link_libraries(imubench PRIVATE imubench_app CLI11::CLI11 nlohmann_json::nlohmann_json)
+find_package(benchmark REQUIRED)
+target_link_libraries(imubench PRIVATE imubench_app CLI11::CLI11 nlohmann_json::nlohmann_json benchmark::benchmark)
 # Where `imubench bench` finds the firmware the build made (tests/firmware).
 target_compile_definitions(imubench PRIVATE IMUBENCH_BUILD_DIR="${CMAKE_BINARY_DIR}")
 # The build tree holds build/imubench next to the launcher's ./imubench; keep the binary's name.

@@ -1,6 +1,13 @@
 #include "app/bench.h"
 
+#include <benchmark/benchmark.h>
 #include <nlohmann/json.hpp>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
 
 #include <cmath>
 #include <cstdio>
@@ -8,6 +15,12 @@
 #include <map>
 #include <sstream>
 #include <stdexcept>
+
+#include "app/estimator_bank.h"
+#include "app/runner.h"
+#include "app/scenario.h"
+#include "sim/render.h"
+#include "sim/world.h"
 
 namespace imubench {
 
@@ -37,7 +50,137 @@ void elfSize(const std::string& elf, long& flash, long& ram) {
 
 }  // namespace
 
-int runBench(const std::string& json_path) {
+namespace {
+
+// Google Benchmark's results, collected instead of printed.
+class Collector : public benchmark::BenchmarkReporter {
+ public:
+  std::map<std::string, double> ns;
+  bool ReportContext(const Context&) override { return true; }
+  void ReportRuns(const std::vector<Run>& runs) override {
+    for (const auto& r : runs) ns[r.benchmark_name()] = r.GetAdjustedRealTime();  // ns per iteration
+  }
+};
+
+nlohmann::ordered_json hostSection() {
+  // One update of each estimator of the firmware library, on the host, through the bench's bank (one estimator each).
+  static std::vector<std::unique_ptr<EstimatorBank>> banks;
+  banks.clear();
+  for (const auto& info : estimatorCatalogue()) {
+    banks.push_back(std::make_unique<EstimatorBank>(std::vector<EstimatorSpec>{defaultSpec(info)}, 250.0));
+    EstimatorBank* bank = banks.back().get();
+    benchmark::RegisterBenchmark(info.name, [bank](benchmark::State& st) {
+      int i = 0;
+      for (auto _ : st) {
+        const float a = static_cast<float>(i++ % 97) * 0.01f;
+        bank->update(ImuVector{a, -a, 0.5f * a}, ImuVector{0.05f * a, 0.1f, 0.98f}, 0.004f);
+        benchmark::DoNotOptimize(bank->quaternion(0));
+      }
+    });
+  }
+  int argc = 2;
+  char arg0[] = "imubench", arg1[] = "--benchmark_min_time=0.2";
+  char* argv[] = {arg0, arg1, nullptr};
+  benchmark::Initialize(&argc, argv);
+  Collector c;
+  benchmark::RunSpecifiedBenchmarks(&c);
+  benchmark::ClearRegisteredBenchmarks();
+  nlohmann::ordered_json host;
+  std::printf("\nhost (Google Benchmark, this machine): ns per update\n");
+  for (const auto& info : estimatorCatalogue()) {
+    const double ns = c.ns[info.name];
+    host["ns_per_update"][info.name] = std::round(ns * 10) / 10;
+    std::printf("  %-14s %8.1f ns\n", info.name, ns);
+  }
+  return host;
+}
+
+nlohmann::ordered_json pipelineSection(double long_s, const std::string& self_exe) {
+  nlohmann::ordered_json p;
+  const std::string home = imubenchHome();
+  // Bare: mj_step alone on the rig model, the rig holding still under its servos' zero commands.
+  World w = loadWorld(home + "/models/rig.xml");
+  const long steps = 30000;
+  auto t0 = std::chrono::steady_clock::now();
+  for (long i = 0; i < steps; ++i) mj_step(w.m.get(), w.d.get());
+  const double bare = steps / std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  // Pipeline: the same model in rig_sweep with every estimator, the chip, the firmware loop and every CSV (no video,
+  // plots or report: they are measured apart).
+  const Scenario s = loadScenario(home + "/scenarios/rig_sweep.yaml",
+                                  {"outputs.video=false", "outputs.plots=false", "outputs.report=false"});
+  const auto dir = std::filesystem::temp_directory_path() / ("imubench-bench-" + std::to_string(::getpid()));
+  RunOptions o;
+  o.out = dir.string();
+  o.force = true;
+  t0 = std::chrono::steady_clock::now();
+  const RunResult r = runScenario(s, o);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::filesystem::remove_all(dir);
+  const double pipe = r.stats.steps / wall;
+  p["bare_steps_per_s"] = std::round(bare);
+  p["pipeline_steps_per_s"] = std::round(pipe);
+  p["ratio"] = std::round(pipe / bare * 1000) / 1000;
+  p["realtime_factor"] = std::round(pipe * s.timestep_s * 10) / 10;
+  std::printf("\npipeline (rig model, 1 ms steps)\n  bare mj_step          %10.0f steps/s\n  physics + chip + "
+              "firmware (11 estimators) + CSV %10.0f steps/s  ratio %.3f  real-time x %.0f\n",
+              bare, pipe, pipe / bare, pipe * s.timestep_s);
+  if (long_s > 0) {
+    // Flat memory: a long static run in a child process; its peak RSS against a one-minute run's.
+    auto rss = [&](double seconds) {
+      const auto out = std::filesystem::temp_directory_path() / ("imubench-rss-" + std::to_string(::getpid()));
+      char cmd[1024];
+      std::snprintf(cmd, sizeof(cmd),
+                    "'%s' run '%s/scenarios/static_flat.yaml' --duration %.0f --set motion.0.hold_s=%.0f "
+                    "--set outputs.plots=false --set outputs.report=false --no-video --out '%s' --force >/dev/null 2>&1",
+                    self_exe.c_str(), home.c_str(), seconds, seconds, out.c_str());
+      const pid_t child = ::fork();
+      if (child == 0) {
+        ::execl("/bin/sh", "sh", "-c", cmd, static_cast<char*>(nullptr));
+        ::_exit(127);
+      }
+      int status = 0;
+      struct rusage ru {};
+      if (child < 0 || ::wait4(child, &status, 0, &ru) < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
+        throw std::runtime_error("the memory run failed: " + std::string(cmd));
+      std::filesystem::remove_all(out);
+      return ru.ru_maxrss / 1024.0;  // kB -> MB
+    };
+    const double short_mb = rss(60), long_mb = rss(long_s);
+    p["peak_rss_mb_60s"] = std::round(short_mb * 10) / 10;
+    p["peak_rss_mb_1h"] = std::round(long_mb * 10) / 10;
+    p["long_run_s"] = long_s;
+    std::printf("  peak RSS: %.1f MB for 60 s, %.1f MB for %.0f s (streamed CSV: flat)\n", short_mb, long_mb, long_s);
+  }
+  return p;
+}
+
+nlohmann::ordered_json renderSection() {
+  nlohmann::ordered_json r;
+  std::printf("\nrender (rig model, default 'fast' preset, OSMesa llvmpipe, no encoding)\n");
+  for (auto [wdt, hgt, key] : {std::tuple<int, int, const char*>{640, 480, "fps_640x480"}, {1280, 720, "fps_1280x720"}}) {
+    World w = loadWorld(imubenchHome() + "/models/rig.xml");
+    RenderSettings rs;
+    rs.width = wdt;
+    rs.height = hgt;
+    Renderer ren(w.m.get(), rs);
+    std::vector<unsigned char> rgb;
+    ren.render(w.m.get(), w.d.get(), nullptr, nullptr, "t", "0", "", rgb);  // warm-up
+    const int frames = wdt == 640 ? 300 : 100;
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int i = 0; i < frames; ++i) {
+      setJointPosition(w, "roll", 0.01 * i);
+      ren.render(w.m.get(), w.d.get(), nullptr, nullptr, "t", "0", "", rgb);
+    }
+    const double fps = frames / std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    r[key] = std::round(fps * 10) / 10;
+    std::printf("  %dx%d: %.0f fps\n", wdt, hgt, fps);
+  }
+  return r;
+}
+
+}  // namespace
+
+int runBench(const std::string& json_path, double long_s, const std::string& self_exe) {
   const std::string fw = std::string(IMUBENCH_BUILD_DIR) + "/firmware";
   const std::string out = capture("simavr -m atmega328p -f 16000000 '" + fw + "/avr/cycle_bench.elf' 2>&1");
   std::map<std::string, long> cycles;
@@ -78,9 +221,15 @@ int runBench(const std::string& json_path) {
   avr["bench_flash_bytes"] = bench_flash;
   avr["bench_ram_bytes"] = bench_ram;
   std::printf("ImubenchRig sketch: flash %ld / 32256 bytes, RAM %ld / 2048 bytes\n", flash, ram);
+  nlohmann::ordered_json host = hostSection();
+  nlohmann::ordered_json pipeline = pipelineSection(long_s, self_exe);
+  nlohmann::ordered_json render = renderSection();
   if (!json_path.empty()) {
     nlohmann::ordered_json j;
     j["avr"] = avr;
+    j["host"] = host;
+    j["pipeline"] = pipeline;
+    j["render"] = render;
     std::ofstream f(json_path);
     f << j.dump(2) << "\n";
     f.close();

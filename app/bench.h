@@ -6,7 +6,8 @@
 
 namespace imubench {
 
-// Prints the table and, when json_path is not empty, writes {"avr": {...}} there. Returns the exit code.
-int runBench(const std::string& json_path);
+// Prints the tables and, when json_path is not empty, writes {"avr", "host", "pipeline", "render"} there.
+// long_s: the duration of the flat-memory run (peak RSS of a child `imubench run`), 0 to skip it.
+int runBench(const std::string& json_path, double long_s, const std::string& self_exe);
 
 }  // namespace imubench

@@ -1,6 +1,7 @@
 #include "app/csv.h"
 
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
@@ -8,56 +9,68 @@
 namespace imubench {
 
 CsvWriter::CsvWriter(const std::string& path, const std::vector<std::string>& columns)
-    : path_(path), ncols_(columns.size()), buf_(1 << 20) {
+    : path_(path), ncols_(columns.size()) {
   f_ = std::fopen(path.c_str(), "wb");
   if (!f_) throw std::runtime_error(path + ": cannot create: " + std::strerror(errno));
-  std::setvbuf(f_, buf_.data(), _IOFBF, buf_.size());
+  out_.reserve(1 << 20);
   for (size_t i = 0; i < columns.size(); ++i) {
-    if (i) std::fputc(',', f_);
-    std::fputs(columns[i].c_str(), f_);
+    if (i) out_ += ',';
+    out_ += columns[i];
   }
-  std::fputc('\n', f_);
-  check();
+  out_ += '\n';
+  flush();
 }
 
 CsvWriter::~CsvWriter() {
   if (f_) std::fclose(f_);
 }
 
+void CsvWriter::flush() {
+  if (!out_.empty() && std::fwrite(out_.data(), 1, out_.size(), f_) != out_.size())
+    throw std::runtime_error(path_ + ": write error: " + std::strerror(errno));
+  out_.clear();
+  check();
+}
+
 void CsvWriter::sep() {
   if (col_ >= ncols_) throw std::logic_error(path_ + ": more fields than columns");
-  if (col_++) std::fputc(',', f_);
+  if (col_++) out_ += ',';
 }
 
 void CsvWriter::field(double v, int decimals) {
   sep();
   if (!std::isfinite(v)) {
-    std::fputs(std::isnan(v) ? "nan" : (v > 0 ? "inf" : "-inf"), f_);
+    out_ += std::isnan(v) ? "nan" : (v > 0 ? "inf" : "-inf");
     return;
   }
-  char tmp[64];
-  int n = std::snprintf(tmp, sizeof(tmp), "%.*f", decimals, v);
+  char tmp[401];
+  const auto r = std::to_chars(tmp, tmp + sizeof(tmp) - 1, v, std::chars_format::fixed, decimals);
+  if (r.ec != std::errc()) throw std::logic_error(path_ + ": number too long for CSV");
+  const size_t n = static_cast<size_t>(r.ptr - tmp);
+  *r.ptr = '\0';
   // Print -0.000 as 0.000: the sign of a value that rounds to zero is noise.
-  if (tmp[0] == '-' && std::strspn(tmp + 1, "0.") == static_cast<size_t>(n - 1)) {
-    std::fwrite(tmp + 1, 1, n - 1, f_);
+  if (tmp[0] == '-' && std::strspn(tmp + 1, "0.") == n - 1) {
+    out_.append(tmp + 1, n - 1);
     return;
   }
-  std::fwrite(tmp, 1, n, f_);
+  out_.append(tmp, n);
 }
 
 void CsvWriter::field(long long v) {
   sep();
-  std::fprintf(f_, "%lld", v);
+  char tmp[24];
+  const auto r = std::to_chars(tmp, tmp + sizeof(tmp), v);
+  out_.append(tmp, static_cast<size_t>(r.ptr - tmp));
 }
 
 void CsvWriter::empty() { sep(); }
 
 void CsvWriter::endRow() {
   if (col_ != ncols_) throw std::logic_error(path_ + ": row has fewer fields than columns");
-  std::fputc('\n', f_);
+  out_ += '\n';
   col_ = 0;
   ++rows_;
-  if ((rows_ & 1023) == 0) check();
+  if (out_.size() > (1u << 20) - 4096) flush();
 }
 
 void CsvWriter::check() {
@@ -66,11 +79,10 @@ void CsvWriter::check() {
 
 void CsvWriter::close() {
   if (!f_) return;
-  const bool bad = std::ferror(f_) != 0;
-  const int err = errno;
+  flush();
   const int rc = std::fclose(f_);
   f_ = nullptr;
-  if (bad || rc != 0) throw std::runtime_error(path_ + ": write error: " + std::strerror(bad ? err : errno));
+  if (rc != 0) throw std::runtime_error(path_ + ": write error: " + std::strerror(errno));
 }
 
 }  // namespace imubench

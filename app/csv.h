@@ -1,5 +1,6 @@
 // Streamed CSV writing: one header line with units in every column name, then rows of numbers in fixed formats.
-// Numbers are printed with the "C" locale's snprintf, so the same values give the same bytes on every run.
+// Numbers are printed with std::to_chars (locale-free, correctly rounded: the same bytes as "%.Nf", several times
+// faster, which the profile asked for: printf was 30 % of a run), so the same values give the same bytes on every run.
 // Write errors (a full disk) are not ignored: close() and every write throw std::runtime_error naming the file.
 #pragma once
 
@@ -28,10 +29,11 @@ class CsvWriter {
  private:
   void sep();
   void check();
+  void flush();
   std::string path_;
   std::FILE* f_ = nullptr;
   size_t ncols_ = 0, col_ = 0, rows_ = 0;
-  std::vector<char> buf_;
+  std::string out_;  // pending bytes, written in large blocks
 };
 
 }  // namespace imubench

@@ -133,8 +133,10 @@ int main(int argc, char** argv) {
   replay->add_flag("--force", replay_force, "Replace an existing non-empty output directory");
 
   std::string bench_json;
-  CLI::App* bench = app.add_subcommand("bench", "Performance figures: firmware cycles on the ATmega328p (simavr)");
+  double bench_long = 3600;
+  CLI::App* bench = app.add_subcommand("bench", "Performance: AVR cycles (simavr), host ns/update, pipeline, memory, render");
   bench->add_option("--json", bench_json, "Also write the figures as JSON");
+  bench->add_option("--long-s", bench_long, "Duration of the flat-memory run (0: skip it)")->check(CLI::Range(0.0, 86400.0));
 
   SweepOptions sw;
   CLI::App* sweep = app.add_subcommand("sweep", "Run a parameter grid over seeds in parallel; sweep.csv, sweep.png, best value");
@@ -169,7 +171,7 @@ int main(int argc, char** argv) {
   try {
     if (*run) return cmdRun(file, out, force, no_video, sets, seed, duration, estimators);
     if (*list) return cmdList(list_dir);
-    if (*bench) return runBench(bench_json);
+    if (*bench) return runBench(bench_json, bench_long, std::filesystem::read_symlink("/proc/self/exe").string());
     if (*sweep) return runSweep(sw);
     if (*report_all) return runCatalogue(cat);
     if (*replay) return cmdReplay(replay_in, replay_rate, replay_est, replay_sets, replay_out, replay_force);

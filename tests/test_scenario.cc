@@ -205,3 +205,23 @@ TEST(Scenario, ChipAndFirmwareKeys) {
   e = errorOf(base + "chip: { errors: { gyro_bias_corr_s: 0 } }\n");
   EXPECT_NE(e.find("out of range"), std::string::npos) << e;
 }
+
+#include "app/csv.h"
+
+TEST(Csv, AFullDiskIsReportedNotIgnored) {
+  // /dev/full accepts the open and fails every write with ENOSPC: the error must surface, at the latest on close().
+  bool threw = false;
+  try {
+    CsvWriter w("/dev/full", {"a_s", "b_deg"});
+    for (int i = 0; i < 100000; ++i) {
+      w.field(i * 0.5, 3);
+      w.field(static_cast<long long>(i));
+      w.endRow();
+    }
+    w.close();
+  } catch (const std::runtime_error& e) {
+    threw = true;
+    EXPECT_NE(std::string(e.what()).find("/dev/full: write error"), std::string::npos) << e.what();
+  }
+  EXPECT_TRUE(threw);
+}
