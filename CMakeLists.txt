@@ -82,6 +82,7 @@ add_library(imubench_app STATIC
   app/run_dir.cc
   app/estimator_bank.cc
   app/replay.cc
+  app/replay_csv.cc
   app/metrics.cc
   app/plots.cc
   app/report.cc

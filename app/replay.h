@@ -9,21 +9,9 @@
 #include <vector>
 
 #include "app/estimator_bank.h"
+#include "app/replay_csv.h"
 
 namespace imubench {
-
-struct ReplayError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-
-struct ReplaySample {
-  double t = 0;
-  ImuVector gyro_dps{0, 0, 0};
-  ImuVector acc_g{0, 0, 0};
-};
-
-// Reads and checks the whole file (so nothing is written for a bad one).
-std::vector<ReplaySample> readReplayCsv(const std::string& path);
 
 struct ReplayResult {
   std::string dir;

@@ -20,3 +20,4 @@ add_subdirectory(firmware)
 
 # The bad-input catalogue (each case: exit 2, one message naming file/line/key, no directory left).
 add_test(NAME bad_inputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bad_input_test.sh $<TARGET_FILE:imubench> ${PROJECT_SOURCE_DIR})
+add_subdirectory(fuzz)
