@@ -45,6 +45,8 @@ check "no run directory for a wrong address" test ! -e "$tmp/addr"
 check "estimates.csv exists" test -s "$tmp/spin/estimates.csv"
 check "estimates header: every estimator with units" grep -q '^t_s,accel_tilt_q_w,accel_tilt_q_x,accel_tilt_q_y,accel_tilt_q_z,accel_tilt_roll_deg,accel_tilt_pitch_deg,accel_tilt_yaw_deg,gyro_naive_q_w' "$tmp/spin/estimates.csv"
 check "same scenario, same estimates bytes" cmp -s "$tmp/spin/estimates.csv" "$tmp/spin2/estimates.csv"
+check "same scenario, same metrics bytes" cmp -s "$tmp/spin/metrics.json" "$tmp/spin2/metrics.json"
+check "another seed, other metrics" bash -c "! cmp -s '$tmp/spin/metrics.json' '$tmp/spin3/metrics.json'"
 
 # Replay: a truth file replays directly; bad rows are errors naming line and column, and leave nothing.
 "$bin" replay --input "$tmp/spin/truth.csv" --rate 1000 --estimators madgwick,kalman --set estimators.madgwick.beta=0.2 --out "$tmp/rp" >/dev/null 2>"$tmp/err"
@@ -129,6 +131,10 @@ pid=$!; sleep 1; kill -TERM $pid; wait $pid; rc=$?
 check "SIGTERM exits 143" test $rc -eq 143
 check "no run directory after SIGTERM" test ! -e "$tmp/term"
 check "no partial directory after SIGTERM" test -z "$(ls -A "$tmp" | grep partial)"
+"$bin" run "$src/scenarios/static_flat.yaml" --out "$tmp/int" --duration 600 --no-video >/dev/null 2>&1 &
+pid=$!; sleep 1; kill -INT $pid; wait $pid; rc=$?
+check "SIGINT exits 130" test $rc -eq 130
+check "no run directory after SIGINT" test ! -e "$tmp/int"
 
 "$bin" list >"$tmp/list" 2>&1
 check "list exits 0" test $? -eq 0
