@@ -30,6 +30,7 @@ function(fuzz_target name)
 -max_total_time=${FUZZ_SECONDS} -print_final_stats=1 -timeout=10 -rss_limit_mb=2048 '${FUZZ_OUT}/corpus_${short}' \
 '${CMAKE_CURRENT_SOURCE_DIR}/corpus_${short}' 2>&1 | tail -n 30"
     WORKING_DIRECTORY ${FUZZ_OUT})
+  set_tests_properties(${name} PROPERTIES COST 1000)  # the longest tests: start them first
 endfunction()
 
 fuzz_target(fuzz_scenario ${PROJECT_SOURCE_DIR}/app/scenario.cc ${PROJECT_SOURCE_DIR}/app/estimator_bank.cc
