@@ -1,5 +1,6 @@
 # Fuzz targets (clang libFuzzer, ASan + UBSan), built with clang++ directly because the rest of the build uses g++.
-# `./imubench test` runs each for FUZZ_SECONDS on its seed corpus (tests/fuzz/corpus_*). A long run:
+# `./imubench test` runs each for FUZZ_SECONDS on its seed corpus (tests/fuzz/corpus_*) with a fixed -seed, so CI is
+# reproducible; a long run (random seeds):
 #   build/fuzz/fuzz_scenario -max_total_time=3600 -jobs=2 build/fuzz/corpus_scenario tests/fuzz/corpus_scenario
 find_program(CLANGXX clang++)
 set(FUZZ_SECONDS 45 CACHE STRING "seconds each fuzz target runs in the test suite")
@@ -27,7 +28,7 @@ function(fuzz_target name)
   add_custom_target(${name}_build ALL DEPENDS ${FUZZ_OUT}/${name})
   add_test(NAME ${name}
     COMMAND bash -c "set -o pipefail; mkdir -p '${FUZZ_OUT}/corpus_${short}' && '${FUZZ_OUT}/${name}' \
--max_total_time=${FUZZ_SECONDS} -print_final_stats=1 -timeout=10 -rss_limit_mb=2048 '${FUZZ_OUT}/corpus_${short}' \
+-max_total_time=${FUZZ_SECONDS} -seed=1 -print_final_stats=1 -timeout=10 -rss_limit_mb=2048 '${FUZZ_OUT}/corpus_${short}' \
 '${CMAKE_CURRENT_SOURCE_DIR}/corpus_${short}' 2>&1 | tail -n 30"
     WORKING_DIRECTORY ${FUZZ_OUT})
   set_tests_properties(${name} PROPERTIES COST 1000)  # the longest tests: start them first
