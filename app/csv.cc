@@ -43,6 +43,25 @@ void CsvWriter::field(double v, int decimals) {
     out_ += std::isnan(v) ? "nan" : (v > 0 ? "inf" : "-inf");
     return;
   }
+  static const double kPow10[] = {1, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11, 1e12};
+  if (decimals >= 0 && decimals <= 12 && std::fabs(v) * kPow10[decimals] < 9e15) {
+    // Fast path: the value scaled to an integer number of the last digit, rounded to nearest (ties to even) and written
+    // with the point inserted. Deterministic; within half a unit of the last digit, like printf.
+    const long long q = std::llrint(v * kPow10[decimals]);
+    unsigned long long a = q < 0 ? 0ULL - static_cast<unsigned long long>(q) : static_cast<unsigned long long>(q);
+    char tmp[32];
+    int n = 0;
+    do {  // digits, least significant first
+      tmp[n++] = static_cast<char>('0' + a % 10);
+      a /= 10;
+    } while (a || n <= decimals);
+    if (q < 0) out_ += '-';  // -0.000 never appears: q == 0 has no sign
+    for (int i = n - 1; i >= 0; --i) {
+      out_ += tmp[i];
+      if (i == decimals && decimals > 0) out_ += '.';
+    }
+    return;
+  }
   char tmp[401];
   const auto r = std::to_chars(tmp, tmp + sizeof(tmp) - 1, v, std::chars_format::fixed, decimals);
   if (r.ec != std::errc()) throw std::logic_error(path_ + ": number too long for CSV");

@@ -1,6 +1,7 @@
 // Streamed CSV writing: one header line with units in every column name, then rows of numbers in fixed formats.
-// Numbers are printed with std::to_chars (locale-free, correctly rounded: the same bytes as "%.Nf", several times
-// faster, which the profile asked for: printf was 30 % of a run), so the same values give the same bytes on every run.
+// Numbers are printed without printf (the profile found it at 30 % of a run): scaled to an integer of the last digit
+// and rounded to nearest, or std::to_chars for very large values; locale-free, so the same values give the same bytes
+// on every run.
 // Write errors (a full disk) are not ignored: close() and every write throw std::runtime_error naming the file.
 #pragma once
 
