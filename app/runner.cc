@@ -76,27 +76,24 @@ ChipParams chipParams(const Scenario& s) {
   ChipParams p;
   p.trc = s.chip_variant == "lsm6ds3trc";
   p.clock_ppm = s.clock_ppm;
-  auto e = [&](const char* key) { return s.chipError(key); };
-  const double deg = kDeg, g = kStandardGravity;
-  p.gyro.noise_density = e("gyro_noise_dps_rthz") * deg;
-  p.gyro.bias_sigma = e("gyro_bias_dps") * deg;
-  p.gyro.bias_instability = e("gyro_bias_instability_dps") * deg;
-  p.gyro.bias_corr_s = e("gyro_bias_corr_s");
-  p.gyro.random_walk = e("gyro_random_walk_dps_rts") * deg;
-  p.gyro.scale_sigma = e("gyro_scale");
-  p.gyro.cross_axis_sigma = e("gyro_cross_axis");
-  p.gyro.bias_tempco_sigma = e("gyro_bias_tempco_dps_per_c") * deg;
-  p.gyro.scale_tempco_sigma = e("gyro_scale_tempco_per_c");
-  p.accel.noise_density = e("accel_noise_g_rthz") * g;
-  p.accel.bias_sigma = e("accel_bias_g") * g;
-  p.accel.bias_instability = e("accel_bias_instability_g") * g;
-  p.accel.bias_corr_s = e("accel_bias_corr_s");
-  p.accel.random_walk = e("accel_random_walk_g_rts") * g;
-  p.accel.scale_sigma = e("accel_scale");
-  p.accel.cross_axis_sigma = e("accel_cross_axis");
-  p.accel.bias_tempco_sigma = e("accel_bias_tempco_g_per_c") * g;
-  p.accel.scale_tempco_sigma = e("accel_scale_tempco_per_c");
-  p.temp_offset_sigma_c = e("temp_offset_c");
+  // chip.errors keys are <sensor>_<term>[_<unit>...]: the same nine terms for both sensors, in their own units.
+  auto triad = [&](const std::string& sensor, const std::string& unit, double to_si) {
+    auto e = [&](const std::string& term) { return s.chipError(sensor + "_" + term); };
+    TriadParams t;
+    t.noise_density = e("noise_" + unit + "_rthz") * to_si;
+    t.bias_sigma = e("bias_" + unit) * to_si;
+    t.bias_instability = e("bias_instability_" + unit) * to_si;
+    t.bias_corr_s = e("bias_corr_s");
+    t.random_walk = e("random_walk_" + unit + "_rts") * to_si;
+    t.scale_sigma = e("scale");
+    t.cross_axis_sigma = e("cross_axis");
+    t.bias_tempco_sigma = e("bias_tempco_" + unit + "_per_c") * to_si;
+    t.scale_tempco_sigma = e("scale_tempco_per_c");
+    return t;
+  };
+  p.gyro = triad("gyro", "dps", kDeg);
+  p.accel = triad("accel", "g", kStandardGravity);
+  p.temp_offset_sigma_c = s.chipError("temp_offset_c");
   return p;
 }
 
