@@ -30,9 +30,7 @@ std::vector<EstimatorMetrics> metricsOf(const Scenario& s) {
   for (const auto& e : s.estimators) names.push_back(e.name);
   MetricsAccumulator acc(names);
   SimHooks h;
-  h.estimate = [&](const EstimateRow& r) {
-    for (size_t k = 0; k < r.q.size(); ++k) acc.add(k, r.t, Eigen::Quaterniond(r.q[k].w, r.q[k].x, r.q[k].y, r.q[k].z), r.truth.q);
-  };
+  h.estimate = [&](const EstimateRow& r) { acc.add(r.t, r.q, r.truth.q); };
   simulate(s, h);
   return acc.result();
 }

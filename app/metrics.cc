@@ -8,12 +8,17 @@
 namespace imubench {
 
 AttitudeError attitudeError(const Eigen::Quaterniond& est, const Eigen::Quaterniond& truth) {
+  return attitudeError(est, truth, eulerFromQuat(truth));
+}
+
+AttitudeError attitudeError(const Eigen::Quaterniond& est, const Eigen::Quaterniond& truth, const Euler& b) {
   AttitudeError e;
   e.tilt = tiltError(est, truth) / kDeg;
-  e.total = totalError(est, truth) / kDeg;
+  // d = q_est * q_true^-1 (w >= 0): its angle is the total error, its twist about world Z the heading error.
   const Eigen::Quaterniond d = canonical(est.normalized() * truth.normalized().conjugate());
+  e.total = 2.0 * std::atan2(d.vec().norm(), d.w()) / kDeg;
   e.heading = std::remainder(2.0 * std::atan2(d.z(), d.w()), 2 * kPi) / kDeg;
-  const Euler a = eulerFromQuat(est), b = eulerFromQuat(truth);
+  const Euler a = eulerFromQuat(est);
   e.roll = std::remainder(a.roll - b.roll, 2 * kPi) / kDeg;
   e.pitch = std::remainder(a.pitch - b.pitch, 2 * kPi) / kDeg;
   e.yaw = std::remainder(a.yaw - b.yaw, 2 * kPi) / kDeg;
@@ -22,29 +27,34 @@ AttitudeError attitudeError(const Eigen::Quaterniond& est, const Eigen::Quaterni
 
 MetricsAccumulator::MetricsAccumulator(const std::vector<std::string>& names) : names_(names), sums_(names.size()) {}
 
-void MetricsAccumulator::add(size_t i, double t, const Eigen::Quaterniond& est, const Eigen::Quaterniond& truth,
-                             AttitudeError* out) {
-  Sums& s = sums_[i];
-  if (s.n == 0 && s.nan == 0) s.first_t = t;
-  s.last_t = t;
-  if (!est.coeffs().allFinite() || est.norm() < 1e-9) {
-    ++s.nan;
-    s.last_bad_t = t;
-    if (out) *out = AttitudeError{NAN, NAN, NAN, NAN, NAN, NAN};
-    return;
+void MetricsAccumulator::add(double t, const std::vector<ImuQuaternion>& est, const Eigen::Quaterniond& truth,
+                             std::vector<AttitudeError>* out) {
+  const Euler truth_euler = eulerFromQuat(truth);
+  if (out) out->resize(est.size());
+  for (size_t i = 0; i < est.size() && i < sums_.size(); ++i) {
+    Sums& s = sums_[i];
+    if (s.n == 0 && s.nan == 0) s.first_t = t;
+    s.last_t = t;
+    const Eigen::Quaterniond q(est[i].w, est[i].x, est[i].y, est[i].z);
+    if (!q.coeffs().allFinite() || q.norm() < 1e-9) {
+      ++s.nan;
+      s.last_bad_t = t;
+      if (out) (*out)[i] = AttitudeError{NAN, NAN, NAN, NAN, NAN, NAN};
+      continue;
+    }
+    const AttitudeError e = attitudeError(q, truth, truth_euler);
+    s.tilt2 += e.tilt * e.tilt;
+    s.tilt_max = std::max(s.tilt_max, e.tilt);
+    s.total2 += e.total * e.total;
+    s.heading2 += e.heading * e.heading;
+    s.roll2 += e.roll * e.roll;
+    s.pitch2 += e.pitch * e.pitch;
+    s.yaw2 += e.yaw * e.yaw;
+    s.final_tilt = e.tilt;
+    if (e.tilt >= 1.0) s.last_bad_t = t;
+    ++s.n;
+    if (out) (*out)[i] = e;
   }
-  const AttitudeError e = attitudeError(est, truth);
-  s.tilt2 += e.tilt * e.tilt;
-  s.tilt_max = std::max(s.tilt_max, e.tilt);
-  s.total2 += e.total * e.total;
-  s.heading2 += e.heading * e.heading;
-  s.roll2 += e.roll * e.roll;
-  s.pitch2 += e.pitch * e.pitch;
-  s.yaw2 += e.yaw * e.yaw;
-  s.final_tilt = e.tilt;
-  if (e.tilt >= 1.0) s.last_bad_t = t;
-  ++s.n;
-  if (out) *out = e;
 }
 
 std::vector<EstimatorMetrics> MetricsAccumulator::result() const {

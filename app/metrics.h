@@ -8,6 +8,9 @@
 #include <string>
 #include <vector>
 
+#include "estimators/imu_math.h"
+#include "sim/attitude.h"
+
 namespace imubench {
 
 struct AttitudeError {
@@ -15,6 +18,8 @@ struct AttitudeError {
 };
 
 AttitudeError attitudeError(const Eigen::Quaterniond& est, const Eigen::Quaterniond& truth);
+// The same with the truth's Euler angles already computed (once per row, not once per estimator).
+AttitudeError attitudeError(const Eigen::Quaterniond& est, const Eigen::Quaterniond& truth, const Euler& truth_euler);
 
 struct EstimatorMetrics {
   std::string name;
@@ -28,8 +33,10 @@ struct EstimatorMetrics {
 class MetricsAccumulator {
  public:
   explicit MetricsAccumulator(const std::vector<std::string>& names);
-  // One estimate of estimator i against the truth; a non-finite estimate counts as NaN and is not scored.
-  void add(size_t i, double t, const Eigen::Quaterniond& est, const Eigen::Quaterniond& truth, AttitudeError* out = nullptr);
+  // One firmware pass: estimate k of every estimator against the truth at time t; a non-finite estimate counts as NaN
+  // and is not scored (its errors are NaN in `out`, if given).
+  void add(double t, const std::vector<ImuQuaternion>& est, const Eigen::Quaterniond& truth,
+           std::vector<AttitudeError>* out = nullptr);
   std::vector<EstimatorMetrics> result() const;
 
  private:

@@ -386,6 +386,7 @@ RunResult runScenario(const Scenario& s, const RunOptions& o) {
   }
   CsvWriter errors(dir.file("errors.csv"), err_cols);
   MetricsAccumulator metrics(names);
+  std::vector<AttitudeError> row_errors;
   // The course's table on the wedge: means over the last second.
   ReportExtras extras;
   struct Window {
@@ -436,10 +437,9 @@ RunResult runScenario(const Scenario& s, const RunOptions& o) {
   };
   hooks.estimate = [&](const EstimateRow& r) {
     writeEstimateRow(estimates, r);
+    metrics.add(r.t, r.q, r.truth.q, &row_errors);
     errors.field(r.t, 6);
-    for (size_t k = 0; k < r.q.size(); ++k) {
-      AttitudeError e;
-      metrics.add(k, r.t, Eigen::Quaterniond(r.q[k].w, r.q[k].x, r.q[k].y, r.q[k].z), r.truth.q, &e);
+    for (const AttitudeError& e : row_errors) {
       errors.field(e.tilt, 4);
       errors.field(e.heading, 4);
     }

@@ -31,11 +31,8 @@ Outcome runScenarioFile(const std::string& name, const std::vector<std::string>&
   Outcome o;
   SimHooks h;
   h.estimate = [&](const EstimateRow& r) {
-    for (size_t k = 0; k < r.q.size(); ++k) {
-      const Eigen::Quaterniond q(r.q[k].w, r.q[k].x, r.q[k].y, r.q[k].z);
-      acc.add(k, r.t, q, r.truth.q);
-      o.final_q[names[k]] = q;
-    }
+    acc.add(r.t, r.q, r.truth.q);
+    for (size_t k = 0; k < r.q.size(); ++k) o.final_q[names[k]] = Eigen::Quaterniond(r.q[k].w, r.q[k].x, r.q[k].y, r.q[k].z);
     o.final_truth = r.truth.q;
   };
   h.imu = [&](const ImuRow& r) {
