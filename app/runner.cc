@@ -413,8 +413,16 @@ RunResult runScenario(const Scenario& s, const RunOptions& o) {
   const double r2d = 1.0 / kDeg, g = kStandardGravity;
   long long step = 0;
   RunResult res;
+  // The latest estimate and raw sample, for the video's ghost and HUD.
+  EstimateRow last_est;
+  bool have_est = false;
+  int16_t last_raw[6] = {};
   SimHooks hooks;
   hooks.imu = [&](const ImuRow& r) {
+    for (int k = 0; k < 3; ++k) {
+      last_raw[k] = r.raw_g[k];
+      last_raw[3 + k] = r.raw_a[k];
+    }
     if (Window* w = windowAt(r.t)) {
       for (int k = 0; k < 3; ++k) w->sum[k] += r.a_g[k];
       ++w->n_imu;
@@ -436,6 +444,8 @@ RunResult runScenario(const Scenario& s, const RunOptions& o) {
     imu.endRow();
   };
   hooks.estimate = [&](const EstimateRow& r) {
+    last_est = r;
+    have_est = true;
     writeEstimateRow(estimates, r);
     metrics.add(r.t, r.q, r.truth.q, &row_errors);
     errors.field(r.t, 6);
@@ -481,9 +491,6 @@ RunResult runScenario(const Scenario& s, const RunOptions& o) {
   // rig's LCD. The GL context is made at the first frame, never when the video is off.
   std::unique_ptr<Renderer> renderer;
   std::unique_ptr<VideoEncoder> encoder;
-  EstimateRow last_est;
-  bool have_est = false;
-  int16_t last_raw[6] = {};
   size_t ghost = s.estimators.size(), at_index = s.estimators.size(), ge_index = s.estimators.size();
   for (size_t k = 0; k < s.estimators.size(); ++k) {
     if (s.estimators[k].name == s.video.ghost) ghost = k;
@@ -559,20 +566,6 @@ RunResult runScenario(const Scenario& s, const RunOptions& o) {
       }
     };
   }
-  auto previous_estimate = hooks.estimate;
-  hooks.estimate = [&](const EstimateRow& r) {
-    previous_estimate(r);
-    last_est = r;
-    have_est = true;
-  };
-  auto previous_imu = hooks.imu;
-  hooks.imu = [&](const ImuRow& r) {
-    previous_imu(r);
-    for (int k = 0; k < 3; ++k) {
-      last_raw[k] = r.raw_g[k];
-      last_raw[3 + k] = r.raw_a[k];
-    }
-  };
   res.stats = simulate(s, hooks);
   if (encoder) {
     encoder->close();
