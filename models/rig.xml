@@ -5,6 +5,11 @@
      Sizes: ~16 cm across, 11 cm centre height; rings are 8 mm PLA tubes (about 27 g and 21 g). -->
 <mujoco model="rig">
   <include file="materials.xml"/>
+  <!-- Nothing on the rig touches anything: the rings are jointed, its printed parts are visual only and the board sits
+       11 cm above the table. Contact detection would only cost time (a third of each step), so it is off. -->
+  <option>
+    <flag contact="disable"/>
+  </option>
   <worldbody>
     <light name="key" pos="0.3 -0.4 0.8" dir="-0.3 0.4 -0.8" diffuse="0.8 0.8 0.8" castshadow="true"/>
     <light name="fill" pos="-0.4 0.3 0.6" dir="0.4 -0.3 -0.6" diffuse="0.3 0.3 0.3" castshadow="false"/>
