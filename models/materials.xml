@@ -1,8 +1,12 @@
 <!-- Shared look and physics defaults for every imubench model (included by rig.xml, wedge.xml, table.xml, motor_bench.xml). -->
 <mujoco>
   <compiler angle="degree" autolimits="true"/>
-  <!-- 1 ms steps, implicit integration (stable joint damping and servo gains), standard gravity. -->
-  <option timestep="0.001" integrator="implicit" gravity="0 0 -9.80665"/>
+  <!-- 1 ms steps, standard gravity, MuJoCo's semi-implicit Euler. Euler integrates joint damping implicitly, and the
+       motion driver turns each servo's velocity gain into joint damping while it drives the joint, so the servos are
+       stable at every timestep a scenario accepts (tests/test_physics.cc runs 0.1 to 5 ms). The implicit integrator gave
+       the same truth within 0.03 deg on rig_sweep at 1.7 times the cost per step (the derivatives of the rig's
+       Coriolis terms). -->
+  <option timestep="0.001" integrator="Euler" gravity="0 0 -9.80665"/>
   <visual>
     <global offwidth="1280" offheight="720"/>
     <quality shadowsize="2048"/>

@@ -158,6 +158,12 @@ Reference MotionDriver::reference(size_t j, double t) const {
 void MotionDriver::apply(World& w, double t) {
   mjModel* m = w.m.get();
   mjData* d = w.d.get();
+  bool damping_changed = false;
+  auto setDamping = [&](int dof, double value) {
+    if (m->dof_damping[dof] == value) return;
+    m->dof_damping[dof] = value;
+    damping_changed = true;
+  };
   for (size_t j = 0; j < tracks_.size(); ++j) {
     Track& tr = tracks_[j];
     const DrivenJoint& dj = w.joints[j];
@@ -167,27 +173,36 @@ void MotionDriver::apply(World& w, double t) {
     mjtNum* gain = m->actuator_gainprm + dj.actuator * mjNGAIN;
     mjtNum* bias = m->actuator_biasprm + dj.actuator * mjNBIAS;
     const PieceKind kind = tr.pieces[tr.current].kind;
+    // The servo's velocity gain acts as joint damping (dof_damping = the joint's own + kv) rather than through the
+    // actuator's bias: MuJoCo's Euler integrator integrates joint damping implicitly, so a stiff velocity loop stays
+    // stable at any timestep, where an actuator's velocity term is explicit (stable only while h kv / M < 2).
     if (tr.locked || kind == PieceKind::Free) {
       gain[0] = 0;
       bias[1] = bias[2] = 0;
       d->ctrl[dj.actuator] = 0;
+      setDamping(dj.dof, dj.damping);
       continue;
     }
+    setDamping(dj.dof, dj.damping + dj.kv);
+    bias[2] = 0;
     const Reference r = reference(j, t);
     // Feed-forward of the reference's inertial force and of the joint's own viscous damping.
-    const double ff = d->qM[m->dof_Madr[dj.dof]] * r.a + m->dof_damping[dj.dof] * r.v;
+    const double ff = d->qM[m->dof_Madr[dj.dof]] * r.a + dj.damping * r.v;
     if (tr.mode == ControlMode::Velocity) {
+      // kv (ctrl - qdot) - c qdot, with ctrl = r.v + ff / kv
       gain[0] = dj.kv;
       bias[1] = 0;
-      bias[2] = -dj.kv;
       d->ctrl[dj.actuator] = r.v + ff / dj.kv;
     } else {
+      // kp (ctrl - q) - kv qdot - c qdot, with ctrl = r.p + (kv r.v + ff) / kp
       gain[0] = dj.kp;
       bias[1] = -dj.kp;
-      bias[2] = -dj.kv;
       d->ctrl[dj.actuator] = r.p + (dj.kv * r.v + ff) / dj.kp;
     }
   }
+  // mj_step1 computed the damping forces with the old values: redo them, so the step's explicit forces and its
+  // implicit damping agree.
+  if (damping_changed) mj_passive(m, d);
 }
 
 }  // namespace imubench

@@ -51,7 +51,8 @@ class MotionDriver {
   MotionDriver(const World& w, const std::vector<Segment>& segments, double blend_s,
                const std::vector<std::string>& velocity_joints, const std::vector<std::string>& locked_joints);
 
-  // Writes d->ctrl (and the servo gains for the active mode) for time t. Call between mj_step1 and mj_step2.
+  // Writes d->ctrl, the servo gains for the active mode and the driven joints' damping (the servo's velocity gain is
+  // joint damping, integrated implicitly) for time t. Call between mj_step1 and mj_step2.
   void apply(World& w, double t);
 
   // The reference of joint index j (in World::joints order) at time t; valid after apply(w, t). For tests.

@@ -81,6 +81,7 @@ World loadWorld(const std::string& model_path) {
     dj.joint = j;
     dj.qpos = m->jnt_qposadr[j];
     dj.dof = m->jnt_dofadr[j];
+    dj.damping = m->dof_damping[dj.dof];
     dj.actuator = mj_name2id(m, mjOBJ_ACTUATOR, (dj.name + "_servo").c_str());
     if (dj.actuator >= 0) {
       dj.kp = m->actuator_gainprm[dj.actuator * mjNGAIN];

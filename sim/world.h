@@ -37,6 +37,7 @@ struct DrivenJoint {
   int actuator = -1;   // the joint's servo ("<name>_servo"), -1 if the model has none
   double kp = 0;       // servo stiffness from the model: actuator_gainprm[0]
   double kv = 0;       // servo damping from the model: -actuator_biasprm[2]
+  double damping = 0;  // the joint's own viscous damping from the model (dof_damping; the driver adds kv to it)
 };
 
 struct World {

@@ -183,3 +183,26 @@ motion: []
   EXPECT_NEAR(at(s, 0).temp_c, 25, 1e-12);
   EXPECT_NEAR(at(s, 1).temp_c, 35, 1e-9);
 }
+
+TEST(Physics, ServosHoldTheirMotionAtEveryTimestepAScenarioAccepts) {
+  // The Euler integrator is unstable for an explicit velocity gain once h kv / M > 2 (the rig's pitch ring at 5 ms);
+  // the driver makes each servo's velocity gain joint damping, which Euler integrates implicitly. So the course's spin
+  // and the rig's sweep must run and follow their motion from the shortest to the longest timestep.
+  for (double h : {1e-4, 1e-3, 5e-3}) {
+    const std::string step = "physics.timestep_s=" + std::to_string(h);
+    const auto spin = run("spin_36dps", {step});
+    for (const auto& t : spin)
+      if (t.t > 2.5 && t.t < 6.5) ASSERT_NEAR(deg(t.omega_body.z()), 36.0, 0.05) << "h " << h << " t " << t.t;
+    const auto sweep = run("rig_sweep", {step});
+    for (const auto& t : sweep) ASSERT_TRUE(t.omega_body.allFinite() && t.f_body.allFinite()) << h;
+    // rig_sweep ends still at zero after its last move and a 1 s hold, off by no more than a servo's static error:
+    // (gravity torque about the joint + its dry friction) / kp.
+    const World w = loadWorld(imubenchHome() + "/models/rig.xml");
+    for (int k : {1, 2}) {
+      const DrivenJoint& j = *w.joint(k == 1 ? "roll" : "pitch");
+      const double bound = (std::fabs(w.d->qfrc_bias[j.dof]) + w.m->dof_frictionloss[j.dof]) / j.kp;
+      EXPECT_LE(std::fabs(sweep.back().joints[k]), bound) << "h " << h << " " << j.name;
+    }
+    EXPECT_NEAR(sweep.back().f_body.z(), kStandardGravity, 1e-3) << h;
+  }
+}
