@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdio>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -29,12 +30,17 @@ class CsvWriter {
 
  private:
   void sep();
+  void append(const char* s);
+  void append(const char* s, size_t n);
   void check();
   void flush();
   std::string path_;
   std::FILE* f_ = nullptr;
   size_t ncols_ = 0, col_ = 0, rows_ = 0;
-  std::string out_;  // pending bytes, written in large blocks
+  static constexpr size_t kBuffer = 1 << 20;  // pending bytes are written in blocks of about this size
+  static constexpr size_t kField = 512;       // room kept free for one field (the longest fixed-point double)
+  std::unique_ptr<char[]> buf_;
+  size_t len_ = 0;
 };
 
 }  // namespace imubench

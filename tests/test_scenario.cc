@@ -1,7 +1,10 @@
 // Scenario validation: every bad input names the file, the line and the key.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <random>
 
 #include "app/runner.h"
 #include "app/scenario.h"
@@ -224,4 +227,45 @@ TEST(Csv, AFullDiskIsReportedNotIgnored) {
     EXPECT_NE(std::string(e.what()).find("/dev/full: write error"), std::string::npos) << e.what();
   }
   EXPECT_TRUE(threw);
+}
+
+TEST(Csv, FixedPointFieldsAreWithinHalfALastDigitOfTheValue) {
+  // CsvWriter formats numbers itself (not printf): every field must read back within half a unit of its last digit,
+  // have exactly `decimals` digits after the point and never print a negative zero.
+  const std::string path = (std::filesystem::temp_directory_path() / "imubench-csv-format.csv").string();
+  std::vector<std::pair<double, int>> values = {{0.0, 3},  {-0.0, 3},      {-0.0004, 3}, {1.5, 0},     {2.5, 0},
+                                                {-1.25, 1}, {9.9999999, 6}, {-9.9999996, 6}, {123456789.123, 2},
+                                                {1e300, 2}, {-1e20, 4},     {0.000123, 9}};
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> mantissa(-10, 10);
+  std::uniform_int_distribution<int> exponent(-8, 8), decimals(0, 9);
+  for (int i = 0; i < 20000; ++i) values.emplace_back(mantissa(rng) * std::pow(10.0, exponent(rng)), decimals(rng));
+  {
+    CsvWriter w(path, {"v"});
+    for (const auto& [v, d] : values) {
+      w.field(v, d);
+      w.endRow();
+    }
+    w.close();
+  }
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);
+  ASSERT_EQ(line, "v");
+  for (const auto& [v, d] : values) {
+    ASSERT_TRUE(std::getline(in, line));
+    const size_t point = line.find('.');
+    if (d == 0) {
+      EXPECT_EQ(point, std::string::npos) << line;
+    } else {
+      ASSERT_NE(point, std::string::npos) << line;
+      EXPECT_EQ(line.size() - point - 1, static_cast<size_t>(d)) << line;
+    }
+    EXPECT_EQ(line.find_first_not_of("-0123456789."), std::string::npos) << line;
+    const double back = std::strtod(line.c_str(), nullptr);
+    if (line[0] == '-') EXPECT_NE(back, 0.0) << line << " is a negative zero";
+    const double unit = std::pow(10.0, -d);
+    EXPECT_LE(std::fabs(back - v), 0.5 * unit + 4e-16 * std::fabs(v)) << v << " with " << d << " decimals: " << line;
+  }
+  std::filesystem::remove(path);
 }
