@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "app/csv.h"
+#include "app/handoff.h"
 #include "app/metrics.h"
 #include "app/plots.h"
 #include "app/report.h"
@@ -123,6 +124,20 @@ Lsm6ds3Settings firmwareSettings(const Scenario& s) {
 
 }  // namespace
 
+World scenarioWorld(const Scenario& s) {
+  World w = loadWorld(modelPath(s));
+  w.m->opt.timestep = s.timestep_s;
+  for (const auto& v : s.start) setJointPosition(w, v.joint, v.si);
+  for (const auto& l : s.locked) lockJoint(w, l + "_lock", l);
+  if (s.setup == "wedge")
+    placeBodyAtSite(w, "board", "rest_" + std::to_string(s.wedge_deg), 0.0003);  // 0.3 mm above the face: it settles
+  return w;
+}
+
+MotionDriver scenarioDriver(const World& w, const Scenario& s) {
+  return MotionDriver(w, s.segments(), s.blend_s, s.velocityJoints(), s.locked);
+}
+
 SimStats simulate(const Scenario& s, const std::function<void(const TruthSample&)>& on_truth) {
   SimHooks h;
   h.truth = on_truth;
@@ -131,17 +146,10 @@ SimStats simulate(const Scenario& s, const std::function<void(const TruthSample&
 
 SimStats simulate(const Scenario& s, const SimHooks& hooks) {
   const auto t_start = std::chrono::steady_clock::now();
-  World w = loadWorld(modelPath(s));
+  World w = scenarioWorld(s);
   mjModel* m = w.m.get();
   mjData* d = w.d.get();
-  m->opt.timestep = s.timestep_s;
-
-  for (const auto& v : s.start) setJointPosition(w, v.joint, v.si);
-  for (const auto& l : s.locked) lockJoint(w, l + "_lock", l);
-  if (s.setup == "wedge")
-    placeBodyAtSite(w, "board", "rest_" + std::to_string(s.wedge_deg), 0.0003);  // 0.3 mm above the face: it settles
-
-  MotionDriver driver(w, s.segments(), s.blend_s, s.velocityJoints(), s.locked);
+  MotionDriver driver = scenarioDriver(w, s);
   const TruthJoints tj = truthJoints(w);
 
   SimStats stats;
@@ -248,6 +256,7 @@ SimStats simulate(const Scenario& s, const SimHooks& hooks) {
 
   const long long n = std::llround(s.duration_s / s.timestep_s);
   double next_frame = 0;
+  stats.loop_start = std::chrono::steady_clock::now();
   auto on_event = [&](const ChipEvent& ev) {
     if (!ev.gyro && !ev.accel) return;  // a temperature refresh alone
     uint8_t status = 0;
@@ -268,31 +277,75 @@ SimStats simulate(const Scenario& s, const SimHooks& hooks) {
     }
     if (hooks.imu) hooks.imu(row);
   };
+  // Two stages on two threads. This one steps the physics and reads the truth; a worker thread takes the truth in
+  // batches, in order, and runs everything that only senses it: the hooks, the chip, the firmware loop and the video's
+  // frames (drawn from a copy of the model posed with the joint positions of their step). Nothing the worker does acts
+  // back on the physics, so the outputs are the bytes a single thread would write.
+  struct Batch {
+    std::vector<TruthSample> truth;
+    std::vector<size_t> frame_at;   // a frame after truth[frame_at[k]] ...
+    std::vector<mjtNum> frame_qpos; // ... with these nq positions
+    void clear() {
+      truth.clear();
+      frame_at.clear();
+      frame_qpos.clear();
+    }
+  };
+  World view;  // the video's copy: positions set per frame, never stepped
+  if (hooks.frame) {
+    view.model_path = w.model_path;
+    view.m.reset(mj_copyModel(nullptr, m));
+    view.d.reset(mj_makeData(view.m.get()));
+    view.acc_adr = w.acc_adr;
+    view.gyro_adr = w.gyro_adr;
+    view.quat_adr = w.quat_adr;
+  }
+  const int nq = m->nq;
+  Handoff<Batch> sensing([&](Batch& b) {
+    size_t f = 0;
+    for (size_t i = 0; i < b.truth.size(); ++i) {
+      sample = b.truth[i];
+      if (hooks.truth) hooks.truth(sample);
+      ChipInput in;
+      in.t = sample.t;
+      in.omega = sample.omega_body;
+      in.f = sample.f_body;
+      in.temp_c = sample.temp_c;
+      chip.feed(in, on_event);
+      firmwareLoop(sample.t, sample.omega_body.norm());
+      for (; f < b.frame_at.size() && b.frame_at[f] == i; ++f) {
+        mjData* vd = view.d.get();
+        std::copy_n(b.frame_qpos.begin() + static_cast<std::ptrdiff_t>(f * nq), nq, vd->qpos);
+        vd->time = sample.t;
+        mj_forward(view.m.get(), vd);
+        hooks.frame(view, sample);
+      }
+    }
+  });
+  const long long batch_steps = 256;
+  TruthSample truth;
   for (long long i = 0; i < n; ++i) {
     mj_step1(m, d);
     driver.apply(w, d->time);
-    readTruthKinematics(w, tj, sample);
+    readTruthKinematics(w, tj, truth);
     mj_step2(m, d);
-    readTruthAcceleration(w, sample);
-    sample.temp_c = s.temperatureAt(sample.t);
+    readTruthAcceleration(w, truth);
+    truth.temp_c = s.temperatureAt(truth.t);
     if (d->warning[mjWARN_BADQACC].number > 0)
-      throw SimError(w.model_path + ": the simulation became unstable at t = " + std::to_string(sample.t) + " s");
-    if (hooks.truth) hooks.truth(sample);
-    ChipInput in;
-    in.t = sample.t;
-    in.omega = sample.omega_body;
-    in.f = sample.f_body;
-    in.temp_c = sample.temp_c;
-    chip.feed(in, on_event);
-    firmwareLoop(sample.t, sample.omega_body.norm());
+      throw SimError(w.model_path + ": the simulation became unstable at t = " + std::to_string(truth.t) + " s");
+    Batch& b = sensing.filling();
+    b.truth.push_back(truth);
     if (hooks.frame) {
-      while (sample.t + 1e-9 >= next_frame) {
-        hooks.frame(w, sample);
+      while (truth.t + 1e-9 >= next_frame) {
+        b.frame_at.push_back(b.truth.size() - 1);
+        b.frame_qpos.insert(b.frame_qpos.end(), d->qpos, d->qpos + nq);
         next_frame += 1.0 / hooks.frame_hz;
       }
     }
+    if ((i + 1) % batch_steps == 0) sensing.handOver();
     if ((i & 1023) == 0 && stopRequested()) throw Interrupted("interrupted");
   }
+  sensing.finish();
   if (!bus_ok) throw SimError("a bus read of the chip was not acknowledged");
   stats.steps = n;
   for (int k = 0; k < 6; ++k) stats.offsets_lsb[k] = cal.offset[k];
@@ -578,6 +631,7 @@ RunResult runScenario(const Scenario& s, const RunOptions& o) {
   imu.close();
   estimates.close();
   errors.close();
+  res.stepping_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - res.stats.loop_start).count();
   const std::vector<EstimatorMetrics> m = metrics.result();
   writeText(dir.file("metrics.json"), metricsJson(s, m));
   bool is_static = true;

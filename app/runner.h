@@ -2,6 +2,7 @@
 // and the run directory of the output contract (README "Output of imubench run").
 #pragma once
 
+#include <chrono>
 #include <functional>
 #include <string>
 #include <vector>
@@ -9,6 +10,7 @@
 #include "app/metrics.h"
 #include "app/scenario.h"
 #include "sensors/lsm6ds3.h"
+#include "sim/motion.h"
 #include "sim/truth.h"
 
 namespace imubench {
@@ -29,6 +31,7 @@ struct ImuRow {
 struct SimStats {
   long long steps = 0;
   double wall_s = 0;
+  std::chrono::steady_clock::time_point loop_start;  // when the first physics step began (model loaded, chip made)
   std::vector<std::string> warnings;
   std::string chip_config;        // decoded from the registers the firmware wrote
   long long gyro_samples = 0, accel_samples = 0, gyro_clipped = 0, accel_clipped = 0;
@@ -45,13 +48,21 @@ struct EstimateRow {
   TruthSample truth;             // the truth at the same instant
 };
 
+// Called on simulate()'s worker thread (one thread, in simulated-time order; simulate() returns after the last). An
+// exception a hook throws ends the run and comes out of simulate().
 struct SimHooks {
   std::function<void(const TruthSample&)> truth;    // every physics step
   std::function<void(const ImuRow&)> imu;           // every chip output sample
   std::function<void(const EstimateRow&)> estimate; // every firmware loop pass that updated the estimators
   double frame_hz = 0;                              // > 0: call `frame` at these instants of simulated time
+  // A copy of the world posed as the physics was at that step (positions and what follows from them), for drawing.
   std::function<void(World&, const TruthSample&)> frame;
 };
+
+// The scenario's world as simulate() starts it (its model and timestep, start positions, locks, the wedge's board
+// placed) and its motion driver: the physics loop is mj_step1, driver.apply(w, d->time), mj_step2.
+World scenarioWorld(const Scenario& s);
+MotionDriver scenarioDriver(const World& w, const Scenario& s);
 
 // The virtual chip's parameters for a scenario (chip.*).
 ChipParams chipParams(const Scenario& s);
@@ -76,6 +87,7 @@ struct RunResult {
   std::vector<EstimatorMetrics> metrics;
   long long video_frames = 0;
   double render_fps = 0;  // frames rendered (and encoded) per second of wall time
+  double stepping_wall_s = 0;  // from the first physics step until every CSV was written and closed (the bench)
 };
 
 // Writes scenario.yaml, truth.csv and imu.csv into a run directory that appears only when complete.

@@ -10,6 +10,7 @@ add_executable(imubench_tests
   test_driver.cc
   test_estimators.cc
   test_render.cc
+  test_handoff.cc
   test_accuracy.cc)
 target_link_libraries(imubench_tests PRIVATE imubench_app GTest::gtest_main)
 gtest_discover_tests(imubench_tests DISCOVERY_TIMEOUT 120 PROPERTIES ENVIRONMENT "IMUBENCH_HOME=${PROJECT_SOURCE_DIR}")
