@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 
@@ -95,35 +96,83 @@ nlohmann::ordered_json hostSection() {
   return host;
 }
 
+// The machine's CPU time counters (/proc/stat, all CPUs): on a virtual machine the hypervisor "steals" time from it,
+// which slows every wall-clock figure; the bench reports how much was stolen while it measured.
+struct CpuTicks {
+  unsigned long long total = 0, steal = 0;
+};
+
+CpuTicks cpuTicks() {
+  CpuTicks c;
+  std::ifstream in("/proc/stat");
+  std::string cpu;
+  unsigned long long v[8] = {};
+  if (in >> cpu && cpu == "cpu") {
+    for (auto& x : v) in >> x;  // user nice system idle iowait irq softirq steal
+    for (auto x : v) c.total += x;
+    c.steal = v[7];
+  }
+  return c;
+}
+
 nlohmann::ordered_json pipelineSection(double long_s, const std::string& self_exe) {
   nlohmann::ordered_json p;
   const std::string home = imubenchHome();
-  // Bare: mj_step alone on the rig model, the rig holding still under its servos' zero commands.
-  World w = loadWorld(home + "/models/rig.xml");
-  const long steps = 30000;
-  auto t0 = std::chrono::steady_clock::now();
-  for (long i = 0; i < steps; ++i) mj_step(w.m.get(), w.d.get());
-  const double bare = steps / std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  // Pipeline: the same model in rig_sweep with every estimator, the chip, the firmware loop and every CSV (no video,
-  // plots or report: they are measured apart).
+  // Both sides in steady state (model loading, files opened and closed outside the clock). This machine's speed drifts
+  // by tens of percent over seconds (a shared VM), so the two run in turn, fifteen pairs, and the figures are medians:
+  // the ratio is the median of each pair's ratio (the two halves of a pair ran within a second of each other).
   const Scenario s = loadScenario(home + "/scenarios/rig_sweep.yaml",
                                   {"outputs.video=false", "outputs.plots=false", "outputs.report=false"});
   const auto dir = std::filesystem::temp_directory_path() / ("imubench-bench-" + std::to_string(::getpid()));
   RunOptions o;
   o.out = dir.string();
   o.force = true;
-  t0 = std::chrono::steady_clock::now();
-  const RunResult r = runScenario(s, o);
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const long long steps = std::llround(s.duration_s / s.timestep_s);
+  std::vector<double> bare, pipe, ratio;
+  const CpuTicks before = cpuTicks();
+  for (int run = 0; run < 15; ++run) {
+    // Bare: the physics alone, MuJoCo moving the rig through rig_sweep's motion (mj_step as mj_step1 and mj_step2 with
+    // the motion driver's servo references between them, as in a run), no truth read, no chip, firmware or file.
+    World w = scenarioWorld(s);
+    MotionDriver driver = scenarioDriver(w, s);
+    mjModel* m = w.m.get();
+    mjData* d = w.d.get();
+    const auto t0 = std::chrono::steady_clock::now();
+    for (long long i = 0; i < steps; ++i) {
+      mj_step1(m, d);
+      driver.apply(w, d->time);
+      mj_step2(m, d);
+    }
+    bare.push_back(steps / std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    // Pipeline: the same model in rig_sweep with every estimator, the chip, the firmware loop and every CSV (no video,
+    // plots or report: they are measured apart), from its first physics step until its CSVs are written and closed.
+    const RunResult r = runScenario(s, o);
+    pipe.push_back(r.stats.steps / r.stepping_wall_s);
+    ratio.push_back(pipe.back() / bare.back());
+  }
+  const CpuTicks after = cpuTicks();
+  const double steal = after.total > before.total
+                           ? static_cast<double>(after.steal - before.steal) / static_cast<double>(after.total - before.total)
+                           : 0.0;
   std::filesystem::remove_all(dir);
-  const double pipe = r.stats.steps / wall;
-  p["bare_steps_per_s"] = std::round(bare);
-  p["pipeline_steps_per_s"] = std::round(pipe);
-  p["ratio"] = std::round(pipe / bare * 1000) / 1000;
-  p["realtime_factor"] = std::round(pipe * s.timestep_s * 10) / 10;
-  std::printf("\npipeline (rig model, 1 ms steps)\n  bare mj_step          %10.0f steps/s\n  physics + chip + "
-              "firmware (11 estimators) + CSV %10.0f steps/s  ratio %.3f  real-time x %.0f\n",
-              bare, pipe, pipe / bare, pipe * s.timestep_s);
+  auto median = [](std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+  };
+  const double ratio_min = *std::min_element(ratio.begin(), ratio.end());
+  const double ratio_max = *std::max_element(ratio.begin(), ratio.end());
+  p["bare_steps_per_s"] = std::round(median(bare));
+  p["pipeline_steps_per_s"] = std::round(median(pipe));
+  p["ratio"] = std::round(median(ratio) * 1000) / 1000;
+  p["ratio_range"] = {std::round(ratio_min * 1000) / 1000, std::round(ratio_max * 1000) / 1000};
+  p["realtime_factor"] = std::round(median(pipe) * s.timestep_s * 10) / 10;
+  p["pairs"] = ratio.size();
+  p["cpu_steal_fraction"] = std::round(steal * 1000) / 1000;
+  std::printf("\npipeline (rig model, 1 ms steps; medians of %zu interleaved pairs)\n  bare mj_step          %10.0f "
+              "steps/s\n  physics + chip + firmware (11 estimators) + CSV %10.0f steps/s  real-time x %.0f\n  ratio "
+              "%.3f (pairs %.3f to %.3f)\n  CPU time stolen by the hypervisor meanwhile: %.0f %%\n",
+              ratio.size(), median(bare), median(pipe), median(pipe) * s.timestep_s, median(ratio), ratio_min,
+              ratio_max, 100 * steal);
   if (long_s > 0) {
     // Flat memory: a long static run in a child process; its peak RSS against a one-minute run's.
     auto rss = [&](double seconds) {
