@@ -102,7 +102,7 @@ TEST(Physics, RigJointAnglesAreTheSeedEulerAngles) {
 TEST(Physics, RigGyroIsTheBodyRateOfTheEulerRates) {
   // Course §9.5.3: phi' = wx cos(theta) + wz sin(theta), psi' = (-wx sin(theta) + wz cos(theta)) / cos(phi),
   // theta' = wy + (wx sin(theta) - wz cos(theta)) tan(phi), checked against the joint angles' rates over each step
-  // (MuJoCo's implicit Euler advances q by dt * qvel(t + dt); the angles are taken at the middle of the step).
+  // (MuJoCo's semi-implicit Euler advances q by dt * qvel(t + dt); the angles are taken at the middle of the step).
   const auto samples = run("rig_sweep");
   double max_err = 0;
   for (size_t i = 0; i + 1 < samples.size(); ++i) {
