@@ -58,12 +58,22 @@ std::vector<std::string> drawPlots(const std::string& dir, const Scenario& s, bo
   // angles.png
   g << "set output 'angles.png'\nset multiplot layout 3,1 title '" << s.name
     << ": angles, course convention (R = Rz(yaw) Rx(roll) Ry(pitch))'\n";
+  // Yaw is drawn unwrapped (continuous through +-180 deg, each curve from its own start; the CSVs keep the course's
+  // +-180 range): a turn through 180 deg would otherwise show curves jumping by 360 deg at slightly different instants.
+  // A curve restarts when time goes back (the next curve of the plot command).
+  g << "tprev = 1e30; prev = 0; k = 0\n"
+    << "unwrap(t, y) = (t <= tprev ? (k = 0, prev = y) : 0, tprev = t, d = y - prev, "
+    << "k = k + (d > 180 ? -360 : (d < -180 ? 360 : 0)), prev = y, y + k)\n";
   for (int a = 0; a < 3; ++a) {
-    g << "set ylabel '" << angle[a] << " [deg]'\nplot ";
+    const bool yaw = a == 2;
+    auto column = [&](int c) {
+      return yaw ? "(unwrap($1, $" + std::to_string(c) + "))" : std::to_string(c);
+    };
+    g << "set ylabel '" << angle[a] << (yaw ? ", unwrapped" : "") << " [deg]'\nplot ";
     for (size_t e = 0; has_estimates && e < s.estimators.size(); ++e)
-      g << "'estimates.csv' using 1:" << 2 + 7 * e + 4 + a << " with lines lt " << e + 1 << " title '"
-        << s.estimators[e].name << "', ";
-    g << "'truth.csv' every " << std::max(1, 10 / s.truth_every) << " using 1:" << truth_col[a]
+      g << "'estimates.csv' using 1:" << column(static_cast<int>(2 + 7 * e + 4 + a)) << " with lines lt " << e + 1
+        << " title '" << s.estimators[e].name << "', ";
+    g << "'truth.csv' every " << std::max(1, 10 / s.truth_every) << " using 1:" << column(truth_col[a])
       << " with lines lw 2.5 dt 2 lc rgb 'black' title 'truth'\n";
   }
   g << "unset multiplot\n";
