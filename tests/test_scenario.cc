@@ -263,7 +263,9 @@ TEST(Csv, FixedPointFieldsAreWithinHalfALastDigitOfTheValue) {
     }
     EXPECT_EQ(line.find_first_not_of("-0123456789."), std::string::npos) << line;
     const double back = std::strtod(line.c_str(), nullptr);
-    if (line[0] == '-') EXPECT_NE(back, 0.0) << line << " is a negative zero";
+    if (line[0] == '-') {
+      EXPECT_NE(back, 0.0) << line << " is a negative zero";
+    }
     const double unit = std::pow(10.0, -d);
     EXPECT_LE(std::fabs(back - v), 0.5 * unit + 4e-16 * std::fabs(v)) << v << " with " << d << " decimals: " << line;
   }
