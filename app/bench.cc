@@ -20,6 +20,7 @@
 #include "app/estimator_bank.h"
 #include "app/runner.h"
 #include "app/scenario.h"
+#include "app/simavr_output.h"
 #include "sim/render.h"
 #include "sim/world.h"
 
@@ -236,15 +237,7 @@ int runBench(const std::string& json_path, double long_s, const std::string& sel
   std::map<std::string, long> cycles;
   std::istringstream lines(out);
   for (std::string line; std::getline(lines, line);) {
-    std::string clean;
-    for (size_t i = 0; i < line.size(); ++i) {
-      if (line[i] == '\x1b') {
-        while (i < line.size() && line[i] != 'm') ++i;
-        continue;
-      }
-      clean += line[i];
-    }
-    std::istringstream ss(clean);
+    std::istringstream ss(simavrUartText(line));
     std::string tag, name;
     long c = 0;
     if (ss >> tag >> name >> c && tag == "cycles") cycles[name] = c;

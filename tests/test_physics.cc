@@ -192,7 +192,9 @@ TEST(Physics, ServosHoldTheirMotionAtEveryTimestepAScenarioAccepts) {
     const std::string step = "physics.timestep_s=" + std::to_string(h);
     const auto spin = run("spin_36dps", {step});
     for (const auto& t : spin)
-      if (t.t > 2.5 && t.t < 6.5) ASSERT_NEAR(deg(t.omega_body.z()), 36.0, 0.05) << "h " << h << " t " << t.t;
+      if (t.t > 2.5 && t.t < 6.5) {
+        ASSERT_NEAR(deg(t.omega_body.z()), 36.0, 0.05) << "h " << h << " t " << t.t;
+      }
     const auto sweep = run("rig_sweep", {step});
     for (const auto& t : sweep) ASSERT_TRUE(t.omega_body.allFinite() && t.f_body.allFinite()) << h;
     // rig_sweep ends still at zero after its last move and a 1 s hold, off by no more than a servo's static error:

@@ -11,6 +11,7 @@
 #include <sstream>
 #include <string>
 
+#include "app/simavr_output.h"
 #include "tests/firmware/bench_entries.h"
 
 int main(int argc, char** argv) {
@@ -27,16 +28,7 @@ int main(int argc, char** argv) {
   std::map<std::string, float[4]> quats;
   bool done = false;
   for (std::string line; std::getline(in, line);) {
-    // simavr colours UART lines and ends them with '.'; keep the text.
-    std::string clean;
-    for (size_t i = 0; i < line.size(); ++i) {
-      if (line[i] == '\x1b') {
-        while (i < line.size() && line[i] != 'm') ++i;
-        continue;
-      }
-      clean += line[i];
-    }
-    while (!clean.empty() && (clean.back() == '.' || clean.back() == ' ' || clean.back() == '\r')) clean.pop_back();
+    const std::string clean = imubench::simavrUartText(line);
     std::istringstream ss(clean);
     std::string tag, name;
     ss >> tag >> name;
