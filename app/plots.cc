@@ -58,18 +58,22 @@ std::vector<std::string> drawPlots(const std::string& dir, const Scenario& s, bo
   // angles.png
   g << "set output 'angles.png'\nset multiplot layout 3,1 title '" << s.name
     << ": angles, course convention (R = Rz(yaw) Rx(roll) Ry(pitch))'\n";
-  // Yaw is drawn unwrapped (continuous through +-180 deg, each curve from its own start; the CSVs keep the course's
-  // +-180 range): a turn through 180 deg would otherwise show curves jumping by 360 deg at slightly different instants.
-  // A curve restarts when time goes back (the next curve of the plot command).
+  // Pitch and yaw are +-180 deg in the course convention (roll +-90). Yaw is drawn unwrapped, each curve from its own
+  // start (a turn through 180 deg would otherwise show 360 deg jumps at slightly different instants); pitch only passes
+  // +-180 upside down, where the Euler angles also flip by 180 deg near gimbal lock, so it keeps its range and the line
+  // is broken where it wraps instead of drawn across the plot. A step of more than 270 deg between two samples is a wrap;
+  // the 180 deg flips stay visible as what they are. A curve restarts when time goes back (the plot's next curve).
   g << "tprev = 1e30; prev = 0; k = 0\n"
-    << "unwrap(t, y) = (t <= tprev ? (k = 0, prev = y) : 0, tprev = t, d = y - prev, "
-    << "k = k + (d > 180 ? -360 : (d < -180 ? 360 : 0)), prev = y, y + k)\n";
+    << "wrapped(t, y) = (t <= tprev ? (k = 0, prev = y) : 0, tprev = t, d = y - prev, prev = y, "
+    << "d > 270 ? -360 : (d < -270 ? 360 : 0))\n"
+    << "unwrap(t, y) = (w = wrapped(t, y), k = k + w, y + k)\n"
+    << "gap(t, y) = (wrapped(t, y) != 0 ? NaN : y)\n";
   for (int a = 0; a < 3; ++a) {
-    const bool yaw = a == 2;
     auto column = [&](int c) {
-      return yaw ? "(unwrap($1, $" + std::to_string(c) + "))" : std::to_string(c);
+      const std::string n = std::to_string(c);
+      return a == 2 ? "(unwrap($1, $" + n + "))" : a == 1 ? "(gap($1, $" + n + "))" : n;
     };
-    g << "set ylabel '" << angle[a] << (yaw ? ", unwrapped" : "") << " [deg]'\nplot ";
+    g << "set ylabel '" << angle[a] << (a == 2 ? ", unwrapped" : "") << " [deg]'\nplot ";
     for (size_t e = 0; has_estimates && e < s.estimators.size(); ++e)
       g << "'estimates.csv' using 1:" << column(static_cast<int>(2 + 7 * e + 4 + a)) << " with lines lt " << e + 1
         << " title '" << s.estimators[e].name << "', ";
