@@ -80,6 +80,35 @@ TEST_P(Wedge, SpecificForceTiltEqualsTheFaceAngle) {
   EXPECT_NEAR(mean.norm(), kStandardGravity, 0.01);  // at rest
 }
 
+TEST_P(Wedge, TheSettledBoardIsStillerThanTheChipCanSee) {
+  // At rest the truth is constant up to contact micro-motion, which must stay far below what the chip resolves: its
+  // standard deviation under a tenth of the chip's white noise per sample, N sqrt(ODR / 2) (accel 90 ug/sqrt(Hz) and
+  // gyro 7 mdps/sqrt(Hz) at 416 Hz: 1.3 mg and 0.10 dps). From 1 s on (the board settles within 0.35 s).
+  const std::string name = "wedge_" + std::to_string(GetParam());
+  const Scenario sc = loadScenario(imubenchHome() + "/scenarios/" + name + ".yaml");
+  const auto samples = run(name);
+  const double half_band = std::sqrt(416.0 / 2);
+  const double accel_noise = sc.chipError("accel_noise_g_rthz") * half_band * kStandardGravity;  // m/s^2
+  const double gyro_noise = sc.chipError("gyro_noise_dps_rthz") * half_band * kDeg;              // rad/s
+  ASSERT_GT(accel_noise, 0);
+  ASSERT_GT(gyro_noise, 0);
+  Eigen::Vector3d f_sum = Eigen::Vector3d::Zero(), f_sq = Eigen::Vector3d::Zero(), w_sq = Eigen::Vector3d::Zero();
+  int n = 0;
+  for (const auto& t : samples) {
+    if (t.t < 1.0) continue;
+    f_sum += t.f_body;
+    f_sq += t.f_body.cwiseProduct(t.f_body);
+    w_sq += t.omega_body.cwiseProduct(t.omega_body);
+    ++n;
+  }
+  const Eigen::Vector3d f_mean = f_sum / n;
+  for (int k = 0; k < 3; ++k) {
+    const double f_sd = std::sqrt(std::max(0.0, f_sq[k] / n - f_mean[k] * f_mean[k]));
+    EXPECT_LT(f_sd, accel_noise / 10) << "axis " << k << ": " << f_sd / kStandardGravity * 1e3 << " mg";
+    EXPECT_LT(std::sqrt(w_sq[k] / n), gyro_noise / 10) << "axis " << k;
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Faces, Wedge, ::testing::Values(45, 60, 75, 90));
 
 TEST(Physics, RigJointAnglesAreTheSeedEulerAngles) {
