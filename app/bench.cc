@@ -175,6 +175,9 @@ nlohmann::ordered_json pipelineSection(double long_s, const std::string& self_ex
               "  ratio %.3f (pairs %.3f to %.3f); CPU time stolen by the hypervisor meanwhile: %.0f %%\n",
               ratio.size(), median(bare), median(pipe), median(pipe) * s.timestep_s, median(ratio), ratio_min,
               ratio_max, 100 * steal);
+  if (steal > 0.10)
+    std::printf("  more than 10 %% of the CPU time was stolen: these figures are low (the pipeline needs both cores); run "
+                "the bench again when the machine is quieter\n");
   if (long_s > 0) {
     // Flat memory: a long static run in a child process; its peak RSS against a one-minute run's.
     auto rss = [&](double seconds) {
