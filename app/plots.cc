@@ -88,9 +88,12 @@ std::vector<std::string> drawPlots(const std::string& dir, const Scenario& s, bo
   g << "set ylabel 'tilt error [deg]'\nset logscale y\nset yrange [0.001:*]\nplot ";
   for (size_t e = 0; e < s.estimators.size(); ++e)
     g << (e ? ", " : "") << "'errors.csv' using 1:($" << 2 + 2 * e << "+1e-6) with lines title '" << s.estimators[e].name << "'";
-  g << "\nunset logscale y\nset yrange [*:*]\nset ylabel 'heading error [deg]'\nplot ";
+  // Heading errors are +-180 deg: one near 180 (accel_tilt, which has no heading, after a half turn) flips sign from
+  // sample to sample, so they are unwrapped like yaw (unwrap() is defined for angles.png above).
+  g << "\nunset logscale y\nset yrange [*:*]\nset ylabel 'heading error, unwrapped [deg]'\nplot ";
   for (size_t e = 0; e < s.estimators.size(); ++e)
-    g << (e ? ", " : "") << "'errors.csv' using 1:" << 3 + 2 * e << " with lines title '" << s.estimators[e].name << "'";
+    g << (e ? ", " : "") << "'errors.csv' using 1:(unwrap($1, $" << 3 + 2 * e << ")) with lines title '"
+      << s.estimators[e].name << "'";
   g << "\nunset multiplot\n";
   }
   // raw.png
