@@ -153,6 +153,9 @@ int main(int argc, char** argv) {
   run->add_option("--estimators", estimators, "Comma-separated estimators to run (default: the scenario's)");
   run->add_flag("--force", force, "Replace an existing non-empty run directory");
   run->add_flag("--no-video", no_video, "Skip the video (no GL context is made)");
+  std::string lang;
+  run->add_option("--lang", lang, "en or fr: the report, HUD, plots and summary (same as --set outputs.lang=...; default "
+                                  "the scenario's, else LC_ALL/LC_MESSAGES/LANG)");
 
   std::string replay_in, replay_out, replay_est;
   double replay_rate = 0;
@@ -253,7 +256,10 @@ int main(int argc, char** argv) {
 
   installStopSignals();
   try {
-    if (*run) return flushed(cmdRun(file, out, force, no_video, sets, seed, duration, estimators));
+    if (*run) {
+      if (!lang.empty()) sets.push_back("outputs.lang=" + lang);
+      return flushed(cmdRun(file, out, force, no_video, sets, seed, duration, estimators));
+    }
     if (*list) return flushed(cmdList(list_dir));
     if (*bench) return flushed(runBench(bench_json, bench_long, std::filesystem::read_symlink("/proc/self/exe").string()));
     if (*sweep) return flushed(runSweep(sw));

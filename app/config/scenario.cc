@@ -749,7 +749,7 @@ void parseRoot(const Ctx& c, const YAML::Node& root, Scenario& s) {
   if (const YAML::Node es = root["estimators"]) parseEstimators(c, es, s);
   if (const YAML::Node o = root["outputs"]) {
     requireMap(c, o, "outputs");
-    checkKeys(c, o, "outputs", {"truth_every", "plots", "report", "video"});
+    checkKeys(c, o, "outputs", {"truth_every", "lang", "plots", "report", "video"});
     if (o["truth_every"]) s.truth_every = static_cast<int>(asInteger(c, o["truth_every"], "outputs.truth_every", 1, 1000000));
     auto boolean = [&](const YAML::Node& n, const std::string& path, bool& out) {
       if (!n) return;
@@ -757,6 +757,11 @@ void parseRoot(const Ctx& c, const YAML::Node& root, Scenario& s) {
     };
     boolean(o["plots"], "outputs.plots", s.plots);
     boolean(o["report"], "outputs.report", s.report);
+    if (o["lang"]) {
+      const std::string l = asString(c, o["lang"], "outputs.lang");
+      if (!parseLang(l, s.lang)) fail(c, o["lang"], "outputs.lang", "expected en or fr, got '" + l + "'");
+      s.lang_given = true;
+    }
     if (const YAML::Node v = o["video"]) {
       if (v.IsScalar()) {
         boolean(v, "outputs.video", s.video.enabled);
@@ -948,6 +953,7 @@ Scenario parse(const std::string& text, const std::string& source, const std::ve
   Scenario s;
   s.source = source;
   parseRoot(c, root, s);
+  if (!s.lang_given) s.lang = langFromEnvironment();
   if (s.firmware_mode == "pil")  // the sketch's ELF runs its own filters (app/pipeline/pil_run.h): those are the estimates
     s.estimators = {defaultSpec(*findEstimator("complementary")), defaultSpec(*findEstimator("madgwick")),
                     defaultSpec(*findEstimator("kalman"))};
@@ -1220,7 +1226,7 @@ std::string toYaml(const Scenario& s) {
   }
   e << YAML::EndMap;
   e << YAML::Key << "outputs" << YAML::Value << YAML::BeginMap << YAML::Key << "truth_every" << YAML::Value
-    << s.truth_every << YAML::Key << "plots" << YAML::Value << s.plots << YAML::Key << "report" << YAML::Value << s.report;
+    << s.truth_every << YAML::Key << "lang" << YAML::Value << langName(s.lang) << YAML::Key << "plots" << YAML::Value << s.plots << YAML::Key << "report" << YAML::Value << s.report;
   e << YAML::Key << "video" << YAML::Value << YAML::Flow << YAML::BeginMap;
   e << YAML::Key << "enabled" << YAML::Value << s.video.enabled << YAML::Key << "width" << YAML::Value << s.video.width
     << YAML::Key << "height" << YAML::Value << s.video.height << YAML::Key << "fps" << YAML::Value << s.video.fps

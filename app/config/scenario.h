@@ -12,6 +12,7 @@
 #include "app/config/estimators.h"
 #include "app/config/hand_motion.h"
 #include "app/config/trajectory.h"
+#include "app/util/lang.h"
 #include "sim/motion.h"
 
 namespace imubench {
@@ -76,6 +77,8 @@ struct Scenario {
   int truth_every = 1;
 
   // outputs
+  Lang lang = Lang::en;  // outputs.lang; when the file and --set do not say: langFromEnvironment()
+  bool lang_given = false;
   bool plots = true;    // angles.png, errors.png, raw.png (and allan.png for static scenarios), via gnuplot
   bool report = true;   // report.md
   struct Video {

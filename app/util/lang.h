@@ -1,0 +1,29 @@
+// The language of what a person reads (report, HUD, plot titles and axes, course tables, the run's printed summary):
+// English or French, the course's language. Error messages stay English; CSV files never change with the language
+// (point decimals, comma-separated, the column names of the README).
+//
+// One mechanism: every string a person reads is written at its point of use in both languages, tr(lang, "Roll", "Roulis"),
+// so the two never drift apart and a new output cannot forget one. Numbers go through number(): a decimal comma under fr.
+#pragma once
+
+#include <string>
+
+namespace imubench {
+
+enum class Lang { en, fr };
+
+// "en" or "fr".
+const char* langName(Lang lang);
+// Parses "en" / "fr"; false for anything else.
+bool parseLang(const std::string& text, Lang& out);
+// The default when neither --lang nor outputs.lang says: the first of LC_ALL, LC_MESSAGES, LANG that is set and not
+// empty; French if it starts with "fr" (fr_FR.UTF-8, fr_CA, fr), English otherwise (C, POSIX, en_US.UTF-8, unset).
+Lang langFromEnvironment();
+
+inline const char* tr(Lang lang, const char* en, const char* fr) { return lang == Lang::fr ? fr : en; }
+
+// `value` with `decimals` digits after the separator: "36.00" (en) or "36,00" (fr); "nan"/"inf" as "—" (not a number
+// a person can use).
+std::string number(Lang lang, double value, int decimals);
+
+}  // namespace imubench
