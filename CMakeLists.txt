@@ -78,6 +78,7 @@ add_library(imubench_sensors STATIC
   sensors/registers.cc
   sensors/config.cc
   sensors/lsm6ds3.cc
+  sensors/chip_errors.cc
   sensors/potentiometer.cc
   sensors/allan.cc)
 target_include_directories(imubench_sensors PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -97,7 +98,11 @@ target_link_options(imubench_avr INTERFACE -Wl,--export-dynamic-symbol=avr_cycle
 
 # --- app/: config (scenario, estimators) <- pipeline (simulate, firmware loop, bank) <- outputs (run directory, sinks) ----
 add_library(imubench_app STATIC
+  app/config/yaml_check.cc
   app/config/scenario.cc
+  app/config/scenario_tables.cc
+  app/config/motion_parse.cc
+  app/config/overrides.cc
   app/config/estimators.cc
   app/config/trajectory.cc
   app/config/hand_motion.cc

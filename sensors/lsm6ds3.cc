@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "sensors/chip_errors.h"
+
 namespace imubench {
 
 namespace {
@@ -43,24 +45,7 @@ double Lsm6ds3Chip::clockTime(long long count) const {
 
 ChipParams ChipParams::datasheet() {
   ChipParams p;
-  // DocID026899 table 3 (typ.): noise density 7 mdps/sqrt(Hz) and 90 ug/sqrt(Hz) (high-performance); zero-rate level
-  // +-10 dps, zero-g level +-40 mg; their temperature drift +-0.05 dps/degC, +-0.5 mg/degC; sensitivity change over
-  // -40..+85 degC +-1.5 % (gyro) and +-1 % (accel), i.e. per degC over the 65 degC from 25 to the extremes.
-  p.gyro.noise_density = 7e-3 * kD;
-  p.gyro.bias_sigma = 10 * kD;
-  p.gyro.bias_tempco_sigma = 0.05 * kD;
-  p.gyro.scale_tempco_sigma = 0.015 / 65;
-  p.accel.noise_density = 90e-6 * kG;
-  p.accel.bias_sigma = 40e-3 * kG;
-  p.accel.bias_tempco_sigma = 0.5e-3 * kG;
-  p.accel.scale_tempco_sigma = 0.01 / 65;
-  // Not in the datasheet, assumed (README): 1 % sensitivity tolerance and 0.5 % cross-axis terms (1 sigma); bias
-  // instability and random walk off; temperature sensor offset +-15 degC read as 3 sigma.
-  p.gyro.scale_sigma = 0.01;
-  p.accel.scale_sigma = 0.01;
-  p.gyro.cross_axis_sigma = 0.005;
-  p.accel.cross_axis_sigma = 0.005;
-  p.temp_offset_sigma_c = 5;
+  for (const auto& k : chipErrorKeys()) setChipError(p, k, k.datasheet);  // sensors/chip_errors.cc: the values, sources
   return p;
 }
 

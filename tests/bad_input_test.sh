@@ -59,7 +59,7 @@ scenario "$good"'firmware: { clock: sundial }
 scenario "$good"'firmware: { loop_hz: 0 }
 '; case_ "loop rate zero" "key 'firmware.loop_hz': value 0 is out of range" -- run
 scenario "$good"'chip: { variant: lsm9ds1 }
-'; case_ "unknown chip variant" "key 'chip.variant': expected 'lsm6ds3' or 'lsm6ds3trc'" -- run
+'; case_ "unknown chip variant" "key 'chip.variant': expected lsm6ds3 or lsm6ds3trc, got" -- run
 scenario "$good"'chip: { errors: { gyro_noise_dps_rthz: .nan } }
 '; case_ "NaN noise density" "key 'chip.errors.gyro_noise_dps_rthz': expected a number" -- run
 seg() { printf 'name: t\ndescription: d\nduration_s: 1\nsetup: %s\nmotion:\n  - %s\n' "$1" "$2" >"$tmp/s.yaml"; }

@@ -40,7 +40,7 @@ TEST(Scenario, GoodFileParsesWithDefaults) {
   const Scenario s = parseScenario(kGood, "good.yaml");
   EXPECT_EQ(s.name, "t");
   EXPECT_EQ(s.seed, 1u);
-  EXPECT_EQ(s.setup, "rig");
+  EXPECT_EQ(s.setup, SetupKind::rig);
   EXPECT_DOUBLE_EQ(s.timestep_s, 0.001);
   ASSERT_EQ(s.motion.size(), 3u);
   EXPECT_NEAR(s.motion[1].values[0].si, 30 * 3.14159265358979323846 / 180, 1e-15);
@@ -159,7 +159,7 @@ TEST(Scenario, EveryCatalogueScenarioIsValidAndRoundTrips) {
 TEST(Scenario, SetupTableMatchesTheModels) {
   // app/config/scenario.cc lists each setup's joints for validation; the MJCF files are the truth.
   for (const auto& info : setups()) {
-    SCOPED_TRACE(info.kind);
+    SCOPED_TRACE(info.name);
     const World w = loadWorld(imubenchHome() + "/models/" + info.model_file);
     ASSERT_EQ(w.joints.size(), info.joints.size());
     for (size_t i = 0; i < info.joints.size(); ++i) {

@@ -46,7 +46,7 @@ int cmdRun(const std::string& file, const std::string& out, bool force, bool no_
   std::printf("  imu.csv        %zu rows (%lld gyro, %lld accel samples read from the registers)\n", r.imu_rows,
               r.stats.gyro_samples, r.stats.accel_samples);
   std::printf("  estimates.csv  %zu rows (%zu estimators; firmware loop %.0f Hz on %s, calibration done at %.3f s)\n",
-              r.estimate_rows, s.estimators.size(), s.loop_hz, s.clock.c_str(), r.stats.calibration_end_s);
+              r.estimate_rows, s.estimators.size(), s.loop_hz, loopClockName(s.clock), r.stats.calibration_end_s);
   std::printf("  metrics.json, errors.csv%s%s\n", s.plots ? ", plots (PNG)" : "", s.report ? ", report.md" : "");
   if (r.video_frames)
     std::printf("  video.mp4      %lld frames %dx%d at %d fps (rendered at %.0f fps)\n", r.video_frames, s.video.width,
@@ -105,7 +105,7 @@ int cmdList(const std::string& dir) {
   for (const auto& f : files) {
     try {
       const Scenario s = loadScenario(f.string());
-      std::printf("%-26s %-12s %7.1f s  %s\n", f.filename().string().c_str(), s.setup.c_str(), s.duration_s,
+      std::printf("%-26s %-12s %7.1f s  %s\n", f.filename().string().c_str(), setupName(s.setup), s.duration_s,
                   s.description.c_str());
     } catch (const ScenarioError& e) {
       std::printf("%-26s INVALID: %s\n", f.filename().string().c_str(), e.what());
@@ -230,6 +230,16 @@ int main(int argc, char** argv) {
   report_all->add_option("--jobs", cat.jobs, "Parallel runs (default: all cores)");
   report_all->add_option("--out", cat.out, "Also write the Markdown table to this file");
 
+  std::string resolve_file;
+  std::vector<std::string> resolve_sets;
+  std::string resolve_estimators;
+  CLI::App* resolve = app.add_subcommand("resolve", "Check a scenario and print it resolved (every default filled in), as a run's scenario.yaml");
+  resolve->add_option("scenario", resolve_file, "Scenario file")->required();
+  resolve->add_option("--set", resolve_sets, "As run's --set");
+  resolve->add_option("--estimators", resolve_estimators, "As run's --estimators");
+
+  CLI::App* schema = app.add_subcommand("schema", "Print every scenario key (type, range, default, what it does) as a Markdown table");
+
   std::string list_dir = imubenchHome() + "/scenarios";
   CLI::App* list = app.add_subcommand("list", "List the scenarios with their descriptions");
   list->add_option("--dir", list_dir, "Scenario folder");
@@ -261,6 +271,14 @@ int main(int argc, char** argv) {
       return flushed(cmdRun(file, out, force, no_video, sets, seed, duration, estimators));
     }
     if (*list) return flushed(cmdList(list_dir));
+    if (*schema) {
+      std::fputs(schemaMarkdown().c_str(), stdout);
+      return flushed(0);
+    }
+    if (*resolve) {
+      std::fputs(toYaml(loadScenario(resolve_file, resolve_sets, resolve_estimators)).c_str(), stdout);
+      return flushed(0);
+    }
     if (*bench) return flushed(runBench(bench_json, bench_long, std::filesystem::read_symlink("/proc/self/exe").string()));
     if (*sweep) return flushed(runSweep(sw));
     if (*report_all) return flushed(runCatalogue(cat));

@@ -13,6 +13,7 @@
 #include "app/config/hand_motion.h"
 #include "app/config/trajectory.h"
 #include "app/util/lang.h"
+#include "sensors/lsm6ds3.h"
 #include "sim/motion.h"
 
 namespace imubench {
@@ -28,16 +29,21 @@ struct SetupJoint {
   bool hinge;  // hinge (deg, dps, rpm) or slide (m, mps)
 };
 
+enum class SetupKind { rig, table, wedge, motor_bench, hand };
+
 // The setups and their MJCF files under models/.
 struct SetupInfo {
-  const char* kind;        // rig | table | wedge | motor_bench
+  SetupKind kind;
+  const char* name;        // rig | table | wedge | motor_bench | hand, as scenario files write it
   const char* model_file;  // relative to models/
   std::vector<SetupJoint> joints;
   std::vector<std::string> lockable;          // joints the setup can lock (the rig's knob: roll)
   std::vector<std::string> default_velocity;  // joints in velocity control unless the scenario says otherwise
 };
-const std::vector<SetupInfo>& setups();
-const SetupInfo* findSetup(const std::string& kind);
+const std::vector<SetupInfo>& setups();  // in SetupKind's order
+const SetupInfo* findSetup(const std::string& name);
+const SetupInfo& setupInfo(SetupKind kind);
+const char* setupName(SetupKind kind);
 
 // A joint value as written in the file (key with its unit suffix, value in that unit) and converted to SI.
 struct JointValue {
@@ -47,8 +53,11 @@ struct JointValue {
   double si = 0;       // rad, rad/s, m or m/s
 };
 
+enum class MotionKind { hold, move, rate, sine, free, trajectory, hand };
+const char* motionKindName(MotionKind kind);  // as scenario files write it (a hold is written hold_s)
+
 struct MotionSpec {
-  std::string kind;    // hold | move | rate | sine | free | trajectory | hand
+  MotionKind kind = MotionKind::hold;
   double duration_s = 0;
   double freq_hz = 0;                 // sine
   std::vector<JointValue> values;     // move, rate, sine
@@ -59,17 +68,26 @@ struct MotionSpec {
   std::shared_ptr<const PoseSource> track;
 };
 
+enum class JointControl { position, velocity };
+enum class VideoQuality { fast, high };
+enum class ChipVariant { lsm6ds3, lsm6ds3trc };
+// How the sketch's loop measures its period: millis() (1 ms steps, the course's sketch), micros() (4 us steps on a 16 MHz
+// AVR) or exact (the simulated time itself).
+enum class LoopClock { millis, micros, exact };
+const char* loopClockName(LoopClock clock);
+enum class FirmwareMode { host, pil };
+
 struct Scenario {
   std::string source;       // the file it came from
   std::string name;
   std::string description;
   double duration_s = 0;
   uint64_t seed = 1;
-  std::string setup = "table";
+  SetupKind setup = SetupKind::table;
   int wedge_deg = 45;                      // wedge only
   std::vector<JointValue> start;           // initial joint positions
   std::vector<std::string> locked;         // joints held by their lock
-  std::vector<std::pair<std::string, std::string>> control;  // joint -> position | velocity (every joint listed)
+  std::vector<std::pair<std::string, JointControl>> control;  // joint -> position | velocity (every joint listed)
   double temp_start_c = 25, temp_end_c = 25;
   double timestep_s = 0.001;
   double blend_s = 0.1;
@@ -88,25 +106,25 @@ struct Scenario {
     double azimuth_deg = 135, elevation_deg = -25, distance_m = 0.35;
     bool track = false;               // a free camera that follows the board
     std::string ghost = "adaptive";   // the estimator whose attitude poses the translucent ghost board ("none": no ghost)
-    std::string quality = "fast";     // fast (no MSAA, no shadows) | high (4x MSAA, shadows, reflections)
+    VideoQuality quality = VideoQuality::fast;  // fast (no MSAA, no shadows) | high (4x MSAA, shadows, reflections)
   } video;
 
   // chip: the virtual LSM6DS3 (variant, I2C address, ODR clock error, error-model values in the units of their keys).
-  std::string chip_variant = "lsm6ds3";   // lsm6ds3 (WHO_AM_I 0x69) | lsm6ds3trc (0x6A)
+  ChipVariant chip_variant = ChipVariant::lsm6ds3;  // lsm6ds3 (WHO_AM_I 0x69) | lsm6ds3trc (0x6A)
   int chip_address = 0x6A;                // SA0 low 0x6A, high 0x6B
   double clock_ppm = 0;
-  std::vector<std::pair<std::string, double>> chip_errors;  // every key of errorKeys(), in that order
+  std::vector<std::pair<std::string, double>> chip_errors;  // every key of chipErrorKeys(), in that order
   // firmware: what the driver's begin() writes.
   std::string firmware_preset = "rig_sketch";
   int firmware_address = 0x6A;
   std::vector<std::pair<std::string, int>> registers;  // register name -> value, every writable CTRL register
   double loop_hz = 250;                 // the sketch's f_ech
-  std::string clock = "millis";         // millis | micros | exact: how the loop measures its period
+  LoopClock clock = LoopClock::millis;  // how the loop measures its period
   int calibration_samples = 500;        // at rest, at the start (0: none)
   bool calibrate_accel = true;          // false: gyro offsets only (a board that starts tilted, e.g. on a wedge)
   double boot_s = 0;                    // when setup() runs (begin(), then the loop); the chip is off before
   double loop_cost_us = 0;              // CPU time of one loop pass (Serial prints...): the next check waits for it
-  std::string firmware_mode = "host";   // host: the library compiled for the host | pil: the sketch's ELF on simavr
+  FirmwareMode firmware_mode = FirmwareMode::host;  // host: the library compiled for the host | pil: the sketch's ELF on simavr
   int serial_every = 25;                // pil: the sketch prints every Nth estimator pass (1..255)
   struct Press { int pin = 4; double at_s = 0, hold_s = 0.3; };
   std::vector<Press> presses;           // pil: push buttons (D4 recalibrates, D5 picks the filter shown)
@@ -114,6 +132,8 @@ struct Scenario {
   std::vector<EstimatorSpec> estimators;
 
   double chipError(const std::string& key) const;
+  // The virtual chip's parameters (chip.*: variant, clock error, chip.errors in SI).
+  ChipParams chipParams() const;
 
   // The motion as the driver takes it.
   std::vector<Segment> segments() const;
@@ -122,14 +142,6 @@ struct Scenario {
   // Die temperature at time t: linear from temp_start_c at 0 to temp_end_c at duration_s.
   double temperatureAt(double t) const;
 };
-
-// The error-model keys of chip.errors, with their units in their names and their datasheet defaults.
-struct ErrorKey {
-  const char* key;
-  double datasheet;  // default, in the key's unit
-  double max;        // accepted range 0..max
-};
-const std::vector<ErrorKey>& errorKeys();
 
 // The register presets of firmware.preset: name -> (register, value) in the order begin() writes them.
 const std::vector<std::pair<std::string, std::vector<std::pair<std::string, int>>>>& registerPresets();
@@ -155,5 +167,9 @@ NumberParse parseNumber(const std::string& text, double& out);
 
 // The resolved scenario (every default filled in, the seed recorded), as YAML that loadScenario reads back unchanged.
 std::string toYaml(const Scenario& s);
+
+// Every key of the schema as a Markdown table (key, type and range, default, what it does): `imubench schema`, and the
+// README's key reference, which a test keeps equal to it.
+std::string schemaMarkdown();
 
 }  // namespace imubench

@@ -42,7 +42,7 @@ void checkAgainstModel(const Scenario& s, bool video) {
   if (mj_name2id(w.m.get(), mjOBJ_CAMERA, s.video.camera.c_str()) >= 0) return;
   std::string names;
   for (int i = 0; i < w.m->ncam; ++i) names += std::string(mj_id2name(w.m.get(), mjOBJ_CAMERA, i)) + ", ";
-  throw ScenarioError(s.source + ": key 'outputs.video.camera': the model " + findSetup(s.setup)->model_file +
+  throw ScenarioError(s.source + ": key 'outputs.video.camera': the model " + setupInfo(s.setup).model_file +
                       " has no camera '" + s.video.camera + "' (cameras: " + names + "free; or outputs.video.track)");
 }
 
@@ -50,7 +50,7 @@ void checkAgainstModel(const Scenario& s, bool video) {
 void drawRunPlots(const RunDir& dir, const Scenario& s, size_t imu_rows, size_t truth_rows, size_t estimate_rows,
                   ReportExtras& extras, SimStats& stats) {
   bool is_static = true;
-  for (const auto& seg : s.motion) is_static &= seg.kind == "hold";
+  for (const auto& seg : s.motion) is_static &= seg.kind == MotionKind::hold;
   extras.has_allan = is_static && imu_rows > 0 && writeAllanCsv(dir.file("imu.csv"), stats.odr_xl_hz, dir.file("allan.csv"));
   PlotResult pr = drawPlots(dir.file(""), s, {extras.has_allan, stats.gyro_fs_dps, stats.accel_fs_g, truth_rows,
                                               estimate_rows, imu_rows});

@@ -124,7 +124,7 @@ CourseTable::CourseTable(const Scenario& s) : accel_tilt_index_(s.estimators.siz
   double t = 0;
   for (const auto& seg : s.motion) {
     t += seg.duration_s;
-    if (seg.kind == "hold" && seg.duration_s >= 2 && t <= s.duration_s + 1e-9) windows_.push_back({t - 1.0, t});
+    if (seg.kind == MotionKind::hold && seg.duration_s >= 2 && t <= s.duration_s + 1e-9) windows_.push_back({t - 1.0, t});
   }
   for (size_t k = 0; k < s.estimators.size(); ++k)
     if (s.estimators[k].name == "accel_tilt") accel_tilt_index_ = k;

@@ -46,7 +46,7 @@ void VideoRecorder::open(World& w) {
   rs.azimuth_deg = s_.video.azimuth_deg;
   rs.elevation_deg = s_.video.elevation_deg;
   rs.distance_m = s_.video.distance_m;
-  rs.high_quality = s_.video.quality == "high";
+  rs.high_quality = s_.video.quality == VideoQuality::high;
   renderer_ = std::make_unique<Renderer>(w.m.get(), rs);
   encoder_ = std::make_unique<VideoEncoder>(path_, rs.width, rs.height, s_.video.fps);
 }
@@ -74,7 +74,7 @@ void VideoRecorder::hud(const TruthSample& t, std::string& labels, std::string& 
   labels = "time\ntrue roll, pitch, yaw\naccel\ngyro (Euler)\n" +
            (ghost_ < s_.estimators.size() ? s_.estimators[ghost_].name + " (ghost)" : std::string("-"));
   values = v;
-  if (s_.firmware_mode == "pil" && !lcd_.empty()) {  // the LCD's two lines and its backlight
+  if (s_.firmware_mode == FirmwareMode::pil && !lcd_.empty()) {  // the LCD's two lines and its backlight
     labels += "\nLCD\n\nbacklight";
     values += "\n" + lcd_;
   }

@@ -28,7 +28,7 @@ std::vector<EstimatorSpec> pilEstimators() {
 
 Scenario pilScenario(const Scenario& s) {
   Scenario p = s;
-  if (p.firmware_mode == "pil") p.estimators = pilEstimators();
+  if (p.firmware_mode == FirmwareMode::pil) p.estimators = pilEstimators();
   return p;
 }
 
@@ -163,7 +163,7 @@ void PilFirmware::step(const TruthSample& sample) {
   while (recent_.size() > 2 && recent_.front().t < sample.t - 0.5) recent_.pop_front();
   if (sample.t + 1e-12 > s_.boot_s)
     uno_->advanceTo(static_cast<uint64_t>(std::llround((sample.t - s_.boot_s) * avr::kUnoHz)));
-  if (s_.setup == "rig") {  // the Grove rotary sensors: counts -> the mV that converts to them
+  if (s_.setup == SetupKind::rig) {  // the Grove rotary sensors: counts -> the mV that converts to them
     const double roll = pot_roll_.read(sample.joints[1] / kDeg), pitch = pot_pitch_.read(sample.joints[2] / kDeg);
     uno_->setAnalogMillivolts(0, (roll + 0.5) * 5000.0 / 1024.0);
     uno_->setAnalogMillivolts(1, (pitch + 0.5) * 5000.0 / 1024.0);
@@ -187,7 +187,7 @@ void PilFirmware::imuRow(const ChipEvent& ev, const TruthSample& sample, ImuRow&
     row.a_g[k] = static_cast<float>(row.raw_a[k] * chip_.config().sens_xl_g);
   }
   row.raw_temp = r.output(0);
-  row.temp_c = static_cast<float>(row.raw_temp / (s_.chip_variant == "lsm6ds3trc" ? 256.0 : 16.0) + 25.0);
+  row.temp_c = static_cast<float>(row.raw_temp / (s_.chip_variant == ChipVariant::lsm6ds3trc ? 256.0 : 16.0) + 25.0);
   row.has_pots = false;
   (void)sample;
 }
@@ -294,7 +294,7 @@ void PilFirmware::finish(SimStats& stats) {
     if (differs) ignored += std::string(ignored.empty() ? "" : ", ") + key;
   };
   note(s_.loop_hz != std::round(s_.loop_hz), "firmware.loop_hz (rounded to an integer F_ECH)");
-  note(s_.clock != "millis", "firmware.clock");
+  note(s_.clock != LoopClock::millis, "firmware.clock");
   note(s_.loop_cost_us != 0, "firmware.loop_cost_us");
   note(s_.firmware_preset != "rig_sketch", "firmware.preset");
   for (const auto& p : registerPresets())

@@ -29,33 +29,10 @@ std::string imubenchHome() {
 }
 
 std::string modelPath(const Scenario& s) {
-  return imubenchHome() + "/models/" + findSetup(s.setup)->model_file;
+  return imubenchHome() + "/models/" + setupInfo(s.setup).model_file;
 }
 
-ChipParams chipParams(const Scenario& s) {
-  ChipParams p;
-  p.trc = s.chip_variant == "lsm6ds3trc";
-  p.clock_ppm = s.clock_ppm;
-  // chip.errors keys are <sensor>_<term>[_<unit>...]: the same nine terms for both sensors, in their own units.
-  auto triad = [&](const std::string& sensor, const std::string& unit, double to_si) {
-    auto e = [&](const std::string& term) { return s.chipError(sensor + "_" + term); };
-    TriadParams t;
-    t.noise_density = e("noise_" + unit + "_rthz") * to_si;
-    t.bias_sigma = e("bias_" + unit) * to_si;
-    t.bias_instability = e("bias_instability_" + unit) * to_si;
-    t.bias_corr_s = e("bias_corr_s");
-    t.random_walk = e("random_walk_" + unit + "_rts") * to_si;
-    t.scale_sigma = e("scale");
-    t.cross_axis_sigma = e("cross_axis");
-    t.bias_tempco_sigma = e("bias_tempco_" + unit + "_per_c") * to_si;
-    t.scale_tempco_sigma = e("scale_tempco_per_c");
-    return t;
-  };
-  p.gyro = triad("gyro", "dps", kDeg);
-  p.accel = triad("accel", "g", kStandardGravity);
-  p.temp_offset_sigma_c = s.chipError("temp_offset_c");
-  return p;
-}
+ChipParams chipParams(const Scenario& s) { return s.chipParams(); }
 
 namespace {
 
@@ -88,9 +65,9 @@ World scenarioWorld(const Scenario& s) {
   w.m->opt.timestep = s.timestep_s;
   for (const auto& v : s.start) setJointPosition(w, v.joint, v.si);
   for (const auto& l : s.locked) lockJoint(w, l + "_lock", l);
-  if (s.setup == "wedge")
+  if (s.setup == SetupKind::wedge)
     placeBodyAtSite(w, "board", "rest_" + std::to_string(s.wedge_deg), 0.0003);  // 0.3 mm above the face: it settles
-  if (s.setup == "hand") PoseServo(w, "hand").place(w, MotionDriver::startPose(s.segments()));
+  if (s.setup == SetupKind::hand) PoseServo(w, "hand").place(w, MotionDriver::startPose(s.segments()));
   return w;
 }
 
@@ -143,9 +120,9 @@ SimStats simulate(const Scenario& s, const SimHooks& hooks) {
   };
   // firmware.mode: pil: the sketch's ELF on the emulated Uno does all of the firmware's work (app/pipeline/pil_run.h).
   std::unique_ptr<PilFirmware> pil;
-  if (s.firmware_mode == "pil") pil = std::make_unique<PilFirmware>(s, chip, hooks);
+  if (s.firmware_mode == FirmwareMode::pil) pil = std::make_unique<PilFirmware>(s, chip, hooks);
   if (s.boot_s <= 0 && !pil) boot();
-  const bool rig = s.setup == "rig";
+  const bool rig = s.setup == SetupKind::rig;
   bool bus_ok = true;
   Potentiometer pot_roll(PotentiometerParams::rigRoll(), s.seed, "roll");
   Potentiometer pot_pitch(PotentiometerParams::rigPitch(), s.seed, "pitch");
@@ -173,17 +150,17 @@ SimStats simulate(const Scenario& s, const SimHooks& hooks) {
       if (t + 1e-9 < s.boot_s) return;
       boot();
       loop_t0 = static_cast<uint32_t>(std::floor(t * 1000.0 + 1e-6));
-      if (s.clock == "micros") loop_t0 = 4u * static_cast<uint32_t>(std::floor(t * 250000.0 + 1e-6));
+      if (s.clock == LoopClock::micros) loop_t0 = 4u * static_cast<uint32_t>(std::floor(t * 250000.0 + 1e-6));
       loop_t0_exact = t;
       return;
     }
     if (t + 1e-9 < busy_until) return;
     float dt = 0;
-    if (s.clock == "exact") {
+    if (s.clock == LoopClock::exact) {
       if (t - loop_t0_exact < 1.0 / s.loop_hz - 1e-9) return;
       dt = static_cast<float>(t - loop_t0_exact);
       loop_t0_exact = t;
-    } else if (s.clock == "millis") {
+    } else if (s.clock == LoopClock::millis) {
       const uint32_t now = static_cast<uint32_t>(std::floor(t * 1000.0 + 1e-6));
       const uint32_t elapsed = now - loop_t0;
       if (elapsed < static_cast<uint32_t>(1000 / loop_hz_int)) return;

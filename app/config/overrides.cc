@@ -1,0 +1,104 @@
+// --set and --estimators: edits of a scenario's YAML tree before it is checked, so that their values go through the same
+// tables and messages as the file's (a message names the --set that gave the value).
+#include <set>
+
+#include "app/config/scenario_parse.h"
+
+namespace imubench {
+
+// Applies "a.b.0.c=value" to the tree. Intermediate mappings are created as needed (validation then judges the keys).
+void applySet(YAML::Node root, const std::string& arg, Ctx& c) {
+  const auto eq = arg.find('=');
+  if (eq == std::string::npos || eq == 0) throw ScenarioError("--set " + arg + ": expected key.path=value");
+  const std::string path = arg.substr(0, eq);
+  YAML::Node value;
+  try {
+    value = YAML::Load(arg.substr(eq + 1));
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError("--set " + arg + ": the value is not valid YAML: " + e.msg);
+  }
+  std::vector<std::string> keys;
+  for (size_t from = 0;;) {
+    const size_t dot = path.find('.', from);
+    const std::string k = path.substr(from, dot == std::string::npos ? std::string::npos : dot - from);
+    if (k.empty()) throw ScenarioError("--set " + arg + ": empty key in '" + path + "'");
+    keys.push_back(k);
+    if (dot == std::string::npos) break;
+    from = dot + 1;
+  }
+  YAML::Node cur = root;
+  std::string walked;
+  for (size_t i = 0; i < keys.size(); ++i) {
+    const std::string& k = keys[i];
+    const bool last = i + 1 == keys.size();
+    if (cur.IsSequence()) {
+      const bool digits = k.size() <= 9 && k.find_first_not_of("0123456789") == std::string::npos;
+      const size_t idx = digits ? std::stoul(k) : cur.size();
+      if (!digits || idx >= cur.size())
+        throw ScenarioError("--set " + arg + ": '" + walked + "' is a list of " + std::to_string(cur.size()) +
+                            " items; '" + k + "' is not an index into it");
+      if (last) {
+        cur[idx] = value;
+      } else {
+        YAML::Node next = cur[idx];
+        cur.reset(next);
+      }
+    } else {
+      if (!cur.IsMap() && !cur.IsNull())
+        throw ScenarioError("--set " + arg + ": '" + walked + "' is a single value, it has no key '" + k + "'");
+      if (last) {
+        cur[k] = value;
+      } else {
+        if (!cur[k]) cur[k] = YAML::Node(YAML::NodeType::Map);
+        YAML::Node next = cur[k];
+        cur.reset(next);
+      }
+    }
+    walked = joinPath(walked, k);
+  }
+  c.sets.push_back({path, "--set " + arg, true});
+}
+
+// "estimators: [a, b]" is short for "estimators: { a: {}, b: {} }", and no estimators key for every estimator of the
+// catalogue: a --set of one parameter or an --estimators selection needs the long form, which keeps the others.
+void estimatorsAsMap(YAML::Node root) {
+  const YAML::Node list = root["estimators"];
+  if (!list) {
+    YAML::Node map(YAML::NodeType::Map);
+    for (const auto& e : estimatorCatalogue()) map[std::string(e.name)] = YAML::Node(YAML::NodeType::Map);
+    root["estimators"] = map;
+  } else if (list.IsSequence()) {
+    YAML::Node map(YAML::NodeType::Map);
+    for (size_t i = 0; i < list.size(); ++i)
+      if (list[i].IsScalar()) map[list[i].Scalar()] = YAML::Node(YAML::NodeType::Map);
+    if (map.size() == list.size()) root["estimators"] = map;
+  }
+}
+
+// --estimators a,b: those estimators, in that order, each with its parameters from the file if it has any.
+void selectEstimators(YAML::Node root, const std::string& list, Ctx& c) {
+  const std::string label = "--estimators " + list;
+  estimatorsAsMap(root);
+  const YAML::Node old = root["estimators"];
+  YAML::Node map(YAML::NodeType::Map);
+  std::set<std::string> seen;
+  for (size_t from = 0;;) {
+    const size_t comma = list.find(',', from);
+    std::string name = list.substr(from, comma == std::string::npos ? std::string::npos : comma - from);
+    const auto a = name.find_first_not_of(" \t"), b = name.find_last_not_of(" \t");
+    name = a == std::string::npos ? "" : name.substr(a, b - a + 1);
+    if (name.empty()) throw ScenarioError(label + ": an empty estimator name (expected names separated by commas)");
+    if (!seen.insert(name).second) throw ScenarioError(label + ": estimator '" + name + "' listed twice");
+    YAML::Node params;
+    if (old.IsMap())
+      for (auto it = old.begin(); it != old.end(); ++it)
+        if (it->first.IsScalar() && it->first.Scalar() == name) params = it->second;
+    map[name] = params && !params.IsNull() ? params : YAML::Node(YAML::NodeType::Map);
+    if (comma == std::string::npos) break;
+    from = comma + 1;
+  }
+  root["estimators"] = map;
+  c.sets.push_back({"estimators", label, false});
+}
+
+}  // namespace imubench

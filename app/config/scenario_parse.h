@@ -1,0 +1,28 @@
+// Inside the scenario loader (app/config/scenario*.cc, motion_parse.cc, overrides.cc): the pieces the tables call.
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <string>
+
+#include "app/config/scenario.h"
+#include "app/config/yaml_check.h"
+
+namespace imubench {
+
+// The whole tree, every section through its table (scenario_tables.cc).
+void parseRoot(const Ctx& c, const YAML::Node& root, Scenario& s);
+void emitRoot(YAML::Emitter& e, const Scenario& s);
+
+// setup: and motion: (motion_parse.cc): joints and their units against the setup, locks, the servos' speed limits.
+void parseSetup(const Ctx& c, const YAML::Node& n, const std::string& path, Scenario& s);
+void emitSetup(YAML::Emitter& e, const Scenario& s);
+void parseMotion(const Ctx& c, const YAML::Node& n, const std::string& path, Scenario& s);
+void emitMotion(YAML::Emitter& e, const Scenario& s);
+
+// --set and --estimators, applied to the tree before it is checked (overrides.cc).
+void applySet(YAML::Node root, const std::string& arg, Ctx& c);
+void estimatorsAsMap(YAML::Node root);
+void selectEstimators(YAML::Node root, const std::string& list, Ctx& c);
+
+}  // namespace imubench
