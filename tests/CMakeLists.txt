@@ -29,4 +29,5 @@ add_subdirectory(firmware)
 add_test(NAME bad_inputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bad_input_test.sh $<TARGET_FILE:imubench> ${PROJECT_SOURCE_DIR})
 # README "Layout": app/'s includes point one way (cli -> outputs -> pipeline -> config -> sim/sensors/estimators).
 add_test(NAME layout COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layout_check.sh ${PROJECT_SOURCE_DIR})
+add_test(NAME readme_schema COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/readme_schema_check.sh $<TARGET_FILE:imubench> ${PROJECT_SOURCE_DIR})
 add_subdirectory(fuzz)

@@ -11,6 +11,23 @@
 
 namespace imubench {
 
+const std::vector<Field<HandMotionSpec>>& handRows() {
+  using H = HandMotionSpec;
+  static const std::vector<Field<H>> rows = {
+      number("rate_rms_dps", &H::rate_rms_dps, 0, 2000, "RMS angular rate of the wandering attitude [deg/s]"),
+      number("acc_rms_g", &H::acc_rms_g, 0, 10, "RMS acceleration of the wandering position [g]"),
+      number("bandwidth_hz", &H::bandwidth_hz, 0.1, 20, "bandwidth of the wandering motion [Hz]"),
+      number("rest_every_s", &H::rest_every_s, 0, 3600, "a rest every this many seconds (0: none)"),
+      number("rest_s", &H::rest_s, 0.5, 3600, "each rest's length [s]"),
+      number("taps_per_s", &H::taps_per_s, 0, 10, "mean rate of taps (shocks) [1/s]"),
+      number("tap_g", &H::tap_g, 0, 16, "a tap's peak acceleration [g]"),
+      number("vibration_hz", &H::vibration_hz, 0, 500, "frequency of a steady vibration (0: none) [Hz]"),
+      number("vibration_g", &H::vibration_g, 0, 16, "its acceleration amplitude [g]"),
+      integer("motion_seed", &H::motion_seed, 0, 4294967295LL, "the motion's own seed (the chip's is `seed`)"),
+  };
+  return rows;
+}
+
 namespace {
 
 constexpr int kWedgeAngles[] = {45, 60, 75, 90};
@@ -141,24 +158,6 @@ MotionSpec parseTrajectory(const Ctx& c, const YAML::Node& n, const std::string&
     m.duration_s = info.end_s - m.from_s;
   if (!(m.duration_s > 0)) fail(c, n["trajectory"], kp, "nothing of the file is left after from_s");
   return m;
-}
-
-// { hand: { rate_rms_dps: 60, ... }, for_s: S }: seeded synthetic hand motion (app/config/hand_motion.h).
-const std::vector<Field<HandMotionSpec>>& handRows() {
-  using H = HandMotionSpec;
-  static const std::vector<Field<H>> rows = {
-      number("rate_rms_dps", &H::rate_rms_dps, 0, 2000, "RMS angular rate of the wandering attitude [deg/s]"),
-      number("acc_rms_g", &H::acc_rms_g, 0, 10, "RMS acceleration of the wandering position [g]"),
-      number("bandwidth_hz", &H::bandwidth_hz, 0.1, 20, "bandwidth of the wandering motion [Hz]"),
-      number("rest_every_s", &H::rest_every_s, 0, 3600, "a rest every this many seconds (0: none)"),
-      number("rest_s", &H::rest_s, 0.5, 3600, "each rest's length [s]"),
-      number("taps_per_s", &H::taps_per_s, 0, 10, "mean rate of taps (shocks) [1/s]"),
-      number("tap_g", &H::tap_g, 0, 16, "a tap's peak acceleration [g]"),
-      number("vibration_hz", &H::vibration_hz, 0, 500, "frequency of a steady vibration (0: none) [Hz]"),
-      number("vibration_g", &H::vibration_g, 0, 16, "its acceleration amplitude [g]"),
-      integer("motion_seed", &H::motion_seed, 0, 4294967295LL, "the motion's own seed (the chip's is `seed`)"),
-  };
-  return rows;
 }
 
 MotionSpec parseHandMotion(const Ctx& c, const YAML::Node& n, const std::string& path) {

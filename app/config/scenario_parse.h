@@ -6,6 +6,7 @@
 #include <string>
 
 #include "app/config/scenario.h"
+#include "app/config/schema.h"
 #include "app/config/yaml_check.h"
 
 namespace imubench {
@@ -19,6 +20,8 @@ void parseSetup(const Ctx& c, const YAML::Node& n, const std::string& path, Scen
 void emitSetup(YAML::Emitter& e, const Scenario& s);
 void parseMotion(const Ctx& c, const YAML::Node& n, const std::string& path, Scenario& s);
 void emitMotion(YAML::Emitter& e, const Scenario& s);
+// The keys of a `hand:` segment ({ hand: { rate_rms_dps: 60, ... }, for_s: S }, app/config/hand_motion.h).
+const std::vector<Field<HandMotionSpec>>& handRows();
 
 // --set and --estimators, applied to the tree before it is checked (overrides.cc).
 void applySet(YAML::Node root, const std::string& arg, Ctx& c);

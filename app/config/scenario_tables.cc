@@ -374,6 +374,7 @@ std::string schemaMarkdown() {
         std::snprintf(def, sizeof def, "0x%02X", kv.second);
         out.push_back({r.key + "." + kv.first, "integer, 0 … 255", def, "reserved bits must be 0 (datasheet §9)"});
       }
+    if (r.key == "motion") documentRows(out, handRows(), "motion.N.hand", HandMotionSpec{});
     if (r.key == "outputs.video") documentRows(out, videoRows(), r.key, defaults.video);
     if (r.key == "firmware.press") documentRows(out, pressRows(), r.key, S::Press{});
   }
