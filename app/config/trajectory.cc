@@ -25,19 +25,18 @@ void filtfilt(std::vector<double>& x, double fc, double fs) {
   for (size_t i = x.size(); i-- > 0;) x[i] = f.step(x[i]);
 }
 
-}  // namespace
+// A pose file's rows as written: times and p x y z, q w x y z (nan where a value is missing; valid = a whole pose).
+struct PoseRows {
+  std::vector<double> t;
+  std::vector<std::array<double, 7>> pose;
+  std::vector<char> valid;
+};
 
-std::shared_ptr<const PoseSource> loadTrajectory(const TrajectorySpec& spec, TrajectoryInfo* info) {
-  std::string text;
-  try {
-    text = readTextFile(spec.file, "trajectory file");
-  } catch (const TextFileError& e) {
-    throw TrajectoryError(e.what());
-  }
+PoseRows readPoseRows(const std::string& file, const std::string& text) {
   std::istringstream in(text);
   std::string line;
   size_t line_no = 1;  // the line being read
-  if (!std::getline(in, line)) throw TrajectoryError(spec.file + ":1: empty file (a header with t_s and q_w.. was expected)");
+  if (!std::getline(in, line)) throw TrajectoryError(file + ":1: empty file (a header with t_s and q_w.. was expected)");
   if (line.compare(0, 3, "\xEF\xBB\xBF") == 0) line.erase(0, 3);  // a UTF-8 byte-order mark
   std::vector<std::string> header = splitCsvLine(line);
   for (auto& h : header) h = trimSpaces(h);
@@ -52,25 +51,22 @@ std::shared_ptr<const PoseSource> loadTrajectory(const TrajectorySpec& spec, Tra
                      column({"true_q_z", "q_z"})};
   const int cp[3] = {column({"true_pos_x_m", "pos_x_m"}), column({"true_pos_y_m", "pos_y_m"}),
                      column({"true_pos_z_m", "pos_z_m"})};
-  if (ct < 0) throw TrajectoryError(spec.file + ":1: missing column 't_s'");
+  if (ct < 0) throw TrajectoryError(file + ":1: missing column 't_s'");
   for (int k = 0; k < 4; ++k)
     if (cq[k] < 0)
-      throw TrajectoryError(spec.file + ":1: missing column '" + std::string("true_q_") + "wxyz"[k] +
-                            "' (or q_" + "wxyz"[k] + ")");
+      throw TrajectoryError(file + ":1: missing column '" + std::string("true_q_") + "wxyz"[k] + "' (or q_" + "wxyz"[k] +
+                            ")");
   const bool has_pos = cp[0] >= 0 && cp[1] >= 0 && cp[2] >= 0;
   if (!has_pos && (cp[0] >= 0 || cp[1] >= 0 || cp[2] >= 0))
-    throw TrajectoryError(spec.file + ":1: a position needs all three columns pos_x_m, pos_y_m, pos_z_m");
-
-  std::vector<double> t;
-  std::vector<std::array<double, 7>> pose;  // p x y z, q w x y z (nan: a gap)
-  std::vector<char> valid;
+    throw TrajectoryError(file + ":1: a position needs all three columns pos_x_m, pos_y_m, pos_z_m");
+  PoseRows rows;
   while (std::getline(in, line)) {
     ++line_no;
     std::vector<std::string> f = splitCsvLine(line);
     if (f.size() == 1 && trimSpaces(f[0]).empty()) continue;  // a blank line
     for (auto& x : f) x = trimSpaces(x);
     auto number = [&](int col, bool nan_ok) {
-      const std::string where = spec.file + ":" + std::to_string(line_no) + ":" + std::to_string(col + 1) + " (" +
+      const std::string where = file + ":" + std::to_string(line_no) + ":" + std::to_string(col + 1) + " (" +
                                 header[static_cast<size_t>(col)] + "): ";
       if (static_cast<size_t>(col) >= f.size()) throw TrajectoryError(where + "the row is too short");
       const std::string& s = f[static_cast<size_t>(col)];
@@ -83,8 +79,8 @@ std::shared_ptr<const PoseSource> loadTrajectory(const TrajectorySpec& spec, Tra
       return v;
     };
     const double ti = number(ct, false);
-    if (!t.empty() && !(ti > t.back()))
-      throw TrajectoryError(spec.file + ":" + std::to_string(line_no) + ":" + std::to_string(ct + 1) +
+    if (!rows.t.empty() && !(ti > rows.t.back()))
+      throw TrajectoryError(file + ":" + std::to_string(line_no) + ":" + std::to_string(ct + 1) +
                             " (t_s): the time must increase");
     std::array<double, 7> v{};
     for (int k = 0; k < 3; ++k) v[static_cast<size_t>(k)] = has_pos ? number(cp[k], true) : 0.0;
@@ -92,28 +88,33 @@ std::shared_ptr<const PoseSource> loadTrajectory(const TrajectorySpec& spec, Tra
     bool ok = true;
     for (double x : v) ok = ok && std::isfinite(x);
     if (ok && std::sqrt(v[3] * v[3] + v[4] * v[4] + v[5] * v[5] + v[6] * v[6]) < 0.5)
-      throw TrajectoryError(spec.file + ":" + std::to_string(line_no) + ": the quaternion is not a rotation");
-    t.push_back(ti);
-    pose.push_back(v);
-    valid.push_back(ok);
+      throw TrajectoryError(file + ":" + std::to_string(line_no) + ": the quaternion is not a rotation");
+    rows.t.push_back(ti);
+    rows.pose.push_back(v);
+    rows.valid.push_back(ok);
   }
-  const size_t n = t.size();
+  return rows;
+}
+
+// Positions and unit quaternions at every row; a gap is bridged from its valid neighbours (linearly, spherically for
+// the orientation), the rows before the first and after the last valid one hold it. Returns how many were bridged.
+size_t bridgeGaps(const std::string& file, const PoseRows& r, std::vector<Eigen::Vector3d>& p,
+                  std::vector<Eigen::Quaterniond>& q) {
+  const size_t n = r.t.size();
   size_t first = n, last = 0, bridged = 0;
   for (size_t i = 0; i < n; ++i)
-    if (valid[i]) first = std::min(first, i), last = i;
+    if (r.valid[i]) first = std::min(first, i), last = i;
   if (first == n || first == last)
-    throw TrajectoryError(spec.file + ": fewer than two rows with a whole pose (t_s, orientation, position)");
-
-  // Orientations as quaternions, signs continuous; gaps bridged from the valid neighbours.
-  std::vector<Eigen::Vector3d> p(n);
-  std::vector<Eigen::Quaterniond> q(n);
+    throw TrajectoryError(file + ": fewer than two rows with a whole pose (t_s, orientation, position)");
+  p.assign(n, Eigen::Vector3d::Zero());
+  q.assign(n, Eigen::Quaterniond::Identity());
   for (size_t i = 0; i < n; ++i)
-    if (valid[i]) {
-      p[i] = Eigen::Vector3d(pose[i][0], pose[i][1], pose[i][2]);
-      q[i] = Eigen::Quaterniond(pose[i][3], pose[i][4], pose[i][5], pose[i][6]).normalized();
+    if (r.valid[i]) {
+      p[i] = Eigen::Vector3d(r.pose[i][0], r.pose[i][1], r.pose[i][2]);
+      q[i] = Eigen::Quaterniond(r.pose[i][3], r.pose[i][4], r.pose[i][5], r.pose[i][6]).normalized();
     }
   for (size_t i = 0; i < n; ++i) {
-    if (valid[i]) continue;
+    if (r.valid[i]) continue;
     ++bridged;
     if (i < first || i > last) {
       const size_t j = i < first ? first : last;
@@ -121,30 +122,22 @@ std::shared_ptr<const PoseSource> loadTrajectory(const TrajectorySpec& spec, Tra
       continue;
     }
     size_t a = i, b = i;
-    while (!valid[a]) --a;
-    while (!valid[b]) ++b;
-    const double w = (t[i] - t[a]) / (t[b] - t[a]);
+    while (!r.valid[a]) --a;
+    while (!r.valid[b]) ++b;
+    const double w = (r.t[i] - r.t[a]) / (r.t[b] - r.t[a]);
     p[i] = p[a] + w * (p[b] - p[a]);
     q[i] = q[a].slerp(w, q[b]);
   }
-  // The bench's frame: ENU (x east, y north) -> X north, Y west, Z up is a turn of -90 deg about Z.
-  if (spec.frame == "enu") {
-    const Eigen::Quaterniond c(Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitZ()));
-    for (size_t i = 0; i < n; ++i) p[i] = c * p[i], q[i] = c * q[i];
-  }
-  const Eigen::Vector3d lever(spec.lever_arm_m[0], spec.lever_arm_m[1], spec.lever_arm_m[2]);
-  for (size_t i = 0; i < n; ++i) {
-    if (i && q[i].dot(q[i - 1]) < 0) q[i].coeffs() = -q[i].coeffs();
-    p[i] += q[i] * lever;
-  }
-  std::vector<double> dts;
-  for (size_t i = 1; i < n; ++i) dts.push_back(t[i] - t[i - 1]);
-  std::nth_element(dts.begin(), dts.begin() + static_cast<std::ptrdiff_t>(dts.size() / 2), dts.end());
-  const double fs = 1.0 / dts[dts.size() / 2];
+  return bridged;
+}
+
+// Every position coordinate and quaternion component low-passed at cutoff_hz, zero phase, at the file's median rate.
+void smoothPoses(double cutoff_hz, double fs, std::vector<Eigen::Vector3d>& p, std::vector<Eigen::Quaterniond>& q) {
+  const size_t n = p.size();
   std::vector<double> ch(n);
   for (int k = 0; k < 7; ++k) {
     for (size_t i = 0; i < n; ++i) ch[i] = k < 3 ? p[i][k] : (k == 3 ? q[i].w() : q[i].vec()[k - 4]);
-    filtfilt(ch, spec.cutoff_hz, fs);
+    filtfilt(ch, cutoff_hz, fs);
     for (size_t i = 0; i < n; ++i) {
       if (k < 3)
         p[i][k] = ch[i];
@@ -154,6 +147,38 @@ std::shared_ptr<const PoseSource> loadTrajectory(const TrajectorySpec& spec, Tra
         q[i].vec()[k - 4] = ch[i];
     }
   }
+}
+
+}  // namespace
+
+std::shared_ptr<const PoseSource> loadTrajectory(const TrajectorySpec& spec, TrajectoryInfo* info) {
+  std::string text;
+  try {
+    text = readTextFile(spec.file, "trajectory file");
+  } catch (const TextFileError& e) {
+    throw TrajectoryError(e.what());
+  }
+  const PoseRows rows = readPoseRows(spec.file, text);
+  const std::vector<double>& t = rows.t;
+  const size_t n = t.size();
+  std::vector<Eigen::Vector3d> p;
+  std::vector<Eigen::Quaterniond> q;
+  const size_t bridged = bridgeGaps(spec.file, rows, p, q);
+  // The bench's frame: ENU (x east, y north) -> X north, Y west, Z up is a turn of -90 deg about Z.
+  if (spec.frame == "enu") {
+    const Eigen::Quaterniond c(Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitZ()));
+    for (size_t i = 0; i < n; ++i) p[i] = c * p[i], q[i] = c * q[i];
+  }
+  const Eigen::Vector3d lever(spec.lever_arm_m[0], spec.lever_arm_m[1], spec.lever_arm_m[2]);
+  for (size_t i = 0; i < n; ++i) {
+    if (i && q[i].dot(q[i - 1]) < 0) q[i].coeffs() = -q[i].coeffs();  // signs continuous
+    p[i] += q[i] * lever;
+  }
+  std::vector<double> dts;
+  for (size_t i = 1; i < n; ++i) dts.push_back(t[i] - t[i - 1]);
+  std::nth_element(dts.begin(), dts.begin() + static_cast<std::ptrdiff_t>(dts.size() / 2), dts.end());
+  const double fs = 1.0 / dts[dts.size() / 2];
+  smoothPoses(spec.cutoff_hz, fs, p, q);
   std::vector<PoseSample> samples(n);
   for (size_t i = 0; i < n; ++i) samples[i] = {t[i], p[i], q[i].normalized()};
   if (info) *info = {n, bridged, fs, t.front(), t.back()};

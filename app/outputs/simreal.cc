@@ -295,17 +295,15 @@ std::vector<SimRealFile> simRealFiles(const SimRealOptions& o) {
   return out;
 }
 
-int runSimReal(const SimRealOptions& o) {
-  const Prepared p = prepare(o);
-  const std::vector<EstimatorSpec>& specs = p.specs;
-  const std::vector<std::string>& est_sets = p.est_sets;
-  const std::vector<std::string>& scenario_sets = p.scenario_sets;
-  std::unique_ptr<RunDir> dir;  // refused before the work if it exists and is not empty
-  if (!o.out.empty()) dir = std::make_unique<RunDir>(o.out, o.force);
-  const std::vector<FileResult> rows = scoreAll(o, p);
+namespace {
 
+bool isFused(const std::string& name) {
+  return std::find(fusedEstimators().begin(), fusedEstimators().end(), name) != fusedEstimators().end();
+}
+
+// One row per recording: real / sim inclination RMS of every estimator.
+void perFileTable(std::ostream& md, const std::vector<FileResult>& rows, const std::vector<EstimatorSpec>& specs) {
   const size_t n = specs.size();
-  std::ostringstream md;
   md << "Sim vs real: inclination RMS [deg] over the movement rows, real recording / its trajectory through the virtual "
         "LSM6DS3 (gyro offsets from the leading rest in both)\n\n| file | kind |";
   for (const auto& s : specs) md << " " << s.name << " real / sim |";
@@ -317,7 +315,11 @@ int runSimReal(const SimRealOptions& o) {
     for (size_t k = 0; k < n; ++k) md << " " << fmt(r.real[k].tilt_rms_deg, 2) << " / " << fmt(r.sim[k].tilt_rms_deg, 2) << " |";
     md << "\n";
   }
-  // Per kind and overall: means, ratios, rank correlation of the fused estimators.
+}
+
+// Per motion kind and overall: means, ratios, rank correlation of the fused estimators; returns the overall rho.
+double perKindTable(std::ostream& md, const std::vector<FileResult>& rows, const std::vector<EstimatorSpec>& specs) {
+  const size_t n = specs.size();
   std::vector<std::string> groups;
   for (const auto& r : rows)
     if (std::find(groups.begin(), groups.end(), r.kind) == groups.end()) groups.push_back(r.kind);
@@ -340,8 +342,7 @@ int runSimReal(const SimRealOptions& o) {
     std::vector<double> fr, fs_;
     for (size_t k = 0; k < n; ++k) {
       real[k] /= static_cast<double>(count), sim[k] /= static_cast<double>(count);
-      if (std::find(fusedEstimators().begin(), fusedEstimators().end(), specs[k].name) != fusedEstimators().end())
-        fr.push_back(real[k]), fs_.push_back(sim[k]);
+      if (isFused(specs[k].name)) fr.push_back(real[k]), fs_.push_back(sim[k]);
     }
     const double rho = spearman(fs_, fr);
     if (g == "all") rho_all = rho;
@@ -350,6 +351,11 @@ int runSimReal(const SimRealOptions& o) {
       md << " " << fmt(real[k], 2) << " / " << fmt(sim[k], 2) << " (" << fmt(sim[k] / real[k], 2) << ") |";
     md << "\n";
   }
+  return rho_all;
+}
+
+// The signals on the same trajectory: RMS of real - sim per axis.
+void signalTable(std::ostream& md, const std::vector<FileResult>& rows) {
   md << "\nSignals on the same trajectory: RMS of real - sim per axis after removing each sensor's constant offset "
         "(and the real signal's RMS), movement rows\n\n| file | gyro x, y, z [dps] | accel x, y, z [g] |\n|---|---|---|\n";
   for (const auto& r : rows) {
@@ -360,41 +366,60 @@ int runSimReal(const SimRealOptions& o) {
     }
     md << "\n";
   }
-  md << "\nOverall rank correlation of the fused estimators, sim vs real: rho = " << fmt(rho_all, 3) << "\n";
-  if (o.synthetic) {
-    std::vector<std::string> hand_names;
-    const std::vector<double> syn = syntheticMeans(specs, est_sets, scenario_sets, o.jobs, &hand_names);
-    std::vector<double> fr, fs_;
-    md << "\nWithout a recording: the synthetic scenarios (";
-    for (size_t i = 0; i < hand_names.size(); ++i) md << (i ? ", " : "") << hand_names[i];
-    md << "), mean tilt RMS after calibration, against the real mean over the recordings\n\n| estimator | real | synthetic |\n|---|---|---|\n";
-    for (size_t k = 0; k < n; ++k) {
-      double real = 0;
-      for (const auto& r : rows) real += r.real[k].tilt_rms_deg / static_cast<double>(rows.size());
-      md << "| " << specs[k].name << " | " << fmt(real, 2) << " | " << fmt(syn[k], 2) << " |\n";
-      if (std::find(fusedEstimators().begin(), fusedEstimators().end(), specs[k].name) != fusedEstimators().end())
-        fr.push_back(real), fs_.push_back(syn[k]);
-    }
-    md << "\nRank correlation of the fused estimators, synthetic hand scenarios vs real: rho = " << fmt(spearman(fs_, fr), 3)
-       << "\n";
+}
+
+// Without a recording: the synthetic hand_*.yaml scenarios' means against the real means.
+void syntheticTable(std::ostream& md, const std::vector<FileResult>& rows, const Prepared& p, int jobs) {
+  const std::vector<EstimatorSpec>& specs = p.specs;
+  std::vector<std::string> hand_names;
+  const std::vector<double> syn = syntheticMeans(specs, p.est_sets, p.scenario_sets, jobs, &hand_names);
+  std::vector<double> fr, fs_;
+  md << "\nWithout a recording: the synthetic scenarios (";
+  for (size_t i = 0; i < hand_names.size(); ++i) md << (i ? ", " : "") << hand_names[i];
+  md << "), mean tilt RMS after calibration, against the real mean over the recordings\n\n| estimator | real | synthetic |\n|---|---|---|\n";
+  for (size_t k = 0; k < specs.size(); ++k) {
+    double real = 0;
+    for (const auto& r : rows) real += r.real[k].tilt_rms_deg / static_cast<double>(rows.size());
+    md << "| " << specs[k].name << " | " << fmt(real, 2) << " | " << fmt(syn[k], 2) << " |\n";
+    if (isFused(specs[k].name)) fr.push_back(real), fs_.push_back(syn[k]);
   }
+  md << "\nRank correlation of the fused estimators, synthetic hand scenarios vs real: rho = " << fmt(spearman(fs_, fr), 3)
+     << "\n";
+}
+
+void writeSimRealFiles(RunDir& dir, const std::vector<FileResult>& rows, const std::vector<EstimatorSpec>& specs,
+                       const std::string& md) {
+  std::ofstream csv(dir.file("simreal.csv"), std::ios::binary);
+  csv << "file,kind,estimator,real_tilt_rms_deg,sim_tilt_rms_deg,real_tilt_max_deg,sim_tilt_max_deg\n";
+  for (const auto& r : rows)
+    for (size_t k = 0; k < specs.size(); ++k)
+      csv << r.file << "," << r.kind << "," << specs[k].name << "," << fmt(r.real[k].tilt_rms_deg, 4) << ","
+          << fmt(r.sim[k].tilt_rms_deg, 4) << "," << fmt(r.real[k].tilt_max_deg, 4) << "," << fmt(r.sim[k].tilt_max_deg, 4)
+          << "\n";
+  csv.close();
+  if (!csv) throw std::runtime_error(dir.file("simreal.csv") + ": write error");
+  std::ofstream m(dir.file("simreal.md"), std::ios::binary);
+  m << md;
+  m.close();
+  if (!m) throw std::runtime_error(dir.file("simreal.md") + ": write error");
+}
+
+}  // namespace
+
+int runSimReal(const SimRealOptions& o) {
+  const Prepared p = prepare(o);
+  std::unique_ptr<RunDir> dir;  // refused before the work if it exists and is not empty
+  if (!o.out.empty()) dir = std::make_unique<RunDir>(o.out, o.force);
+  const std::vector<FileResult> rows = scoreAll(o, p);
+  std::ostringstream md;
+  perFileTable(md, rows, p.specs);
+  const double rho_all = perKindTable(md, rows, p.specs);
+  signalTable(md, rows);
+  md << "\nOverall rank correlation of the fused estimators, sim vs real: rho = " << fmt(rho_all, 3) << "\n";
+  if (o.synthetic) syntheticTable(md, rows, p, o.jobs);
   std::fputs(md.str().c_str(), stdout);
   if (!dir) return 0;
-  {
-    std::ofstream csv(dir->file("simreal.csv"), std::ios::binary);
-    csv << "file,kind,estimator,real_tilt_rms_deg,sim_tilt_rms_deg,real_tilt_max_deg,sim_tilt_max_deg\n";
-    for (const auto& r : rows)
-      for (size_t k = 0; k < n; ++k)
-        csv << r.file << "," << r.kind << "," << specs[k].name << "," << fmt(r.real[k].tilt_rms_deg, 4) << ","
-            << fmt(r.sim[k].tilt_rms_deg, 4) << "," << fmt(r.real[k].tilt_max_deg, 4) << "," << fmt(r.sim[k].tilt_max_deg, 4)
-            << "\n";
-    csv.close();
-    if (!csv) throw std::runtime_error(dir->file("simreal.csv") + ": write error");
-    std::ofstream m(dir->file("simreal.md"), std::ios::binary);
-    m << md.str();
-    m.close();
-    if (!m) throw std::runtime_error(dir->file("simreal.md") + ": write error");
-  }
+  writeSimRealFiles(*dir, rows, p.specs, md.str());
   dir->commit();
   std::printf("written: %s/simreal.csv, simreal.md\n", dir->finalPath().c_str());
   return 0;
