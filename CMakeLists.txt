@@ -55,6 +55,7 @@ target_link_libraries(imubench_render PUBLIC mujoco_imported PkgConfig::OSMESA i
 # --- estimators/: the firmware library (C++14, float only, no dependency on the rest of the repo) -----------------------
 add_library(imubench_firmware STATIC
   estimators/imu_math.cpp
+  estimators/own_angles.cpp
   estimators/lsm6ds3_driver.cpp
   estimators/calibration.cpp
   estimators/accel_tilt.cpp

@@ -8,6 +8,7 @@ void accelTiltInit(AccelTilt *f, const AccelTiltSettings *s) {
     if (f->settings.choice < 1 || f->settings.choice > 3) f->settings.choice = 1;
     f->roll = 0.0f;
     f->pitch = 0.0f;
+    f->singular = false;
 }
 
 void accelTiltAngles(uint8_t choice, ImuVector a, float *roll, float *pitch) {
@@ -36,6 +37,26 @@ void accelTiltUpdate(AccelTilt *f, ImuVector a) {
     if (a.x == 0.0f && a.y == 0.0f && a.z == 0.0f) return; /* free fall: no information */
     if (!imuIsFinite(a.x) || !imuIsFinite(a.y) || !imuIsFinite(a.z)) return;
     accelTiltAngles(f->settings.choice, a, &f->roll, &f->pitch);
+    f->singular = accelTiltSingular(f->settings.choice, a);
+}
+
+bool accelTiltSingular(uint8_t choice, ImuVector a) {
+    const float n2 = a.x * a.x + a.y * a.y + a.z * a.z, k2 = IMU_SINGULAR_SIN * IMU_SINGULAR_SIN * n2;
+    switch (choice) {
+    case 2: return a.y * a.y + a.z * a.z < k2;
+    case 3: return a.z * a.z < k2;
+    default: return a.x * a.x + a.z * a.z < k2;
+    }
+}
+
+ImuOwnAngles accelTiltOwnAngles(const AccelTilt *f) {
+    ImuOwnAngles o;
+    o.roll = f->roll;
+    o.pitch = f->pitch;
+    o.yaw = 0.0f;
+    o.hasYaw = false;
+    o.singular = f->singular;
+    return o;
 }
 
 ImuQuaternion accelTiltQuaternion(const AccelTilt *f) {

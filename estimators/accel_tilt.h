@@ -10,11 +10,17 @@
  * with an arctan (not atan2) for the other angle, and with atan2 it would give an inconsistent pair upside down. Choice 3
  * is no rotation sequence; it keeps the course's sign of az on both roots (positive at az = 0), and its quaternion is
  * built as choice 1's. The pitch sign is the annex's derivation (tan theta = -ax / ..., §18.2.5): §8.2 and §8.3 print +ax.
+ *
+ * Own angles (own_angles.h): the choice's roll and pitch as computed, no yaw. Singular (within 5 deg, §8.4): choice 1's
+ * pitch atan2(-ax, az) at roll +-90 (|(ax, az)| < sin 5 deg |a|); choice 2's roll atan2(ay, az) at pitch +-90
+ * (|(ay, az)| small); choice 3 wherever the sign of az decides both roots, i.e. the board near vertical (|az| small):
+ * its pitch jumps between 0 and 180 at roll +-90, its roll likewise at pitch +-90.
  */
 #ifndef IMUBENCH_ACCEL_TILT_H
 #define IMUBENCH_ACCEL_TILT_H
 
 #include "imu_math.h"
+#include "own_angles.h"
 
 typedef struct AccelTiltSettings {
     uint8_t choice; /* 1, 2 or 3 (default 1) */
@@ -25,6 +31,7 @@ extern const AccelTiltSettings accelTiltDefaultSettings;
 typedef struct AccelTilt {
     AccelTiltSettings settings;
     float roll, pitch; /* degrees, last update */
+    bool singular;     /* the last reading was in the choice's singular zone */
 } AccelTilt;
 
 void accelTiltInit(AccelTilt *filter, const AccelTiltSettings *settings);
@@ -33,5 +40,9 @@ void accelTiltUpdate(AccelTilt *filter, ImuVector accel);
 /* The angles of one accelerometer reading for a choice, degrees. */
 void accelTiltAngles(uint8_t choice, ImuVector accel, float *roll, float *pitch);
 ImuQuaternion accelTiltQuaternion(const AccelTilt *filter);
+/* True when a reading is within 5 deg of the choice's singularity (see above). */
+bool accelTiltSingular(uint8_t choice, ImuVector accel);
+/* The choice's own roll and pitch (no yaw) and whether the last reading was singular. */
+ImuOwnAngles accelTiltOwnAngles(const AccelTilt *filter);
 
 #endif

@@ -88,3 +88,5 @@ void adaptiveAhrsUpdate(AdaptiveAhrs *f, ImuVector g, ImuVector a, float dt) {
 }
 
 ImuQuaternion adaptiveAhrsQuaternion(const AdaptiveAhrs *f) { return f->q; }
+
+ImuOwnAngles adaptiveAhrsOwnAngles(const AdaptiveAhrs *f) { return imuOwnAnglesCourse(adaptiveAhrsQuaternion(f), true); }

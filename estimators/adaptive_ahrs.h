@@ -17,6 +17,7 @@
 #include <stdbool.h>
 
 #include "imu_math.h"
+#include "own_angles.h"
 
 typedef struct AdaptiveAhrsSettings {
     float tauAcc;             /* tilt correction time constant [s]: 1 */
@@ -51,5 +52,7 @@ typedef struct AdaptiveAhrs {
 void adaptiveAhrsInit(AdaptiveAhrs *filter, const AdaptiveAhrsSettings *settings);
 void adaptiveAhrsUpdate(AdaptiveAhrs *filter, ImuVector gyroDps, ImuVector accelG, float dt);
 ImuQuaternion adaptiveAhrsQuaternion(const AdaptiveAhrs *filter);
+/* No conversion of its own in the course: the course convention of its quaternion (own_angles.h). */
+ImuOwnAngles adaptiveAhrsOwnAngles(const AdaptiveAhrs *filter);
 
 #endif

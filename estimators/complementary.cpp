@@ -44,6 +44,12 @@ void complementaryUpdate(Complementary *f, ImuVector g, ImuVector a, float dt) {
     f->yaw = imuWrap180(f->yaw + d.yaw * dt);
 }
 
+ImuOwnAngles complementaryOwnAngles(const Complementary *f) {
+    return imuOwnAnglesEuler(f->roll, f->pitch, f->yaw, true);
+}
+
+ImuOwnAngles rigBlendOwnAngles(const RigBlend *f) { return imuOwnAnglesEuler(f->roll, f->pitch, f->yaw, true); }
+
 ImuQuaternion complementaryQuaternion(const Complementary *f) {
     ImuEuler e = {f->roll, f->pitch, f->yaw};
     return imuEulerToQuaternion(e);

@@ -13,6 +13,7 @@
 
 #include "gyro_integration.h"
 #include "imu_math.h"
+#include "own_angles.h"
 
 typedef struct ComplementarySettings {
     float cutoffHz; /* fc: 0.5 Hz */
@@ -30,6 +31,8 @@ typedef struct Complementary {
 void complementaryInit(Complementary *filter, const ComplementarySettings *settings);
 void complementaryUpdate(Complementary *filter, ImuVector gyroDps, ImuVector accelG, float dt);
 ImuQuaternion complementaryQuaternion(const Complementary *filter);
+/* Its Euler state as it prints it (course convention; singular at |roll| > 85 deg, where tan roll blows up). */
+ImuOwnAngles complementaryOwnAngles(const Complementary *filter);
 /* alpha for a sample period and cut-off: tau / (tau + dt). */
 float complementaryAlpha(float cutoffHz, float dt);
 
@@ -48,5 +51,8 @@ typedef struct RigBlend {
 void rigBlendInit(RigBlend *filter, const RigBlendSettings *settings);
 void rigBlendUpdate(RigBlend *filter, ImuVector gyroDps, ImuVector accelG, float dt);
 ImuQuaternion rigBlendQuaternion(const RigBlend *filter);
+/* Its blend as the rig's LCD shows it (the yaw: the unwrapped gyro sum); singular at |roll| > 85 deg, where the
+   accelerometer's choice-1 pitch is undefined. */
+ImuOwnAngles rigBlendOwnAngles(const RigBlend *filter);
 
 #endif

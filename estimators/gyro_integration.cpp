@@ -3,7 +3,8 @@
 
 #include "accel_tilt.h"
 
-const GyroEulerSettings gyroEulerDefaultSettings = {true};
+const GyroEulerSettings gyroEulerDefaultSettings = {true, true};
+const GyroNaiveSettings gyroNaiveDefaultSettings = {false};
 
 ImuEuler imuEulerRates(float rollDeg, float pitchDeg, ImuVector w) {
     const float r = rollDeg * IMU_DEG_TO_RAD, p = pitchDeg * IMU_DEG_TO_RAD;
@@ -18,13 +19,29 @@ ImuEuler imuEulerRates(float rollDeg, float pitchDeg, ImuVector w) {
     return d;
 }
 
-void gyroNaiveInit(GyroNaive *f) { f->roll = f->pitch = f->yaw = 0.0f; }
+void gyroNaiveInit(GyroNaive *f) { gyroNaiveInitWith(f, &gyroNaiveDefaultSettings); }
+
+void gyroNaiveInitWith(GyroNaive *f, const GyroNaiveSettings *s) {
+    f->settings = *s;
+    f->roll = f->pitch = f->yaw = 0.0f;
+}
 
 void gyroNaiveUpdate(GyroNaive *f, ImuVector g, float dt) {
     if (!imuIsFinite(g.x) || !imuIsFinite(g.y) || !imuIsFinite(g.z) || !imuIsFinite(dt)) return;
     f->roll += g.x * dt;
     f->pitch += g.y * dt;
     f->yaw += g.z * dt;
+    if (f->settings.wrap) {
+        f->roll = imuWrap180(f->roll);
+        f->pitch = imuWrap180(f->pitch);
+        f->yaw = imuWrap180(f->yaw);
+    }
+}
+
+ImuOwnAngles gyroNaiveOwnAngles(const GyroNaive *f) {
+    ImuOwnAngles o = imuOwnAnglesEuler(f->roll, f->pitch, f->yaw, true);
+    o.singular = false;
+    return o;
 }
 
 ImuQuaternion gyroNaiveQuaternion(const GyroNaive *f) {
@@ -42,10 +59,17 @@ void gyroEulerUpdate(GyroEuler *f, ImuVector g, ImuVector a, float dt) {
     float roll = f->roll, pitch = f->pitch;
     if (f->settings.useAccelAngles && !(a.x == 0.0f && a.y == 0.0f && a.z == 0.0f)) accelTiltAngles(1, a, &roll, &pitch);
     const ImuEuler d = imuEulerRates(roll, pitch, g);
-    f->roll = imuWrap180(f->roll + d.roll * dt);
-    f->pitch = imuWrap180(f->pitch + d.pitch * dt);
-    f->yaw = imuWrap180(f->yaw + d.yaw * dt);
+    f->roll += d.roll * dt;
+    f->pitch += d.pitch * dt;
+    f->yaw += d.yaw * dt;
+    if (f->settings.wrap) {
+        f->roll = imuWrap180(f->roll);
+        f->pitch = imuWrap180(f->pitch);
+        f->yaw = imuWrap180(f->yaw);
+    }
 }
+
+ImuOwnAngles gyroEulerOwnAngles(const GyroEuler *f) { return imuOwnAnglesEuler(f->roll, f->pitch, f->yaw, true); }
 
 ImuQuaternion gyroEulerQuaternion(const GyroEuler *f) {
     ImuEuler e = {f->roll, f->pitch, f->yaw};

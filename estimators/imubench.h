@@ -15,7 +15,9 @@
 #include "lsm6ds3_driver.h"
 #include "madgwick.h"
 #include "mahony.h"
+#include "own_angles.h"
 #include "quaternion_filters.h"
+#include "rig_pots.h"
 #include "vqf.h"
 
 #endif

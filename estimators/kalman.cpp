@@ -61,6 +61,10 @@ void kalmanUpdate(Kalman *f, ImuVector g, ImuVector a, float dt) {
     f->yaw = imuWrap180(f->yaw + g.z * dt);
 }
 
+ImuOwnAngles kalmanOwnAngles(const Kalman *f) {
+    return imuOwnAnglesEuler(f->roll.angle, f->pitch.angle, f->yaw, true);
+}
+
 ImuQuaternion kalmanQuaternion(const Kalman *f) {
     ImuEuler e = {imuClamp(f->roll.angle, -90.0f, 90.0f), f->pitch.angle, f->yaw};
     return imuEulerToQuaternion(e);

@@ -11,6 +11,7 @@
 #include <stdbool.h>
 
 #include "imu_math.h"
+#include "own_angles.h"
 
 typedef struct KalmanSettings {
     float qAngle;   /* process noise of the angle [deg^2/s]: 0.001 */
@@ -35,6 +36,8 @@ typedef struct Kalman {
 void kalmanInit(Kalman *filter, const KalmanSettings *settings);
 void kalmanUpdate(Kalman *filter, ImuVector gyroDps, ImuVector accelG, float dt);
 ImuQuaternion kalmanQuaternion(const Kalman *filter);
+/* The two axes' angles and the yaw sum as the sketch prints them (not clamped); singular at |roll| > 85 deg. */
+ImuOwnAngles kalmanOwnAngles(const Kalman *filter);
 /* One axis: a rate (deg/s) and a measured angle (deg). */
 void kalmanAxisStep(KalmanAxis *axis, const KalmanSettings *settings, float rate, float measured, float dt);
 

@@ -13,7 +13,8 @@ const Lsm6ds3Settings lsm6ds3DefaultSettings = {
     0x00, /* ctrl8_xl */
     0x38, /* ctrl9_xl */
     0x38, /* ctrl10_c */
-    0x00  /* orient_cfg_g */
+    0x00, /* orient_cfg_g */
+    0.0f  /* gyroSensitivityMdpsLsb: the datasheet's */
 };
 
 float lsm6ds3GyroSensitivity(uint8_t ctrl2_g) {
@@ -83,7 +84,8 @@ Lsm6ds3Result lsm6ds3Begin(Lsm6ds3 *device, const ImuBus *bus, const Lsm6ds3Sett
         if (r != LSM6DS3_OK) return r;
     }
     device->msbFirst = (settings->ctrl3_c & 0x02) != 0;
-    device->gyroDpsPerLsb = lsm6ds3GyroSensitivity(settings->ctrl2_g);
+    device->gyroDpsPerLsb = settings->gyroSensitivityMdpsLsb > 0.0f ? settings->gyroSensitivityMdpsLsb * 0.001f
+                                                                    : lsm6ds3GyroSensitivity(settings->ctrl2_g);
     device->accelGPerLsb = lsm6ds3AccelSensitivity(settings->ctrl1_xl);
     device->tempLsbPerC = device->whoAmI == LSM6DS3TRC_WHO_AM_I_VALUE ? 256.0f : 16.0f;
     return LSM6DS3_OK;

@@ -68,6 +68,10 @@ typedef struct Lsm6ds3Settings {
     uint8_t ctrl9_xl;     /* 0x38: accelerometer X, Y, Z enabled */
     uint8_t ctrl10_c;     /* 0x38: gyro X, Y, Z enabled */
     uint8_t orient_cfg_g; /* 0x00: gyro axes as the chip's */
+    /* The gyro sensitivity the conversions use, mdps/LSB: 0 (default) the datasheet's for the full scale written
+       (70 at +-2000 dps); else this value, e.g. the "computed" 2 x 2000 / 2^16 = 61.04 of course §6.2.2, to show
+       what the wrong one does to the angles. */
+    float gyroSensitivityMdpsLsb;
 } Lsm6ds3Settings;
 
 /* The rig sketch's configuration (course annex, FACTS). */
@@ -79,7 +83,7 @@ typedef struct Lsm6ds3 {
     Lsm6ds3Settings settings;
     uint8_t whoAmI;
     bool msbFirst;       /* BLE: MSB at the lower address */
-    float gyroDpsPerLsb; /* from FS_G / FS_125 */
+    float gyroDpsPerLsb; /* from FS_G / FS_125, or settings.gyroSensitivityMdpsLsb */
     float accelGPerLsb;  /* from FS_XL */
     float tempLsbPerC;   /* 16, or 256 on the TR-C */
     /* bus check since begin() (saturating counters) */

@@ -118,6 +118,16 @@ ImuQuaternion madgwickQuaternion(const MadgwickState *f) {
     return q;
 }
 
+ImuOwnAngles madgwickOwnAngles(const MadgwickState *f) {
+    ImuOwnAngles o;
+    o.roll = madgwickArduinoRoll(f);
+    o.pitch = madgwickArduinoPitch(f);
+    o.yaw = madgwickArduinoYaw(f);
+    o.hasYaw = true;
+    o.singular = (float)fabsf((float)cosf(o.pitch * IMU_DEG_TO_RAD)) < IMU_SINGULAR_SIN;
+    return o;
+}
+
 float madgwickArduinoRoll(const MadgwickState *f) {
     return (float)atan2f(f->q0 * f->q1 + f->q2 * f->q3, 0.5f - f->q1 * f->q1 - f->q2 * f->q2) * 57.29578f;
 }

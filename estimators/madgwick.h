@@ -16,6 +16,7 @@
 #include <stdbool.h>
 
 #include "imu_math.h"
+#include "own_angles.h"
 
 typedef struct MadgwickSettings {
     float beta;          /* 0.1: 2 x the proportional gain of the gradient step */
@@ -44,6 +45,9 @@ ImuQuaternion madgwickQuaternion(const MadgwickState *filter);
 float madgwickArduinoRoll(const MadgwickState *filter);
 float madgwickArduinoPitch(const MadgwickState *filter);
 float madgwickArduinoYaw(const MadgwickState *filter);
+/* getRoll/getPitch/getYaw together (yaw in [0, 360), the library's +180); singular at |pitch| > 85 deg, the ZYX
+   sequence's middle angle (asin). */
+ImuOwnAngles madgwickOwnAngles(const MadgwickState *filter);
 
 /* The Arduino library's class interface, for sketches written against it. */
 class Madgwick {

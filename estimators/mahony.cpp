@@ -42,3 +42,5 @@ void mahonyUpdate(Mahony *f, ImuVector g, ImuVector a, float dt) {
 }
 
 ImuQuaternion mahonyQuaternion(const Mahony *f) { return f->q; }
+
+ImuOwnAngles mahonyOwnAngles(const Mahony *f) { return imuOwnAnglesCourse(mahonyQuaternion(f), true); }

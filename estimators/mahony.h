@@ -8,6 +8,7 @@
 #define IMUBENCH_MAHONY_H
 
 #include "imu_math.h"
+#include "own_angles.h"
 
 typedef struct MahonySettings {
     float kp; /* proportional gain [1/s]: 0.5 (the usual twoKp = 1) */
@@ -25,5 +26,7 @@ typedef struct Mahony {
 void mahonyInit(Mahony *filter, const MahonySettings *settings);
 void mahonyUpdate(Mahony *filter, ImuVector gyroDps, ImuVector accelG, float dt);
 ImuQuaternion mahonyQuaternion(const Mahony *filter);
+/* No conversion of its own in the course: the course convention of its quaternion (own_angles.h). */
+ImuOwnAngles mahonyOwnAngles(const Mahony *filter);
 
 #endif

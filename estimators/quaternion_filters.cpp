@@ -63,3 +63,7 @@ void quatAccUpdate(QuatAcc *f, ImuVector a) {
 }
 
 ImuQuaternion quatAccQuaternion(const QuatAcc *f) { return f->q; }
+
+ImuOwnAngles quatGyroOwnAngles(const QuatGyro *f) { return imuOwnAnglesCourse(quatGyroQuaternion(f), true); }
+
+ImuOwnAngles quatAccOwnAngles(const QuatAcc *f) { return imuOwnAnglesCourse(quatAccQuaternion(f), false); }

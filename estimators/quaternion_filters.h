@@ -18,6 +18,7 @@
 #include <stdbool.h>
 
 #include "imu_math.h"
+#include "own_angles.h"
 
 typedef struct QuatGyroSettings {
     bool startFromAccel; /* false: identity start */
@@ -34,6 +35,8 @@ typedef struct QuatGyro {
 void quatGyroInit(QuatGyro *filter, const QuatGyroSettings *settings);
 void quatGyroUpdate(QuatGyro *filter, ImuVector gyroDps, ImuVector accelG, float dt);
 ImuQuaternion quatGyroQuaternion(const QuatGyro *filter);
+/* No conversion of its own in the course: the course convention of its quaternion (own_angles.h). */
+ImuOwnAngles quatGyroOwnAngles(const QuatGyro *filter);
 
 /* The accelerometer quaternion of one reading; the identity for a zero vector. */
 ImuQuaternion quatFromAccel(ImuVector accel);
@@ -48,5 +51,7 @@ typedef struct QuatAcc {
 void quatAccInit(QuatAcc *filter);
 void quatAccUpdate(QuatAcc *filter, ImuVector accelG);
 ImuQuaternion quatAccQuaternion(const QuatAcc *filter);
+/* No conversion of its own in the course: the course convention of its quaternion (own_angles.h), no heading. */
+ImuOwnAngles quatAccOwnAngles(const QuatAcc *filter);
 
 #endif

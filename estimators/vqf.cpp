@@ -262,3 +262,5 @@ float vqfBiasSigma(const Vqf *f) {
     if (f->p[2][2] > m) m = f->p[2][2];
     return m > 0.0f ? (float)sqrtf(m) : 0.0f;
 }
+
+ImuOwnAngles vqfOwnAngles(const Vqf *f) { return imuOwnAnglesCourse(vqfQuaternion(f), true); }

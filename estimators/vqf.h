@@ -30,6 +30,7 @@
 #include <stdbool.h>
 
 #include "imu_math.h"
+#include "own_angles.h"
 
 typedef struct VqfSettings {
     float sampleRateHz;          /* nominal sample rate the filters are designed for [Hz]: 250 */
@@ -83,6 +84,8 @@ typedef struct Vqf {
 void vqfInit(Vqf *filter, const VqfSettings *settings);
 void vqfUpdate(Vqf *filter, ImuVector gyroDps, ImuVector accelG, float dt);
 ImuQuaternion vqfQuaternion(const Vqf *filter);
+/* No conversion of its own in the course: the course convention of its quaternion (own_angles.h). */
+ImuOwnAngles vqfOwnAngles(const Vqf *filter);
 /* The gyro bias estimate [deg/s] and its standard deviation (the largest of the three axes) [deg/s]. */
 ImuVector vqfBias(const Vqf *filter);
 float vqfBiasSigma(const Vqf *filter);

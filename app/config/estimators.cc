@@ -16,24 +16,26 @@ namespace imubench {
 
 namespace {
 
-// One firmware estimator's state (value-initialised, then its init) and its update and quaternion functions.
-template <class State, class Update, class Quat>
+// One firmware estimator's state (value-initialised, then its init) and its update, quaternion and own-angles functions.
+template <class State, class Update, class Quat, class Own>
 class Running final : public RunningEstimator {
  public:
-  Running(Update update, Quat quat) : update_(update), quat_(quat) {}
+  Running(Update update, Quat quat, Own own) : update_(update), quat_(quat), own_(own) {}
   void update(const ImuVector& g, const ImuVector& a, float dt) override { update_(&state, g, a, dt); }
   ImuQuaternion quaternion() const override { return quat_(&state); }
+  ImuOwnAngles ownAngles() const override { return own_(&state); }
   State state{};
 
  private:
   Update update_;
   Quat quat_;
+  Own own_;
 };
 
-// update: State*, gyro [dps], accel [g], dt [s]; quat: const State* -> ImuQuaternion.
-template <class State, class Init, class Update, class Quat>
-std::unique_ptr<RunningEstimator> running(Init init, Update update, Quat quat) {
-  auto r = std::make_unique<Running<State, Update, Quat>>(update, quat);
+// update: State*, gyro [dps], accel [g], dt [s]; quat: const State* -> ImuQuaternion; own: const State* -> ImuOwnAngles.
+template <class State, class Init, class Update, class Quat, class Own>
+std::unique_ptr<RunningEstimator> running(Init init, Update update, Quat quat, Own own) {
+  auto r = std::make_unique<Running<State, Update, Quat, Own>>(update, quat, own);
   init(&r->state);
   return r;
 }
@@ -52,20 +54,29 @@ const std::vector<EstimatorInfo>& estimatorCatalogue() {
          st.choice = static_cast<uint8_t>(e.param("choice"));
          return running<AccelTilt>([&](AccelTilt* s) { accelTiltInit(s, &st); },
                                    [](AccelTilt* s, const ImuVector&, const ImuVector& a, float) { accelTiltUpdate(s, a); },
-                                   accelTiltQuaternion);
-       }},
-      {"gyro_naive", "per-axis gyro integration (§9.3)", {},
-       [](const EstimatorSpec&, double) {
-         return running<GyroNaive>(gyroNaiveInit, [](GyroNaive* s, const ImuVector& g, const ImuVector&, float dt) {
-           gyroNaiveUpdate(s, g, dt);
-         }, gyroNaiveQuaternion);
+                                   accelTiltQuaternion, accelTiltOwnAngles);
+       },
+       false},
+      {"gyro_naive", "per-axis gyro integration (§9.3)",
+       {{"wrap", 0, 0, 1, true, false, "wrap the sums into ±180° (§10.4); off, as the §9.4 sketch: they grow past 180°"}},
+       [](const EstimatorSpec& e, double) {
+         GyroNaiveSettings st = gyroNaiveDefaultSettings;
+         st.wrap = flag(e, "wrap");
+         return running<GyroNaive>([&](GyroNaive* s) { gyroNaiveInitWith(s, &st); },
+                                   [](GyroNaive* s, const ImuVector& g, const ImuVector&, float dt) {
+                                     gyroNaiveUpdate(s, g, dt);
+                                   },
+                                   gyroNaiveQuaternion, gyroNaiveOwnAngles);
        }},
       {"gyro_euler", "Euler-rate gyro integration with the ±180° wrap (§9.5.3, §10.4)",
-       {{"use_accel_angles", 1, 0, 1, true, false, "rates at the accelerometer's angles, as the course's sketch (else the integrated ones)"}},
+       {{"use_accel_angles", 1, 0, 1, true, false, "rates at the accelerometer's angles, as the course's sketch (else the integrated ones)"},
+        {"wrap", 1, 0, 1, true, false, "wrap the angles into ±180° (§10.4); off: the sums grow past 180°"}},
        [](const EstimatorSpec& e, double) {
          GyroEulerSettings st = gyroEulerDefaultSettings;
          st.useAccelAngles = flag(e, "use_accel_angles");
-         return running<GyroEuler>([&](GyroEuler* s) { gyroEulerInit(s, &st); }, gyroEulerUpdate, gyroEulerQuaternion);
+         st.wrap = flag(e, "wrap");
+         return running<GyroEuler>([&](GyroEuler* s) { gyroEulerInit(s, &st); }, gyroEulerUpdate, gyroEulerQuaternion,
+                                   gyroEulerOwnAngles);
        }},
       {"complementary", "recursive complementary filter, alpha from f_ech and f_c (§11.3)",
        {{"cutoff_hz", 0.5, 1e-4, 100, false, false, "f_c: alpha = tau / (tau + dt), tau = 1 / (2 pi f_c)"},
@@ -75,14 +86,15 @@ const std::vector<EstimatorInfo>& estimatorCatalogue() {
          st.cutoffHz = value(e, "cutoff_hz");
          st.alpha = value(e, "alpha");
          return running<Complementary>([&](Complementary* s) { complementaryInit(s, &st); }, complementaryUpdate,
-                                       complementaryQuaternion);
+                                       complementaryQuaternion, complementaryOwnAngles);
        }},
       {"rig_blend", "the rig sketch's non-recursive 0.9 gyro integral + 0.1 accelerometer blend",
        {{"gyro_weight", 0.9, 0, 1, false, false, "weight of the pure gyro integral"}},
        [](const EstimatorSpec& e, double) {
          RigBlendSettings st = rigBlendDefaultSettings;
          st.gyroWeight = value(e, "gyro_weight");
-         return running<RigBlend>([&](RigBlend* s) { rigBlendInit(s, &st); }, rigBlendUpdate, rigBlendQuaternion);
+         return running<RigBlend>([&](RigBlend* s) { rigBlendInit(s, &st); }, rigBlendUpdate, rigBlendQuaternion,
+                                  rigBlendOwnAngles);
        }},
       {"madgwick", "Madgwick's gradient-descent filter, Arduino MadgwickAHRS-compatible (§11.4)",
        {{"beta", 0.1, 0, 10, false, false, "gain (2 x the proportional gain)"},
@@ -98,7 +110,7 @@ const std::vector<EstimatorInfo>& estimatorCatalogue() {
                                        [](MadgwickState* s, const ImuVector& g, const ImuVector& a, float) {
                                          madgwickUpdateImu(s, g.x, g.y, g.z, a.x, a.y, a.z);
                                        },
-                                       madgwickQuaternion);
+                                       madgwickQuaternion, madgwickOwnAngles);
        }},
       {"mahony", "Mahony's complementary filter on SO(3)",
        {{"kp", 0.5, 0, 100, false, false, "proportional gain [1/s]"}, {"ki", 0, 0, 10, false, false, "integral gain [1/s^2]"}},
@@ -106,7 +118,8 @@ const std::vector<EstimatorInfo>& estimatorCatalogue() {
          MahonySettings st = mahonyDefaultSettings;
          st.kp = value(e, "kp");
          st.ki = value(e, "ki");
-         return running<Mahony>([&](Mahony* s) { mahonyInit(s, &st); }, mahonyUpdate, mahonyQuaternion);
+         return running<Mahony>([&](Mahony* s) { mahonyInit(s, &st); }, mahonyUpdate, mahonyQuaternion,
+                                mahonyOwnAngles);
        }},
       {"kalman", "classic 1-axis angle + gyro-bias Kalman filter per roll and pitch (§11.5)",
        {{"q_angle", 0.001, 1e-9, 10, false, false, "angle process noise [deg^2/s]"},
@@ -117,21 +130,24 @@ const std::vector<EstimatorInfo>& estimatorCatalogue() {
          st.qAngle = value(e, "q_angle");
          st.qBias = value(e, "q_bias");
          st.rMeasure = value(e, "r_measure");
-         return running<Kalman>([&](Kalman* s) { kalmanInit(s, &st); }, kalmanUpdate, kalmanQuaternion);
+         return running<Kalman>([&](Kalman* s) { kalmanInit(s, &st); }, kalmanUpdate, kalmanQuaternion,
+                                kalmanOwnAngles);
        }},
       {"quat_gyro", "quaternion integration of the gyro (§13.1.5)",
        {{"start_from_accel", 0, 0, 1, true, false, "start from the accelerometer quaternion (else identity)"}},
        [](const EstimatorSpec& e, double) {
          QuatGyroSettings st = quatGyroDefaultSettings;
          st.startFromAccel = flag(e, "start_from_accel");
-         return running<QuatGyro>([&](QuatGyro* s) { quatGyroInit(s, &st); }, quatGyroUpdate, quatGyroQuaternion);
+         return running<QuatGyro>([&](QuatGyro* s) { quatGyroInit(s, &st); }, quatGyroUpdate, quatGyroQuaternion,
+                                  quatGyroOwnAngles);
        }},
       {"quat_acc", "accelerometer quaternion, Valenti et al. (§13.1.6)", {},
        [](const EstimatorSpec&, double) {
          return running<QuatAcc>(quatAccInit, [](QuatAcc* s, const ImuVector&, const ImuVector& a, float) {
            quatAccUpdate(s, a);
-         }, quatAccQuaternion);
-       }},
+         }, quatAccQuaternion, quatAccOwnAngles);
+       },
+       false},
       {"adaptive", "modern filter: gyro-bias estimation, rest detection, acceleration rejection",
        {{"tau_acc_s", 1, 0.01, 1000, false, false, "tilt correction time constant"},
         {"bias_tau_rest_s", 1, 0.01, 1000, false, false, "bias learning time constant at rest"},
@@ -156,7 +172,7 @@ const std::vector<EstimatorInfo>& estimatorCatalogue() {
          st.recoveryTime = value(e, "recovery_time_s");
          st.minCorrectionDps = value(e, "min_correction_dps");
          return running<AdaptiveAhrs>([&](AdaptiveAhrs* s) { adaptiveAhrsInit(s, &st); }, adaptiveAhrsUpdate,
-                                      adaptiveAhrsQuaternion);
+                                      adaptiveAhrsQuaternion, adaptiveAhrsOwnAngles);
        }},
       {"vqf", "VQF-class filter (Laidig & Seel 2023, 6-axis): accelerometer low-passed in an almost-inertial frame, "
               "rest detection, gyro-bias Kalman filter at rest and in motion",
@@ -189,7 +205,7 @@ const std::vector<EstimatorInfo>& estimatorCatalogue() {
          st.restFilterTau = value(e, "rest_filter_tau_s");
          st.restThGyr = value(e, "rest_th_gyr_dps");
          st.restThAcc = value(e, "rest_th_acc_mps2");
-         return running<Vqf>([&](Vqf* s) { vqfInit(s, &st); }, vqfUpdate, vqfQuaternion);
+         return running<Vqf>([&](Vqf* s) { vqfInit(s, &st); }, vqfUpdate, vqfQuaternion, vqfOwnAngles);
        }},
   };
   return cat;

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "estimators/imu_math.h"
+#include "estimators/own_angles.h"
 
 namespace imubench {
 
@@ -38,6 +39,8 @@ class RunningEstimator {
   virtual ~RunningEstimator() = default;
   virtual void update(const ImuVector& gyro_dps, const ImuVector& accel_g, float dt) = 0;
   virtual ImuQuaternion quaternion() const = 0;
+  // Its own roll/pitch/yaw as the firmware computes and prints them (estimators/own_angles.h; issue 15).
+  virtual ImuOwnAngles ownAngles() const = 0;
 };
 
 struct EstimatorInfo {
@@ -46,6 +49,8 @@ struct EstimatorInfo {
   std::vector<ParamSpec> params;
   // The estimator initialised with the spec's parameters; loop_hz: the firmware loop's nominal rate.
   std::function<std::unique_ptr<RunningEstimator>(const EstimatorSpec& spec, double loop_hz)> make;
+  // False: no heading (accelerometer only): heading, yaw and total errors are not scored (null, "—").
+  bool has_heading = true;
 };
 
 const std::vector<EstimatorInfo>& estimatorCatalogue();

@@ -523,7 +523,10 @@ void parseFirmware(const Ctx& c, const YAML::Node& n, Scenario& s) {
   requireMap(c, n, "firmware");
   checkKeys(c, n, "firmware",
             {"preset", "address", "registers", "loop_hz", "clock", "calibration_samples", "calibrate_accel",
-             "loop_cost_us", "boot_s", "mode", "serial_every", "press"});
+             "loop_cost_us", "boot_s", "mode", "serial_every", "press", "gyro_sensitivity_mdps_lsb"});
+  // key: firmware.gyro_sensitivity_mdps_lsb (issue 15)
+  if (n["gyro_sensitivity_mdps_lsb"])
+    s.gyro_sensitivity_mdps_lsb = asNumber(c, n["gyro_sensitivity_mdps_lsb"], "firmware.gyro_sensitivity_mdps_lsb", 0, 1000);
   if (const YAML::Node pr = n["press"]) {  // pil: push buttons to ground, a map or a list of maps
     std::vector<YAML::Node> items;
     if (pr.IsSequence()) for (const auto& i : pr) items.push_back(i);
@@ -749,7 +752,12 @@ void parseRoot(const Ctx& c, const YAML::Node& root, Scenario& s) {
   if (const YAML::Node es = root["estimators"]) parseEstimators(c, es, s);
   if (const YAML::Node o = root["outputs"]) {
     requireMap(c, o, "outputs");
-    checkKeys(c, o, "outputs", {"truth_every", "lang", "plots", "report", "video"});
+    checkKeys(c, o, "outputs", {"truth_every", "lang", "plots", "report", "video", "angles"});
+    if (o["angles"]) {  // key: outputs.angles (issue 15)
+      const std::string a = asString(c, o["angles"], "outputs.angles");
+      if (a != "course" && a != "own") fail(c, o["angles"], "outputs.angles", "expected course or own, got '" + a + "'");
+      s.own_angles = a == "own";
+    }
     if (o["truth_every"]) s.truth_every = static_cast<int>(asInteger(c, o["truth_every"], "outputs.truth_every", 1, 1000000));
     auto boolean = [&](const YAML::Node& n, const std::string& path, bool& out) {
       if (!n) return;
@@ -1200,6 +1208,7 @@ std::string toYaml(const Scenario& s) {
   e << YAML::Key << "calibration_samples" << YAML::Value << s.calibration_samples;
   e << YAML::Key << "calibrate_accel" << YAML::Value << s.calibrate_accel;
   e << YAML::Key << "loop_cost_us" << YAML::Value << s.loop_cost_us;
+  e << YAML::Key << "gyro_sensitivity_mdps_lsb" << YAML::Value << s.gyro_sensitivity_mdps_lsb;  // key: issue 15
   e << YAML::Key << "boot_s" << YAML::Value << s.boot_s;
   e << YAML::Key << "mode" << YAML::Value << s.firmware_mode;
   e << YAML::Key << "serial_every" << YAML::Value << s.serial_every;
@@ -1227,6 +1236,7 @@ std::string toYaml(const Scenario& s) {
   e << YAML::EndMap;
   e << YAML::Key << "outputs" << YAML::Value << YAML::BeginMap << YAML::Key << "truth_every" << YAML::Value
     << s.truth_every << YAML::Key << "lang" << YAML::Value << langName(s.lang) << YAML::Key << "plots" << YAML::Value << s.plots << YAML::Key << "report" << YAML::Value << s.report;
+  e << YAML::Key << "angles" << YAML::Value << (s.own_angles ? "own" : "course");  // key: outputs.angles (issue 15)
   e << YAML::Key << "video" << YAML::Value << YAML::Flow << YAML::BeginMap;
   e << YAML::Key << "enabled" << YAML::Value << s.video.enabled << YAML::Key << "width" << YAML::Value << s.video.width
     << YAML::Key << "height" << YAML::Value << s.video.height << YAML::Key << "fps" << YAML::Value << s.video.fps

@@ -81,6 +81,7 @@ struct Scenario {
   bool lang_given = false;
   bool plots = true;    // angles.png, errors.png, raw.png (and allan.png for static scenarios), via gnuplot
   bool report = true;   // report.md
+  bool own_angles = false;  // key: outputs.angles (issue 15): course (false) | own: the angles the report and plots show
   struct Video {
     bool enabled = true;
     int width = 640, height = 480, fps = 30;
@@ -104,6 +105,7 @@ struct Scenario {
   std::string clock = "millis";         // millis | micros | exact: how the loop measures its period
   int calibration_samples = 500;        // at rest, at the start (0: none)
   bool calibrate_accel = true;          // false: gyro offsets only (a board that starts tilted, e.g. on a wedge)
+  double gyro_sensitivity_mdps_lsb = 0;  // key: firmware.gyro_sensitivity_mdps_lsb (issue 15): 0 = the datasheet's
   double boot_s = 0;                    // when setup() runs (begin(), then the loop); the chip is off before
   double loop_cost_us = 0;              // CPU time of one loop pass (Serial prints...): the next check waits for it
   std::string firmware_mode = "host";   // host: the library compiled for the host | pil: the sketch's ELF on simavr

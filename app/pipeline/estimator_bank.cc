@@ -22,5 +22,6 @@ void EstimatorBank::update(const ImuVector& g, const ImuVector& a, float dt) {
 size_t EstimatorBank::size() const { return running_.size(); }
 const std::string& EstimatorBank::name(size_t i) const { return names_[i]; }
 ImuQuaternion EstimatorBank::quaternion(size_t i) const { return running_[i]->quaternion(); }
+ImuOwnAngles EstimatorBank::ownAngles(size_t i) const { return running_[i]->ownAngles(); }
 
 }  // namespace imubench

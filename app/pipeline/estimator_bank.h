@@ -25,6 +25,7 @@ class EstimatorBank {
   size_t size() const;
   const std::string& name(size_t i) const;
   ImuQuaternion quaternion(size_t i) const;
+  ImuOwnAngles ownAngles(size_t i) const;  // its own angles, as the firmware prints them
 
  private:
   std::vector<std::string> names_;

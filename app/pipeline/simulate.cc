@@ -62,6 +62,7 @@ namespace {
 Lsm6ds3Settings firmwareSettings(const Scenario& s) {
   Lsm6ds3Settings f = lsm6ds3DefaultSettings;
   f.address = static_cast<uint8_t>(s.firmware_address);
+  f.gyroSensitivityMdpsLsb = static_cast<float>(s.gyro_sensitivity_mdps_lsb);  // issue 15
   for (const auto& kv : s.registers) {
     const uint8_t v = static_cast<uint8_t>(kv.second);
     const std::string& n = kv.first;
@@ -163,6 +164,7 @@ SimStats simulate(const Scenario& s, const SimHooks& hooks) {
   double loop_t0_exact = 0;   // exact clock
   EstimateRow est;
   est.q.resize(bank.size());
+  est.own.resize(bank.size());
   double cal_rate_sum = 0;  // the truth's rate while the firmware calibrates: its mean biases the gyro offsets
   long long cal_rate_n = 0;
   TruthSample sample;
@@ -214,6 +216,7 @@ SimStats simulate(const Scenario& s, const SimHooks& hooks) {
     est.t = t;
     est.truth = sample;
     for (size_t k = 0; k < bank.size(); ++k) est.q[k] = bank.quaternion(k);
+    for (size_t k = 0; k < bank.size(); ++k) est.own[k] = bank.ownAngles(k);
     if (hooks.estimate) hooks.estimate(est);
   };
 
@@ -240,6 +243,12 @@ SimStats simulate(const Scenario& s, const SimHooks& hooks) {
       row.a_g[k] = lsm6ds3AccelG(&dev, row.raw_a[k]);
     }
     row.temp_c = lsm6ds3TempC(&dev, row.raw_temp);
+    row.calibrated = cal.done;  // the firmware's offsets applied as it applies them (issue 15)
+    if (cal.done) {
+      float gl[3], al[3];
+      imuCalibrationApply(&cal, row.raw_g, row.raw_a, gl, al);
+      for (int k = 0; k < 3; ++k) row.cal_g_dps[k] = gl[k] * dev.gyroDpsPerLsb, row.cal_a_g[k] = al[k] * dev.accelGPerLsb;
+    }
     row.has_pots = rig;
     if (rig) {
       row.pot_roll = pot_roll.read(sample.joints[1] / kDeg);

@@ -9,6 +9,7 @@
 
 #include "app/config/scenario.h"
 #include "estimators/imu_math.h"
+#include "estimators/own_angles.h"
 #include "sensors/lsm6ds3.h"
 #include "sim/motion.h"
 #include "sim/truth.h"
@@ -27,6 +28,8 @@ struct ImuRow {
   float g_dps[3] = {}, a_g[3] = {}, temp_c = 0;       // the firmware's conversions
   bool has_pots = false;         // the rig's potentiometers
   uint16_t pot_roll = 0, pot_pitch = 0;
+  bool calibrated = false;       // the firmware's offsets were known: cal_* = (raw - offset) x sensitivity
+  float cal_g_dps[3] = {}, cal_a_g[3] = {};
 };
 
 struct SimStats {
@@ -56,6 +59,7 @@ struct SimStats {
 struct EstimateRow {
   double t = 0;
   std::vector<ImuQuaternion> q;  // in the order of Scenario::estimators
+  std::vector<ImuOwnAngles> own;  // each one's own angles, same order (empty when unknown: pil, replay)
   TruthSample truth;             // the truth at the same instant
 };
 

@@ -107,12 +107,8 @@ static uint8_t shown = 0; /* 0 complementary, 1 Madgwick, 2 Kalman */
 static uint32_t t0;
 
 /* The rig's potentiometers: -90/0/+90 deg read about 875/520/157 (roll, A0) and 153/530/880 (pitch, A1). */
-static float potRoll(int counts) {
-    return counts > 520 ? (float)(counts - 520) * (-90.0f / 355.0f) : (float)(520 - counts) * (90.0f / 363.0f);
-}
-static float potPitch(int counts) {
-    return counts < 530 ? (float)(counts - 530) * (90.0f / 377.0f) : (float)(counts - 530) * (90.0f / 350.0f);
-}
+static float potRoll(int counts) { return rigPotRollDeg(counts); }
+static float potPitch(int counts) { return rigPotPitchDeg(counts); }
 
 static void startCalibration() {
     ImuCalibrationSettings cal = imuCalibrationDefaultSettings;
