@@ -28,6 +28,7 @@ find_package(ZLIB REQUIRED)
 find_package(PkgConfig REQUIRED)
 # OSMesa: the headless GL context for the renderer (found now so that a missing package fails at configure time).
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(XLSXWRITER REQUIRED IMPORTED_TARGET xlsxwriter)  # tables.xlsx (libxlsxwriter-dev)
 
 # Where the launcher's CLI finds models/ and scenarios/ by default (overridable with IMUBENCH_HOME at run time).
 set(IMUBENCH_HOME "${CMAKE_CURRENT_SOURCE_DIR}")
@@ -113,13 +114,14 @@ add_library(imubench_app STATIC
   app/outputs/metrics.cc
   app/outputs/plots.cc
   app/outputs/report.cc
+  app/outputs/course_tables.cc
   app/outputs/batch.cc
   app/outputs/simreal.cc
   app/outputs/sinks.cc
   app/outputs/video.cc
   app/outputs/run.cc)
 find_package(Threads REQUIRED)
-target_link_libraries(imubench_app PUBLIC Threads::Threads imubench_avr imubench_sim imubench_render imubench_sensors imubench_firmware yaml-cpp
+target_link_libraries(imubench_app PUBLIC PkgConfig::XLSXWRITER Threads::Threads imubench_avr imubench_sim imubench_render imubench_sensors imubench_firmware yaml-cpp
                       nlohmann_json::nlohmann_json ZLIB::ZLIB)
 target_compile_definitions(imubench_app PUBLIC IMUBENCH_HOME="${IMUBENCH_HOME}")
 # Where a PIL run finds the sketch's ELF (tests/firmware builds it); IMUBENCH_BUILD_DIR overrides it at run time.

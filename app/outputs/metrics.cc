@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "app/config/estimators.h"
 #include "sim/attitude.h"
 
 namespace imubench {
@@ -25,11 +26,17 @@ AttitudeError attitudeError(const Eigen::Quaterniond& est, const Eigen::Quaterni
   return e;
 }
 
-MetricsAccumulator::MetricsAccumulator(const std::vector<std::string>& names) : names_(names), sums_(names.size()) {}
+MetricsAccumulator::MetricsAccumulator(const std::vector<std::string>& names) : names_(names), sums_(names.size()) {
+  for (const auto& n : names) {
+    const EstimatorInfo* info = findEstimator(n);
+    has_heading_.push_back(!info || info->has_heading);
+  }
+}
 
 void MetricsAccumulator::add(double t, const std::vector<ImuQuaternion>& est, const Eigen::Quaterniond& truth,
                              std::vector<AttitudeError>* out) {
   const Euler truth_euler = eulerFromQuat(truth);
+  const bool euler_defined = std::fabs(std::cos(truth_euler.roll)) >= std::sin(5 * kDeg);
   if (out) out->resize(est.size());
   for (size_t i = 0; i < est.size() && i < sums_.size(); ++i) {
     Sums& s = sums_[i];
@@ -48,8 +55,11 @@ void MetricsAccumulator::add(double t, const std::vector<ImuQuaternion>& est, co
     s.total2 += e.total * e.total;
     s.heading2 += e.heading * e.heading;
     s.roll2 += e.roll * e.roll;
-    s.pitch2 += e.pitch * e.pitch;
-    s.yaw2 += e.yaw * e.yaw;
+    if (euler_defined) {
+      s.pitch2 += e.pitch * e.pitch;
+      s.yaw2 += e.yaw * e.yaw;
+      ++s.n_defined;
+    }
     s.final_tilt = e.tilt;
     if (e.tilt >= 1.0) s.last_bad_t = t;
     ++s.n;
@@ -65,6 +75,8 @@ std::vector<EstimatorMetrics> MetricsAccumulator::result() const {
     m.name = names_[i];
     m.samples = s.n;
     m.nan_count = s.nan;
+    m.has_heading = has_heading_[i];
+    m.euler_singular_samples = s.n - s.n_defined;
     if (s.n == 0) {
       std::vector<EstimatorMetrics> one(1, m);
       markUnscored(one, s.nan > 0 ? "no estimate (every one was NaN)" : "no estimate");
@@ -76,8 +88,9 @@ std::vector<EstimatorMetrics> MetricsAccumulator::result() const {
       m.total_rms_deg = std::sqrt(s.total2 / n);
       m.heading_rms_deg = std::sqrt(s.heading2 / n);
       m.roll_rms_deg = std::sqrt(s.roll2 / n);
-      m.pitch_rms_deg = std::sqrt(s.pitch2 / n);
-      m.yaw_rms_deg = std::sqrt(s.yaw2 / n);
+      m.pitch_rms_deg = s.n_defined ? std::sqrt(s.pitch2 / static_cast<double>(s.n_defined)) : NAN;
+      m.yaw_rms_deg = s.n_defined ? std::sqrt(s.yaw2 / static_cast<double>(s.n_defined)) : NAN;
+      if (!m.has_heading) m.heading_rms_deg = m.yaw_rms_deg = m.total_rms_deg = NAN;
       m.final_tilt_deg = s.final_tilt;
       m.converge_s = s.last_bad_t < 0 ? 0 : (s.last_bad_t >= s.last_t ? -1 : s.last_bad_t - s.first_t);
     }

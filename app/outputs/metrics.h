@@ -25,6 +25,11 @@ struct EstimatorMetrics {
   std::string name;
   double tilt_rms_deg = 0, tilt_max_deg = 0, total_rms_deg = 0, heading_rms_deg = 0;
   double roll_rms_deg = 0, pitch_rms_deg = 0, yaw_rms_deg = 0, final_tilt_deg = 0;
+  // Heading, yaw and total errors only where the estimator has a heading (registry has_heading; NaN = null, "—"
+  // otherwise). Pitch and yaw RMS leave out the samples where the true roll is within 5 deg of +-90 (the course
+  // convention's gimbal lock: pitch and yaw are undefined there, only their sum is), counted here.
+  bool has_heading = true;
+  long long euler_singular_samples = 0;
   long long nan_count = 0;
   long long samples = 0;
   double converge_s = -1;  // from the first scored estimate until the tilt error stays below 1 deg (-1: it never does)
@@ -49,11 +54,12 @@ class MetricsAccumulator {
  private:
   struct Sums {
     double tilt2 = 0, tilt_max = 0, total2 = 0, heading2 = 0, roll2 = 0, pitch2 = 0, yaw2 = 0, final_tilt = 0;
-    long long n = 0, nan = 0;
+    long long n = 0, nan = 0, n_defined = 0;  // n_defined: samples with the true pitch and yaw defined
     double first_t = 0, last_bad_t = -1, last_t = 0;
   };
   std::vector<std::string> names_;
   std::vector<Sums> sums_;
+  std::vector<bool> has_heading_;
 };
 
 }  // namespace imubench

@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -33,6 +34,7 @@ std::string metricsJson(const Scenario& s, const std::vector<EstimatorMetrics>& 
     o["nan_count"] = e.nan_count;
     o["converge_s"] = r(e.converge_s);
     o["samples"] = e.samples;
+    o["pitch_yaw_undefined_samples"] = e.euler_singular_samples;  // true roll within 5 deg of +-90: not in pitch/yaw RMS
     if (!e.scored()) o["not_scored"] = e.unscored;
     j["estimators"][e.name] = o;
   }
@@ -42,89 +44,122 @@ std::string metricsJson(const Scenario& s, const std::vector<EstimatorMetrics>& 
 
 std::string reportMarkdown(const Scenario& s, const SimStats& st, const std::vector<EstimatorMetrics>& m,
                            const ReportExtras& x) {
+  const Lang l = s.lang;
+  auto n = [&](double v, int d) { return number(l, v, d); };
   std::ostringstream r;
-  char buf[512];
   r << "# " << s.name << "\n\n" << s.description << "\n\n";
-  std::snprintf(buf, sizeof(buf), "Setup `%s`%s, %.1f s, seed %llu, physics step %.4g s, firmware loop %.0f Hz on %s.\n\n",
-                s.setup.c_str(), s.setup == "wedge" ? (" (" + std::to_string(s.wedge_deg) + "°)").c_str() : "",
-                s.duration_s, static_cast<unsigned long long>(s.seed), s.timestep_s, s.loop_hz, s.clock.c_str());
-  r << buf;
-  if (x.has_video) r << "Video: [video.mp4](video.mp4) (the translucent board is `" << s.video.ghost << "`'s attitude).\n\n";
+  r << tr(l, "Setup `", "Montage `") << s.setup << "`"
+    << (s.setup == "wedge" ? " (" + std::to_string(s.wedge_deg) + "°)" : std::string()) << ", " << n(s.duration_s, 1)
+    << " s, " << tr(l, "seed ", "graine ") << s.seed << tr(l, ", physics step ", ", pas de la physique ")
+    << n(s.timestep_s, 4) << " s, " << tr(l, "firmware loop ", "boucle du firmware ") << n(s.loop_hz, 0)
+    << tr(l, " Hz (f_ech) on ", " Hz (fréquence d'échantillonnage f_ech) sur ") << s.clock << ".\n\n";
+  // The view and the parameterisations the angles are shown in.
+  r << tr(l, "Angles shown: ", "Angles affichés : ")
+    << (s.own_angles ? tr(l, "each estimator's own (as its firmware prints them)",
+                          "ceux de chaque estimateur (tels que son firmware les affiche)")
+                     : tr(l, "the course convention R = Rz(LACET) Rx(ROULIS) Ry(TANGAGE) of each quaternion",
+                          "la convention du cours R = Rz(LACET) Rx(ROULIS) Ry(TANGAGE) de chaque quaternion"))
+    << " (`outputs.angles: " << (s.own_angles ? "own" : "course") << "`)";
+  for (const auto& e : s.estimators)
+    if (e.name == "accel_tilt") {
+      const int c = static_cast<int>(e.param("choice"));
+      r << tr(l, "; `accel_tilt` uses choice ", " ; `accel_tilt` utilise le choix n°") << c << " ("
+        << (c == 2   ? tr(l, "TANGAGE then ROULIS, §8.2: ROULIS undefined at TANGAGE ±90°",
+                          "TANGAGE puis ROULIS, §8.2 : ROULIS indéfini à TANGAGE ±90°")
+            : c == 3 ? tr(l, "independent, §8.3: the sign of Az decides, undefined with the board vertical",
+                          "indépendants, §8.3 : le signe de Az décide, indéfini carte verticale")
+                     : tr(l, "ROULIS then TANGAGE, §8.1: TANGAGE undefined at ROULIS ±90°",
+                          "ROULIS puis TANGAGE, §8.1 : TANGAGE indéfini à ROULIS ±90°"))
+        << ")";
+    }
+  r << ".\n\n";
+  if (x.has_video)
+    r << tr(l, "Video: [video.mp4](video.mp4) (the translucent board is `", "Vidéo : [video.mp4](video.mp4) (la carte translucide est l'attitude de `")
+      << s.video.ghost << tr(l, "`'s attitude).\n\n", "`).\n\n");
+  r << tr(l, "Spreadsheet: [tables.xlsx](tables.xlsx) (the course tables below).\n\n",
+          "Tableur : [tables.xlsx](tables.xlsx) (les tableaux du cours ci-dessous).\n\n");
   if (st.bursts_without_increment > 0) r << "**" << st.warnings.front() << ".**\n\n";
-  r << "## Chip configuration (decoded from the registers the firmware wrote)\n\n```\n" << st.chip_config << "```\n\n";
-  r << "## This device's error draw\n\n```\n" << st.chip_draw << "```\n\n";
-  r << "## Calibration\n\n";
+  r << tr(l, "## Chip configuration (decoded from the registers the firmware wrote)\n\n",
+          "## Configuration de la puce (décodée des registres écrits par le firmware)\n\n")
+    << "```\n" << st.chip_config << "```\n\n";
+  r << tr(l, "## This device's error draw\n\n", "## Les erreurs tirées pour ce composant\n\n") << "```\n" << st.chip_draw << "```\n\n";
+  r << tr(l, "## Calibration\n\n", "## Étalonnage\n\n");
   const bool calibrated = s.calibration_samples > 0;
+  const std::string what = s.calibrate_accel ? tr(l, "gyrometer and accelerometer", "gyromètre et accéléromètre")
+                                             : tr(l, "gyrometer only (`firmware.calibrate_accel: false`)",
+                                                  "gyromètre seul (`firmware.calibrate_accel: false`)");
   if (!calibrated) {
-    r << "None (`firmware.calibration_samples: 0`): the estimators take the values as the driver converted them, "
-         "zero-rate and zero-g offsets included, from the first firmware pass.\n\n";
+    r << tr(l, "None (`firmware.calibration_samples: 0`): the estimators take the values as the driver converted them, "
+               "zero-rate and zero-g offsets included, from the first firmware pass.\n\n",
+            "Aucun (`firmware.calibration_samples: 0`) : les estimateurs prennent les valeurs telles que le pilote les "
+            "convertit, offsets de vitesse nulle et de zéro g compris, dès le premier passage du firmware.\n\n");
   } else if (st.calibration_end_s < 0) {
-    std::snprintf(buf, sizeof(buf),
-                  "%d samples at rest%s: not finished when the run ended at %.3f s, so there is no estimate.\n\n",
-                  s.calibration_samples, s.calibrate_accel ? "" : " (gyro only)", s.duration_s);
-    r << buf;
+    r << s.calibration_samples << tr(l, " samples at rest, ", " échantillons au repos, ") << what
+      << tr(l, ": not finished when the run ended at ", " : non terminé à la fin du calcul à ") << n(s.duration_s, 3)
+      << tr(l, " s, so there is no estimate.\n\n", " s, donc aucune estimation.\n\n");
   } else {
-    std::snprintf(buf, sizeof(buf),
-                  "%d samples at rest%s, done at t = %.3f s. Offsets (LSB): gyro %.2f, %.2f, %.2f; accel %.2f, %.2f, %.2f "
-                  "(Z rectified to +1 g).\n\n",
-                  s.calibration_samples, s.calibrate_accel ? "" : " (gyro only)", st.calibration_end_s, st.offsets_lsb[0],
-                  st.offsets_lsb[1], st.offsets_lsb[2], st.offsets_lsb[3], st.offsets_lsb[4], st.offsets_lsb[5]);
-    r << buf;
+    r << s.calibration_samples << tr(l, " samples at rest, ", " échantillons au repos, ") << what
+      << tr(l, ", done at t = ", ", terminé à t = ") << n(st.calibration_end_s, 3) << " s. "
+      << tr(l, "Gyro offsets (LSB): ", "Offsets du gyromètre (LSB) : ") << n(st.offsets_lsb[0], 2) << "; "
+      << n(st.offsets_lsb[1], 2) << "; " << n(st.offsets_lsb[2], 2) << "; ";
+    if (s.calibrate_accel)
+      r << tr(l, "accelerometer (LSB): ", "accéléromètre (LSB) : ") << n(st.offsets_lsb[3], 2) << "; "
+        << n(st.offsets_lsb[4], 2) << "; " << n(st.offsets_lsb[5], 2) << tr(l, " (Z rectified to +1 g).", " (Z rectifié à +1 g).");
+    else
+      r << tr(l, "the accelerometer is not calibrated: its values are the driver's, offsets and all.",
+              "l'accéléromètre n'est pas étalonné : ses valeurs sont celles du pilote, offsets compris.");
+    r << tr(l, " In physical units: the calibration table below.\n\n", " En unités physiques : le tableau d'étalonnage ci-dessous.\n\n");
   }
-  r << (calibrated ? "## Metrics (after calibration, against the truth)\n\n"
-                   : "## Metrics (no calibration: every firmware pass, against the truth)\n\n");
+  r << (calibrated ? tr(l, "## Metrics (after calibration, against the truth)\n\n",
+                        "## Métriques (après l'étalonnage, par rapport au vrai)\n\n")
+                   : tr(l, "## Metrics (no calibration: every firmware pass, against the truth)\n\n",
+                        "## Métriques (sans étalonnage : chaque passage du firmware, par rapport au vrai)\n\n"));
   for (const auto& e : m)
     if (!e.scored()) {
-      r << "Not scored: " << e.unscored << " (every figure below is —, null in metrics.json).\n\n";
+      r << tr(l, "Not scored: ", "Non noté : ") << e.unscored
+        << tr(l, " (every figure below is —, null in metrics.json).\n\n", " (chaque valeur ci-dessous est —, null dans metrics.json).\n\n");
       break;
     }
-  r << "| estimator | tilt RMS [°] | tilt max [°] | heading RMS [°] | total RMS [°] | roll RMS [°] | pitch RMS [°] | "
-       "yaw RMS [°] | final tilt [°] | converged [s] | NaN |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
+  r << tr(l, "| estimator | tilt RMS [°] | tilt max [°] | heading RMS [°] | total RMS [°] | ROULIS RMS [°] | TANGAGE RMS [°] | "
+             "LACET RMS [°] | final tilt [°] | converged [s] | NaN |\n",
+          "| estimateur | inclinaison RMS [°] | inclinaison max [°] | cap RMS [°] | total RMS [°] | ROULIS RMS [°] | "
+          "TANGAGE RMS [°] | LACET RMS [°] | inclinaison finale [°] | convergé [s] | NaN |\n")
+    << "|---|---|---|---|---|---|---|---|---|---|---|\n";
+  long long undefined_pitch = 0;
   for (const auto& e : m) {
-    if (!e.scored()) {
-      r << "| `" << e.name << "` | — | — | — | — | — | — | — | — | — | " << e.nan_count << " |\n";
-      continue;
-    }
-    char conv[32];
-    if (e.converge_s < 0)
-      std::snprintf(conv, sizeof(conv), "never");
-    else
-      std::snprintf(conv, sizeof(conv), "%.2f", e.converge_s);
-    std::snprintf(buf, sizeof(buf), "| `%s` | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %s | %lld |\n",
-                  e.name.c_str(), e.tilt_rms_deg, e.tilt_max_deg, e.heading_rms_deg, e.total_rms_deg, e.roll_rms_deg,
-                  e.pitch_rms_deg, e.yaw_rms_deg, e.final_tilt_deg, conv, e.nan_count);
-    r << buf;
+    undefined_pitch = std::max(undefined_pitch, e.euler_singular_samples);
+    const std::string conv = !e.scored() ? "—" : e.converge_s < 0 ? tr(l, "never", "jamais") : n(e.converge_s, 2);
+    r << "| `" << e.name << "` | " << n(e.tilt_rms_deg, 3) << " | " << n(e.tilt_max_deg, 3) << " | "
+      << n(e.heading_rms_deg, 3) << " | " << n(e.total_rms_deg, 3) << " | " << n(e.roll_rms_deg, 3) << " | "
+      << n(e.pitch_rms_deg, 3) << " | " << n(e.yaw_rms_deg, 3) << " | " << n(e.final_tilt_deg, 3) << " | " << conv
+      << " | " << e.nan_count << " |\n";
   }
-  r << "\nConverged: time from the first estimate until the tilt error stays below 1°. Tilt: angle between the true and estimated gravity directions; heading: rotation about the vertical; total: "
-       "the whole attitude error. Roll, pitch, yaw: course convention R = Rz(yaw) Rx(roll) Ry(pitch).\n\n";
-  if (!x.table.empty()) {
-    r << "## The course's verification table (§5.1, §8.5.1)\n\n| position (true roll, pitch) | Ax [g] | Ay [g] | Az [g] | "
-         "ROULIS acc [°] | TANGAGE acc [°] |\n|---|---|---|---|---|---|\n";
-    for (const auto& row : x.table) {
-      std::snprintf(buf, sizeof(buf), "| %+.1f°, %+.1f° | %.3f | %.3f | %.3f | %.2f | %.2f |\n", row.v[5], row.v[6],
-                    row.v[0], row.v[1], row.v[2], row.v[3], row.v[4]);
-      r << buf;
-    }
-    r << "\nOne row per hold of at least 2 s: means over its last second. Ax, Ay, Az as the driver converted the raw values "
-         "(before calibration), ROULIS/TANGAGE from `accel_tilt` (choice 1, "
-      << (calibrated ? "after calibration" : "uncalibrated: no calibration was done")
-      << "). Expected: g·(−cos φ sin θ, sin φ, cos φ cos θ); on a wedge of angle θ, g·(−sin θ, 0, cos θ).\n\n";
-  }
-  if (x.table_skipped > 0) {
-    if (x.table.empty())
-      r << "## The course's verification table (§5.1, §8.5.1)\n\n";
-    std::snprintf(buf, sizeof(buf),
-                  "%s%d hold(s) of at least 2 s left out of the verification table: no estimate in their last second "
-                  "(the firmware was still booting or calibrating).\n\n",
-                  x.table.empty() ? "No row: " : "", x.table_skipped);
-    r << buf;
+  r << tr(l, "\nConverged: time from the first estimate until the tilt error stays below 1°. Tilt: angle between the true "
+             "and estimated gravity directions; heading: rotation about the vertical, only for estimators that have one "
+             "(— for `accel_tilt` and `quat_acc`, accelerometer only); total: the whole attitude error. ROULIS, TANGAGE, "
+             "LACET: course convention R = Rz(LACET) Rx(ROULIS) Ry(TANGAGE).",
+          "\nConvergé : temps entre la première estimation et le moment où l'erreur d'inclinaison reste sous 1°. "
+          "Inclinaison : angle entre les directions vraie et estimée de la gravité ; cap : rotation autour de la "
+          "verticale, seulement pour les estimateurs qui en ont un (— pour `accel_tilt` et `quat_acc`, accéléromètre "
+          "seul) ; total : toute l'erreur d'attitude. ROULIS, TANGAGE, LACET : convention du cours R = Rz(LACET) "
+          "Rx(ROULIS) Ry(TANGAGE).");
+  if (undefined_pitch > 0)
+    r << " " << undefined_pitch
+      << tr(l, " estimate(s) with the true ROULIS within 5° of ±90° (gimbal lock, §13): TANGAGE and LACET are undefined "
+               "there and left out of their RMS.",
+            " estimation(s) avec le ROULIS vrai à moins de 5° de ±90° (blocage de cardan, §13) : TANGAGE et LACET n'y "
+            "sont pas définis et sont exclus de leur RMS.");
+  r << "\n\n";
+  if (!x.tables.empty()) {
+    r << tr(l, "## The course's tables\n\n", "## Les tableaux du cours\n\n");
+    for (const auto& t : x.tables) r << tableMarkdown(t, l);
   }
   if (!x.plots.empty()) {
-    r << "## Plots\n\n";
+    r << tr(l, "## Plots\n\n", "## Courbes\n\n");
     for (const auto& p : x.plots) r << "![" << p.substr(0, p.size() - 4) << "](" << p << ")\n\n";
   }
-  r << "## Warnings\n\n";
-  if (st.warnings.empty()) r << "None.\n";
+  r << tr(l, "## Warnings\n\n", "## Avertissements\n\n");
+  if (st.warnings.empty()) r << tr(l, "None.\n", "Aucun.\n");
   for (const auto& w : st.warnings) r << "- " << w << "\n";
   return r.str();
 }

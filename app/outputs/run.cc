@@ -5,6 +5,7 @@
 #include <ctime>
 #include <fstream>
 
+#include "app/outputs/course_tables.h"
 #include "app/outputs/metrics.h"
 #include "app/outputs/plots.h"
 #include "app/outputs/report.h"
@@ -70,14 +71,17 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& o) {
   ImuCsv imu(dir.file("imu.csv"));
   EstimatesCsv estimates(dir.file("estimates.csv"), s.estimators);
   ErrorsCsv errors(dir.file("errors.csv"), s.estimators);
-  CourseTable table(s);
+  CourseTables table(s);
   VideoRecorder video(s, dir.file("video.mp4"));
   // Without ffmpeg the run is made without its video (a warning), not thrown away at its first frame.
   const bool ffmpeg = !(s.video.enabled && o.video) || inPath("ffmpeg");
   const bool with_video = s.video.enabled && o.video && ffmpeg;
 
   SimHooks hooks;
-  hooks.truth = [&](const TruthSample& t) { truth.add(t); };
+  hooks.truth = [&](const TruthSample& t) {
+    truth.add(t);
+    table.addTruth(t);
+  };
   hooks.imu = [&](const ImuRow& r) {
     video.onImu(r);
     table.addImu(r);
@@ -112,7 +116,8 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& o) {
   ReportExtras extras;
   extras.has_video = res.video_frames > 0;
   if (s.plots) drawRunPlots(dir, s, imu.rows(), truth.rows(), estimates.rows(), extras, res.stats);
-  table.fill(extras);
+  extras.tables = table.tables(res.stats, res.metrics);
+  writeTablesXlsx(dir.file("tables.xlsx"), extras.tables);
   if (s.report) writeText(dir.file("report.md"), reportMarkdown(s, res.stats, res.metrics, extras) + pilReport(res.stats));
   res.truth_rows = truth.rows();
   res.imu_rows = imu.rows();

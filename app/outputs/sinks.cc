@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 
+#include "estimators/rig_pots.h"
 #include "sim/attitude.h"
 
 namespace imubench {
@@ -44,7 +45,9 @@ const std::vector<std::string>& imuColumns() {
   static const std::vector<std::string> cols = {
       "t_s",    "raw_gx_lsb", "raw_gy_lsb", "raw_gz_lsb", "raw_ax_lsb", "raw_ay_lsb", "raw_az_lsb", "raw_temp_lsb",
       "gx_dps", "gy_dps",     "gz_dps",     "ax_g",       "ay_g",       "az_g",       "temp_c",     "pot_roll_adc",
-      "pot_pitch_adc", "new_g_bit", "new_xl_bit"};
+      "pot_pitch_adc", "new_g_bit", "new_xl_bit",
+      // issue 15: after the firmware's offsets (empty until its calibration is done), and the rig sketch's pot angles
+      "cal_gx_dps", "cal_gy_dps", "cal_gz_dps", "cal_ax_g", "cal_ay_g", "cal_az_g", "pot_roll_deg", "pot_pitch_deg"};
   return cols;
 }
 
@@ -65,6 +68,19 @@ void ImuCsv::add(const ImuRow& r) {
   }
   csv_.field(static_cast<long long>(r.new_g));
   csv_.field(static_cast<long long>(r.new_xl));
+  for (int k = 0; k < 6; ++k) {
+    if (r.calibrated)
+      csv_.field(static_cast<double>(k < 3 ? r.cal_g_dps[k] : r.cal_a_g[k - 3]), k < 3 ? 5 : 6);
+    else
+      csv_.empty();
+  }
+  if (r.has_pots) {
+    csv_.field(static_cast<double>(rigPotRollDeg(r.pot_roll)), 3);
+    csv_.field(static_cast<double>(rigPotPitchDeg(r.pot_pitch)), 3);
+  } else {
+    csv_.empty();
+    csv_.empty();
+  }
   csv_.endRow();
 }
 
@@ -72,6 +88,10 @@ std::vector<std::string> estimateColumns(const std::vector<EstimatorSpec>& estim
   std::vector<std::string> cols = {"t_s"};
   for (const auto& e : estimators)
     for (const char* suffix : {"_q_w", "_q_x", "_q_y", "_q_z", "_roll_deg", "_pitch_deg", "_yaw_deg"})
+      cols.push_back(e.name + suffix);
+  // issue 15: each estimator's own angles after every estimator's quaternion columns (the quaternion's keep their place)
+  for (const auto& e : estimators)
+    for (const char* suffix : {"_own_roll_deg", "_own_pitch_deg", "_own_yaw_deg", "_own_singular_bit"})
       cols.push_back(e.name + suffix);
   return cols;
 }
@@ -88,6 +108,20 @@ void writeEstimateRow(CsvWriter& csv, const EstimateRow& row) {
     csv.field(e.roll / kDeg, 4);
     csv.field(e.pitch / kDeg, 4);
     csv.field(e.yaw / kDeg, 4);
+  }
+  for (size_t k = 0; k < row.q.size(); ++k) {
+    if (k >= row.own.size()) {  // not known (pil, replay)
+      for (int i = 0; i < 4; ++i) csv.empty();
+      continue;
+    }
+    const ImuOwnAngles& o = row.own[k];
+    csv.field(static_cast<double>(o.roll), 4);
+    csv.field(static_cast<double>(o.pitch), 4);
+    if (o.hasYaw)
+      csv.field(static_cast<double>(o.yaw), 4);
+    else
+      csv.empty();
+    csv.field(static_cast<long long>(o.singular));
   }
   csv.endRow();
 }
@@ -118,54 +152,6 @@ void ErrorsCsv::add(const EstimateRow& r) {
     csv_.field(e.heading, 4);
   }
   csv_.endRow();
-}
-
-CourseTable::CourseTable(const Scenario& s) : accel_tilt_index_(s.estimators.size()) {
-  double t = 0;
-  for (const auto& seg : s.motion) {
-    t += seg.duration_s;
-    if (seg.kind == "hold" && seg.duration_s >= 2 && t <= s.duration_s + 1e-9) windows_.push_back({t - 1.0, t});
-  }
-  for (size_t k = 0; k < s.estimators.size(); ++k)
-    if (s.estimators[k].name == "accel_tilt") accel_tilt_index_ = k;
-}
-
-CourseTable::Window* CourseTable::windowAt(double t) {
-  for (auto& w : windows_)
-    if (t >= w.t0 && t < w.t1) return &w;
-  return nullptr;
-}
-
-void CourseTable::addImu(const ImuRow& r) {
-  if (Window* w = windowAt(r.t)) {
-    for (int k = 0; k < 3; ++k) w->sum[k] += r.a_g[k];
-    ++w->n_imu;
-  }
-}
-
-void CourseTable::addEstimate(const EstimateRow& r) {
-  Window* w = windowAt(r.t);
-  if (!w || accel_tilt_index_ >= r.q.size()) return;
-  const ImuQuaternion& q = r.q[accel_tilt_index_];
-  const Euler ea = eulerFromQuat(Eigen::Quaterniond(q.w, q.x, q.y, q.z)), et = eulerFromQuat(r.truth.q);
-  w->sum[3] += ea.roll / kDeg;
-  w->sum[4] += ea.pitch / kDeg;
-  w->sum[5] += et.roll / kDeg;
-  w->sum[6] += et.pitch / kDeg;
-  ++w->n_est;
-}
-
-void CourseTable::fill(ReportExtras& extras) const {
-  for (const auto& w : windows_) {
-    if (w.n_imu == 0 || w.n_est == 0) {  // before calibration ended (or the firmware booted)
-      ++extras.table_skipped;
-      continue;
-    }
-    ReportExtras::TableRow row;
-    for (int k = 0; k < 3; ++k) row.v[k] = w.sum[k] / w.n_imu;
-    for (int k = 3; k < 7; ++k) row.v[k] = w.sum[k] / w.n_est;
-    extras.table.push_back(row);
-  }
 }
 
 }  // namespace imubench

@@ -75,25 +75,4 @@ class ErrorsCsv {
   std::vector<AttitudeError> row_errors_;
 };
 
-// The course's table on the wedge: per hold of at least 2 s, means over its last second of the accelerometer (imu rows)
-// and of accel_tilt's and the truth's roll and pitch (estimate rows).
-class CourseTable {
- public:
-  explicit CourseTable(const Scenario& s);
-  void addImu(const ImuRow& r);
-  void addEstimate(const EstimateRow& r);
-  // The table's rows into the report's extras (a hold before calibration ended is counted as skipped).
-  void fill(ReportExtras& extras) const;
-
- private:
-  struct Window {
-    double t0, t1;
-    double sum[7] = {};
-    long long n_imu = 0, n_est = 0;
-  };
-  Window* windowAt(double t);
-  std::vector<Window> windows_;
-  size_t accel_tilt_index_;
-};
-
 }  // namespace imubench
