@@ -26,7 +26,7 @@ check "same scenario, same bytes" cmp -s "$tmp/spin/truth.csv" "$tmp/spin2/truth
 
 
 check "imu.csv exists" test -s "$tmp/spin/imu.csv"
-check "imu header carries units" grep -q '^t_s,raw_gx_lsb,raw_gy_lsb,raw_gz_lsb,raw_ax_lsb,raw_ay_lsb,raw_az_lsb,raw_temp_lsb,gx_dps,gy_dps,gz_dps,ax_g,ay_g,az_g,temp_c,pot_roll_adc,pot_pitch_adc,new_g_bit,new_xl_bit$' "$tmp/spin/imu.csv"
+check "imu header carries units" grep -q '^t_s,raw_gx_lsb,raw_gy_lsb,raw_gz_lsb,raw_ax_lsb,raw_ay_lsb,raw_az_lsb,raw_temp_lsb,gx_dps,gy_dps,gz_dps,ax_g,ay_g,az_g,temp_c,pot_roll_adc,pot_pitch_adc,new_g_bit,new_xl_bit,cal_gx_dps,cal_gy_dps,cal_gz_dps,cal_ax_g,cal_ay_g,cal_az_g,pot_roll_deg,pot_pitch_deg$' "$tmp/spin/imu.csv"
 check "416 Hz for 1 s: 415-416 chip samples" test "$(($(wc -l <"$tmp/spin/imu.csv") - 1))" -ge 415
 check "same scenario, same imu bytes" cmp -s "$tmp/spin/imu.csv" "$tmp/spin2/imu.csv"
 "$bin" run "$src/scenarios/spin_36dps.yaml" --out "$tmp/spin3" --duration 1 --set motion.0.hold_s=1 --seed 2 >/dev/null 2>&1
@@ -45,6 +45,9 @@ check "no run directory for a wrong address" test ! -e "$tmp/addr"
 check "estimates.csv exists" test -s "$tmp/spin/estimates.csv"
 check "estimates header: every estimator with units" grep -q '^t_s,accel_tilt_q_w,accel_tilt_q_x,accel_tilt_q_y,accel_tilt_q_z,accel_tilt_roll_deg,accel_tilt_pitch_deg,accel_tilt_yaw_deg,gyro_naive_q_w' "$tmp/spin/estimates.csv"
 check "same scenario, same estimates bytes" cmp -s "$tmp/spin/estimates.csv" "$tmp/spin2/estimates.csv"
+check "estimates header: each estimator's own angles, units in names" grep -q ',accel_tilt_own_roll_deg,accel_tilt_own_pitch_deg,accel_tilt_own_yaw_deg,accel_tilt_own_singular_bit,gyro_naive_own_roll_deg' "$tmp/spin/estimates.csv"
+check "tables.xlsx is a spreadsheet (a zip)" bash -c "head -c 2 '$tmp/spin/tables.xlsx' | grep -q PK"
+check "same scenario, same tables.xlsx bytes" cmp -s "$tmp/spin/tables.xlsx" "$tmp/spin2/tables.xlsx"
 check "same scenario, same metrics bytes" cmp -s "$tmp/spin/metrics.json" "$tmp/spin2/metrics.json"
 check "another seed, other metrics" bash -c "! cmp -s '$tmp/spin/metrics.json' '$tmp/spin3/metrics.json'"
 
@@ -165,7 +168,14 @@ check "SLEEP_G: the run warns that the gyro gave no sample" grep -q 'gyro produc
   --set firmware.calibration_samples=0 >/dev/null 2>&1
 check "calibration_samples=0: the report does not say after calibration" bash -c "! grep -q 'after calibration' '$tmp/nocal/report.md'"
 check "calibration_samples=0: the report says no calibration was done" grep -q '^## Metrics (no calibration' "$tmp/nocal/report.md"
-check "calibration_samples=0: the verification table is there" grep -q '^| [+-][0-9.]*°, +4[0-9.]*° | ' "$tmp/nocal/report.md"
+"$bin" run "$src/scenarios/wedge_45.yaml" --out "$tmp/wedgecal" --duration 4 --set motion.0.hold_s=4 --no-video \
+  --set firmware.calibrate_accel=false --set outputs.lang=en >/dev/null 2>&1
+"$bin" run "$src/scenarios/wedge_45.yaml" --out "$tmp/fr" --duration 4 --set motion.0.hold_s=4 --no-video \
+  --set firmware.calibrate_accel=false --lang fr >/dev/null 2>&1
+check "calibration_samples=0: the verification table is there" grep -q '^| roll [-0-9.]*°, pitch 4[0-9.]*° | ' "$tmp/nocal/report.md"
+check "calibrate_accel false: no accelerometer offsets claimed" bash -c "grep -q 'the accelerometer is not calibrated' '$tmp/wedgecal/report.md' && ! grep -q 'Z rectified' '$tmp/wedgecal/report.md'"
+check "--lang fr: the report in French" bash -c "grep -q '^## Étalonnage' '$tmp/fr/report.md' && grep -q 'TANGAGE' '$tmp/fr/report.md'"
+check "--lang fr: the CSVs do not change" cmp -s "$tmp/fr/estimates.csv" "$tmp/wedgecal/estimates.csv"
 printf 'name: short\ndescription: d\nduration_s: 3\nsetup: table\nmotion:\n  - { hold_s: 3 }\n' >"$tmp/short.yaml"
 "$bin" sweep "$tmp/short.yaml" --param firmware.calibration_samples=100:2000:2 --out "$tmp/swcal" >"$tmp/swcal.out" 2>&1
 check "sweep: a value with no estimate is never best" grep -q '^best firmware.calibration_samples = 100:' "$tmp/swcal.out"

@@ -381,7 +381,7 @@ std::vector<CourseTableData> CourseTables::tables(const SimStats& st, const std:
                                "positions not visited by this run are marked). Ax, Ay, Az ",
                             "Une ligne par arrêt d'au moins 2 s, moyennes sur sa dernière seconde, dans l'ordre du cours "
                             "(ses positions que ce calcul ne visite pas sont marquées). Ax, Ay, Az ");
-      note += holds.empty() || holds[0].from_cal
+      note += calibrated && (holds.empty() || holds[0].from_cal)
                   ? tr(l, "after the firmware's offsets (calibrated)", "après les offsets du firmware (étalonnés)")
                   : tr(l, "as the driver converted them (no calibration)", "tels que le pilote les convertit (sans étalonnage)");
       note += ". ";
@@ -578,10 +578,12 @@ std::vector<CourseTableData> CourseTables::tables(const SimStats& st, const std:
     t.rows.push_back({TableCell::num(s_.loop_hz, 1), TableCell::txt(s_.clock), TableCell::num(static_cast<double>(n_est_), 0),
                       TableCell::num(mean_period * 1e3, 4), TableCell::num(n_est_ > 1 ? min_period_ * 1e3 : NAN, 3),
                       TableCell::num(n_est_ > 1 ? max_period_ * 1e3 : NAN, 3), TableCell::num(1.0 / mean_period, 3)});
-    t.note = tr(l, "From the instants of the firmware's estimator passes after calibration: the sketch's "
-                   "`if (millis() - t0 >= 1000 / f_ech)` (integer ms) cannot keep every f_ech.",
-                "D'après les instants des passages des estimateurs après l'étalonnage : le test "
-                "`if (millis() - t0 >= 1000 / f_ech)` du programme (ms entières) ne tient pas toutes les f_ech.");
+    t.note = std::string(calibrated ? tr(l, "From the instants of the firmware's estimator passes once calibrated: ",
+                                         "D'après les instants des passages des estimateurs une fois étalonnés : ")
+                                    : tr(l, "From the instants of the firmware's estimator passes: ",
+                                         "D'après les instants des passages des estimateurs : ")) +
+             tr(l, "the sketch's `if (millis() - t0 >= 1000 / f_ech)` (integer ms) cannot keep every f_ech.",
+                "le test `if (millis() - t0 >= 1000 / f_ech)` du programme (ms entières) ne tient pas toutes les f_ech.");
     out.push_back(t);
   }
   {
@@ -623,7 +625,7 @@ std::vector<CourseTableData> CourseTables::tables(const SimStats& st, const std:
                  "Les potentiomètres, angle « réel » du banc (§10.2)");
     t.header = {tr(l, "angle", "angle"), tr(l, "conversion (counts at −90°, 0°, +90°)", "conversion (points à −90°, 0°, +90°)"),
                 tr(l, "mean error [°]", "erreur moyenne [°]"), tr(l, "RMS error [°]", "erreur RMS [°]"),
-                tr(l, "max |error| [°]", "|erreur| max [°]")};
+                tr(l, "max abs. error [°]", "erreur max en valeur absolue [°]")};
     const char* names[2] = {"ROULIS (A0)", "TANGAGE (A1)"};
     const char* points[2] = {"875 / 520 / 157", "153 / 530 / 880"};
     for (int k = 0; k < 2; ++k)
