@@ -26,7 +26,7 @@ case "$mode" in
       rel="${a#"$ref"/}"; b="$new/$rel"
       n=$((n + 1))
       if ! cmp -s "$a" "$b"; then echo "DIFFERS: $rel"; bad=1; fi
-    done < <(find "$ref" -type f \( -name '*.csv' -o -name '*.csv.gz' -o -name metrics.json -o -name scenario.yaml -o -name report.md -o -name '*.png' \) -print0)
+    done < <(find "$ref" -type f \( -name '*.csv' -o -name '*.csv.gz' -o -name metrics.json -o -name scenario.yaml -o -name report.md -o -name tables.xlsx -o -name '*.png' \) -print0)
     echo "compared $n files: $([ "$bad" = 0 ] && echo all identical || echo DIFFERENCES)"
     exit "$bad"
     ;;
