@@ -14,14 +14,17 @@
 namespace imubench {
 
 std::vector<ImuQuaternion> runEstimators(const std::vector<ReplaySample>& samples, const std::vector<EstimatorSpec>& estimators,
-                                         double rate_hz) {
+                                         double rate_hz, std::vector<ImuOwnAngles>* own) {
   EstimatorBank bank(estimators, rate_hz);
+  if (own) own->clear();
   std::vector<ImuQuaternion> q;
   q.reserve(samples.size() * bank.size());
   const float dt = static_cast<float>(1.0 / rate_hz);
   for (const auto& s : samples) {
     bank.update(s.gyro_dps, s.acc_g, dt);
     for (size_t k = 0; k < bank.size(); ++k) q.push_back(bank.quaternion(k));
+    if (own)
+      for (size_t k = 0; k < bank.size(); ++k) own->push_back(bank.ownAngles(k));
     if (stopRequested()) throw Interrupted("interrupted");
   }
   return q;
@@ -37,16 +40,18 @@ ReplayResult runReplay(const std::string& input, double rate_hz, const std::vect
   if (truth.present && truth.q.size() != samples.size())
     throw std::logic_error(input + ": " + std::to_string(truth.q.size()) + " truth rows for " +
                            std::to_string(samples.size()) + " samples");
-  const std::vector<ImuQuaternion> q = runEstimators(samples, estimators, rate_hz);
+  std::vector<ImuOwnAngles> own;
+  const std::vector<ImuQuaternion> q = runEstimators(samples, estimators, rate_hz, &own);
   const size_t n = estimators.size();
   RunDir dir(out, force);
   writeFile(dir.file("replay.yaml"), resolved_yaml);
   CsvWriter csv(dir.file("estimates.csv"), estimateColumns(estimators));
   EstimateRow row;
   row.q.resize(n);
+  row.own.resize(n);
   for (size_t r = 0; r < samples.size(); ++r) {
     row.t = samples[r].t;
-    for (size_t k = 0; k < n; ++k) row.q[k] = q[r * n + k];
+    for (size_t k = 0; k < n; ++k) row.q[k] = q[r * n + k], row.own[k] = own[r * n + k];
     writeEstimateRow(csv, row);
   }
   csv.close();

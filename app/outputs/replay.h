@@ -31,7 +31,7 @@ struct ReplayResult {
 
 // Every estimator over the samples at `rate_hz`: the quaternions, rows x estimators (row-major).
 std::vector<ImuQuaternion> runEstimators(const std::vector<ReplaySample>& samples, const std::vector<EstimatorSpec>& estimators,
-                                         double rate_hz);
+                                         double rate_hz, std::vector<ImuOwnAngles>* own = nullptr);
 
 // Runs `estimators` over the samples at `rate_hz` and writes estimates.csv (and replay.yaml: the input, the rate and the
 // estimators as resolved) into `out` (refused if it exists and is not empty, unless force); with a truth in the input
