@@ -298,6 +298,8 @@ const std::vector<Field<S>>& rootRows() {
                   integer("calibration_samples", &S::calibration_samples, 0, 65535, "samples averaged at rest at the start (0: none)"),
                   flag("calibrate_accel", &S::calibrate_accel, "false: gyro offsets only (a board that starts tilted)"),
                   number("loop_cost_us", &S::loop_cost_us, 0, 1e6, "CPU time of one loop pass [us]"),
+                  number("gyro_sensitivity_mdps_lsb", &S::gyro_sensitivity_mdps_lsb, 0, 1000,
+                         "the driver's gyro sensitivity (0: the datasheet's for FS_G; 61.04: the course's computed one)"),
                   number("boot_s", &S::boot_s, 0, 3600, "when setup() runs; the chip is off before [s]"),
                   choice("mode", &S::firmware_mode, {"host", "pil"}, "host: the library on the host; pil: the sketch's ELF on simavr"),
                   integer("serial_every", &S::serial_every, 1, 255, "pil: the sketch prints every Nth pass"),
@@ -311,6 +313,8 @@ const std::vector<Field<S>>& rootRows() {
                   langRow(),
                   flag("plots", &S::plots, "angles.png, errors.png, raw.png (+ allan.png when every segment is a hold)"),
                   flag("report", &S::report, "report.md"),
+                  choice("angles", &S::own_angles, {"course", "own"},
+                         "the angles the report and plots show: the course convention, or each estimator's own"),
                   custom<S>("video", "false, or a mapping", "video.mp4", parseVideo, emitVideo)},
                  false, "what the run directory holds"),
   };
