@@ -8,6 +8,8 @@
     <geom name="table" type="plane" size="0.5 0.5 0.01" material="table"/>
     <camera name="front" pos="0.13 -0.13 0.16" xyaxes="0.71 0.71 0 -0.45 0.45 0.77"/>
     <camera name="top" pos="0 0 0.40" xyaxes="1 0 0 0 1 0"/>
+    <!-- Where the video draws the world axes X0, Y0, Z0 (size: the world axes' length, the body axes'); no physics. -->
+    <site name="axes0" pos="-0.034 -0.034 0.0062" size="0.03 0.032" rgba="0 0 0 0"/>
     <body name="motor" pos="0 0 0">
       <geom class="part" type="box" size="0.040 0.040 0.003" pos="0 0 0.003" material="pla_black"/>
       <geom class="part" type="cylinder" size="0.021 0.025" pos="0 0 0.031" material="metal"/>

@@ -16,6 +16,8 @@
     <geom name="table" type="plane" size="0.5 0.5 0.01" material="table"/>
     <camera name="front" pos="0.32 -0.30 0.26" xyaxes="0.68 0.73 0 -0.30 0.28 0.91"/>
     <camera name="top" pos="0 0 0.45" xyaxes="1 0 0 0 1 0"/>
+    <!-- Where the video draws the world axes X0, Y0, Z0 (size: the world axes' length, the body axes'); no physics. -->
+    <site name="axes0" pos="0 -0.085 0.0005" size="0.04 0.05" rgba="0 0 0 0"/>
     <!-- Fixed foot on the table. -->
     <body name="foot" pos="0 0 0">
       <geom class="part" type="cylinder" size="0.045 0.004" pos="0 0 0.004" material="pla_black"/>

@@ -9,6 +9,8 @@
     <geom name="table" type="plane" size="0.6 0.6 0.01" material="table"/>
     <camera name="front" pos="0.11 -0.11 0.09" xyaxes="0.71 0.71 0 -0.36 0.36 0.86"/>
     <camera name="top" pos="0 0 0.35" xyaxes="1 0 0 0 1 0"/>
+    <!-- Where the video draws the world axes X0, Y0, Z0 (size: the world axes' length, the body axes'); no physics. -->
+    <site name="axes0" pos="-0.01 -0.045 0.0005" size="0.018 0.032" rgba="0 0 0 0"/>
     <body name="carriage_x" pos="0 0 0">
       <inertial pos="0 0 0" mass="0.005" diaginertia="1e-7 1e-7 1e-7"/>
       <joint name="x" type="slide" axis="1 0 0" damping="0.5" armature="0.05"/>

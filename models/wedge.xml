@@ -17,8 +17,10 @@
     <light name="key" pos="0.3 -0.4 0.8" dir="-0.3 0.4 -0.8" diffuse="0.8 0.8 0.8" castshadow="true"/>
     <light name="fill" pos="-0.4 0.3 0.6" dir="0.4 -0.3 -0.6" diffuse="0.3 0.3 0.3" castshadow="false"/>
     <geom name="table" type="plane" size="0.5 0.5 0.01" material="table"/>
-    <camera name="front" pos="0.25 -0.45 0.20" xyaxes="0.87 0.49 0 -0.18 0.32 0.93"/>
+    <camera name="front" mode="targetbody" target="board" pos="0.24 -0.34 0.17"/>
     <camera name="top" pos="0 0 0.50" xyaxes="1 0 0 0 1 0"/>
+    <!-- Where the video draws the world axes X0, Y0, Z0 (size: the world axes' length, the body axes'); no physics. -->
+    <site name="axes0" pos="0.06 -0.21 0.0005" size="0.03 0.032" rgba="0 0 0 0"/>
     <!-- 45 deg face. -->
       <geom class="part" type="box" size="0.006 0.012 0.0130" pos="-0.0283 -0.150 0.0130" material="pla_grey"/>
     <body name="wedge_45" pos="0 -0.150 0.0119" euler="0 45 0">

@@ -21,6 +21,26 @@ struct RenderSettings {
   std::string track_body = "board";
 };
 
+// What the video draws beside the scene, in a side panel on the left: the scene is rendered in the rest of the frame, so
+// no text ever covers the model. Text is ASCII as MuJoCo's fonts are: UTF-8 accented letters are drawn without their
+// accent (é -> e), other non-ASCII characters as '?'.
+struct HudRow {
+  std::string label;
+  std::string cells[3];  // right-aligned in three columns
+};
+struct Overlay {
+  std::string title;             // the first line (the time)
+  HudRow header;                 // the columns' names
+  std::vector<HudRow> rows;
+  std::vector<std::string> notes;  // warnings, in red under the table (SATURATED, gimbal lock)
+  // A 16x2 character display like the rig's Grove LCD: each line's first 16 characters, one per cell.
+  bool lcd = false;
+  std::string lcd_caption;
+  std::string lcd_line[2];
+  float lcd_backlight[3] = {0.10f, 0.25f, 0.95f}, lcd_ink[3] = {0.92f, 0.95f, 1.0f};
+  std::string legend;            // the last line (the axes' colours)
+};
+
 class Renderer {
  public:
   // Creates the GL context and MuJoCo's rendering context for `m` (sets m->vis.global.offwidth/offheight).
@@ -31,8 +51,12 @@ class Renderer {
   Renderer& operator=(const Renderer&) = delete;
 
   // One frame of the state in d (positions as of the last mj_forward / mj_step1). `ghost` (w, x, y, z; may be null): the
-  // attitude of a translucent board drawn at `ghost_pos`. HUD: two text columns at the top left (labels, values), and a
-  // warning line at the bottom (empty: none). rgb: width * height * 3 bytes, top row first.
+  // attitude of a translucent board drawn at `ghost_pos`. The body axes X_IMU, Y_IMU, Z_IMU are drawn at the site `imu`
+  // (its world orientation: the true attitude) and the world axes X0, Y0, Z0 at the site `axes0` (the world origin if the
+  // model has none), X red, Y green, Z blue. rgb: width * height * 3 bytes, top row first.
+  void render(const mjModel* m, mjData* d, const double* ghost, const double* ghost_pos, const Overlay& overlay,
+              std::vector<unsigned char>& rgb);
+  // The same with a plain two-column HUD (labels, values) and a warning line: for callers that only need a frame.
   void render(const mjModel* m, mjData* d, const double* ghost, const double* ghost_pos, const std::string& hud_labels,
               const std::string& hud_values, const std::string& warning, std::vector<unsigned char>& rgb);
 
@@ -40,12 +64,22 @@ class Renderer {
   // How many GL contexts this process has made (tests: --no-video makes none).
   static int contextsCreated();
   int height() const { return s_.height; }
+  // The side panel's width [px] (the scene fills the rest, to its right).
+  int panelWidth() const;
 
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
   RenderSettings s_;
 };
+
+// The axis arrows added to a scene (sim/render.cc draws them; tests check their directions): from `origin` along each
+// column of the 3x3 row-major rotation `mat`, `length` long. Returns the number of geoms added (0 when the scene is full).
+int addAxes(mjvScene* scn, const mjtNum origin[3], const mjtNum mat[9], mjtNum length, mjtNum width,
+            const char* const labels[3]);
+
+// ASCII for MuJoCo's fonts: UTF-8 Latin letters with accents lose them, other non-ASCII characters become '?'.
+std::string asciiForFont(const std::string& utf8);
 
 // Frames in, MP4 out: raw RGB frames piped to Debian's ffmpeg (libx264, yuv420p). A pipe to the ffmpeg program rather
 // than libavcodec: one well-kept encoder whose command line is stable across versions, no codec API to track, and the

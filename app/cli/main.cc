@@ -18,6 +18,7 @@
 #include "app/outputs/simreal.h"
 #include "app/outputs/run.h"
 #include "app/config/scenario.h"
+#include "app/util/lang.h"
 #include "sim/world.h"
 
 namespace fs = std::filesystem;
@@ -37,27 +38,48 @@ int cmdRun(const std::string& file, const std::string& out, bool force, bool no_
   o.force = force;
   o.video = !no_video;
   const RunResult r = runScenario(s, o);
+  // The summary in the run's language (outputs.lang, --lang); numbers with the decimal comma under fr.
+  const Lang L = s.lang;
+  auto num = [L](double v, int d) { return number(L, v, d); };
   for (const auto& w : r.stats.warnings) std::fprintf(stderr, "imubench: warning: %s\n", w.c_str());
-  std::printf("%s: %.3f s simulated, %lld physics steps in %.2f s wall (%.0f steps/s)\n", s.name.c_str(), s.duration_s,
-              r.stats.steps, r.stats.wall_s, r.stats.wall_s > 0 ? r.stats.steps / r.stats.wall_s : 0.0);
-  std::printf("run directory: %s\n", r.dir.c_str());
-  std::printf("  scenario.yaml  the scenario as resolved (seed %llu)\n", static_cast<unsigned long long>(s.seed));
-  std::printf("  truth.csv      %zu rows\n", r.truth_rows);
-  std::printf("  imu.csv        %zu rows (%lld gyro, %lld accel samples read from the registers)\n", r.imu_rows,
-              r.stats.gyro_samples, r.stats.accel_samples);
-  std::printf("  estimates.csv  %zu rows (%zu estimators; firmware loop %.0f Hz on %s, calibration done at %.3f s)\n",
-              r.estimate_rows, s.estimators.size(), s.loop_hz, s.clock.c_str(), r.stats.calibration_end_s);
-  std::printf("  metrics.json, errors.csv%s%s\n", s.plots ? ", plots (PNG)" : "", s.report ? ", report.md" : "");
+  std::printf(tr(L, "%s: %s s simulated, %lld physics steps in %s s wall (%s steps/s)\n",
+                 "%s : %s s simulées, %lld pas de physique en %s s de temps réel (%s pas/s)\n"),
+              s.name.c_str(), num(s.duration_s, 3).c_str(), r.stats.steps, num(r.stats.wall_s, 2).c_str(),
+              num(r.stats.wall_s > 0 ? r.stats.steps / r.stats.wall_s : 0.0, 0).c_str());
+  std::printf(tr(L, "run directory: %s\n", "dossier de la simulation : %s\n"), r.dir.c_str());
+  std::printf(tr(L, "  scenario.yaml  the scenario as resolved (seed %llu)\n",
+                 "  scenario.yaml  le scénario tel qu'il a été résolu (graine %llu)\n"),
+              static_cast<unsigned long long>(s.seed));
+  std::printf(tr(L, "  truth.csv      %zu rows\n", "  truth.csv      %zu lignes\n"), r.truth_rows);
+  std::printf(tr(L, "  imu.csv        %zu rows (%lld gyro, %lld accel samples read from the registers)\n",
+                 "  imu.csv        %zu lignes (%lld échantillons du gyromètre, %lld de l'accéléromètre lus dans les "
+                 "registres)\n"),
+              r.imu_rows, r.stats.gyro_samples, r.stats.accel_samples);
+  std::printf(tr(L, "  estimates.csv  %zu rows (%zu estimators; firmware loop %s Hz on %s, calibration done at %s s)\n",
+                 "  estimates.csv  %zu lignes (%zu estimateurs ; boucle du firmware à %s Hz sur %s, étalonnage "
+                 "terminé à %s s)\n"),
+              r.estimate_rows, s.estimators.size(), num(s.loop_hz, 0).c_str(), s.clock.c_str(),
+              num(r.stats.calibration_end_s, 3).c_str());
+  std::printf("  metrics.json, errors.csv%s%s\n", s.plots ? tr(L, ", plots (PNG)", ", graphiques (PNG)") : "",
+              s.report ? ", report.md" : "");
   if (r.video_frames)
-    std::printf("  video.mp4      %lld frames %dx%d at %d fps (rendered at %.0f fps)\n", r.video_frames, s.video.width,
-                s.video.height, s.video.fps, r.render_fps);
-  std::printf("%-14s %10s %10s %12s\n", "estimator", "tilt RMS", "tilt max", "heading RMS");
+    std::printf(tr(L, "  video.mp4      %lld frames %dx%d at %d fps (rendered at %s fps)\n",
+                   "  video.mp4      %lld images %dx%d à %d images/s (rendu à %s images/s)\n"),
+                r.video_frames, s.video.width, s.video.height, s.video.fps, num(r.render_fps, 0).c_str());
+  if (L == Lang::fr)
+    std::printf("inclinaison : l'erreur de ROULIS et de TANGAGE ensemble (angle entre les verticales vraie et estimée) ; "
+                "cap : l'erreur de LACET\n");
+  std::printf("%-14s %10s %10s %12s\n", tr(L, "estimator", "estimateur"), tr(L, "tilt RMS", "incl. RMS"),
+              tr(L, "tilt max", "incl. max"), tr(L, "heading RMS", "cap RMS"));
   for (const auto& e : r.metrics)
     if (!e.scored())
-      std::printf("%-14s not scored: %s\n", e.name.c_str(), e.unscored.c_str());
+      std::printf(tr(L, "%-14s not scored: %s\n", "%-14s non évalué : %s\n"), e.name.c_str(), e.unscored.c_str());
     else
-      std::printf("%-14s %9.3f° %9.3f° %11.3f°\n", e.name.c_str(), e.tilt_rms_deg, e.tilt_max_deg, e.heading_rms_deg);
-  std::printf("chip configuration (decoded from the registers the firmware wrote):\n%s", r.stats.chip_config.c_str());
+      std::printf("%-14s %9s° %9s° %11s°\n", e.name.c_str(), num(e.tilt_rms_deg, 3).c_str(),
+                  num(e.tilt_max_deg, 3).c_str(), num(e.heading_rms_deg, 3).c_str());
+  std::printf(tr(L, "chip configuration (decoded from the registers the firmware wrote):\n%s",
+                 "configuration de la puce (décodée des registres écrits par le firmware) :\n%s"),
+              r.stats.chip_config.c_str());
   return 0;
 }
 
@@ -222,6 +244,7 @@ int main(int argc, char** argv) {
   sweep->add_option("--metric", sw.metric, "tilt_rms_deg (default), tilt_max_deg, heading_rms_deg, total_rms_deg, final_tilt_deg");
   sweep->add_option("--out", sw.out, "Output directory (default runs/sweep-<name>-<UTC timestamp>)");
   sweep->add_flag("--force", sw.force, "Replace an existing non-empty output directory");
+  sweep->add_option("--lang", sw.lang, "en or fr: every run's outputs.lang (default: the scenario's)");
 
   CatalogueOptions cat;
   cat.dir = imubenchHome() + "/scenarios";
@@ -229,6 +252,7 @@ int main(int argc, char** argv) {
   report_all->add_option("--dir", cat.dir, "Scenario folder");
   report_all->add_option("--jobs", cat.jobs, "Parallel runs (default: all cores)");
   report_all->add_option("--out", cat.out, "Also write the Markdown table to this file");
+  report_all->add_option("--lang", cat.lang, "en or fr: every run's outputs.lang (default: the scenario's)");
 
   std::string list_dir = imubenchHome() + "/scenarios";
   CLI::App* list = app.add_subcommand("list", "List the scenarios with their descriptions");

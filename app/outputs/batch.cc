@@ -93,8 +93,9 @@ int runSweep(const SweepOptions& o) {
   auto scenarioAt = [&](size_t v, int seed) {
     char sv[64];
     std::snprintf(sv, sizeof(sv), "%.10g", values[v]);
-    return parseScenario(text, o.scenario, {key + "=" + sv, "seed=" + std::to_string(seed), "outputs.video=false"},
-                         select);
+    std::vector<std::string> sets{key + "=" + sv, "seed=" + std::to_string(seed), "outputs.video=false"};
+    if (!o.lang.empty()) sets.push_back("outputs.lang=" + o.lang);  // --lang (issue 15)
+    return parseScenario(text, o.scenario, sets, select);
   };
   std::string name;
   for (size_t v = 0; v < values.size(); ++v) {
@@ -176,7 +177,10 @@ int runCatalogue(const CatalogueOptions& o) {
   if (files.empty()) throw ScenarioError("--dir " + o.dir + ": no scenario files (*.yaml)");
   std::sort(files.begin(), files.end());
   std::vector<Scenario> scenarios;
-  for (const auto& f : files) scenarios.push_back(loadScenario(f.string(), {"outputs.video=false"}));
+  for (const auto& f : files)  // --lang as outputs.lang (issue 15)
+    scenarios.push_back(loadScenario(f.string(), o.lang.empty() ? std::vector<std::string>{"outputs.video=false"}
+                                                                : std::vector<std::string>{"outputs.video=false",
+                                                                                           "outputs.lang=" + o.lang}));
   std::vector<std::vector<EstimatorMetrics>> res(scenarios.size());
   std::atomic<size_t> done{0};
   parallelFor(scenarios.size(), o.jobs, [&](size_t i) {

@@ -22,6 +22,7 @@ struct SweepOptions {
   std::string metric = "tilt_rms_deg";
   std::string out;       // default runs/sweep-<scenario>-<UTC timestamp>
   bool force = false;
+  std::string lang;      // --lang: every run's outputs.lang (empty: the scenario's)
 };
 
 int runSweep(const SweepOptions& o);
@@ -30,6 +31,7 @@ struct CatalogueOptions {
   std::string dir;       // scenarios/
   int jobs = 0;
   std::string out;       // Markdown file (default: print only)
+  std::string lang;      // --lang: every run's outputs.lang (empty: the scenario's)
 };
 
 int runCatalogue(const CatalogueOptions& o);

@@ -12,6 +12,70 @@
 
 namespace imubench {
 
+namespace sketch {
+
+namespace {
+// Arduino's round(): half away from zero, on the AVR's float.
+int arduinoRound(float x) { return static_cast<int>(x >= 0 ? static_cast<long>(x + 0.5f) : static_cast<long>(x - 0.5f)); }
+constexpr int kNoPot = -32768;
+}  // namespace
+
+int potRollDeg(int counts) {
+  return arduinoRound(90.0f * (2.0f * static_cast<float>(counts) - float(158 + 876)) / float(158 - 876));
+}
+int potPitchDeg(int counts) {
+  return arduinoRound(90.0f * (2.0f * static_cast<float>(counts) - float(885 + 161)) / float(885 - 161));
+}
+
+std::string print0(float value) {
+  if (std::isnan(value)) return "nan";
+  if (std::isinf(value)) return "inf";
+  if (value > 4294967040.0f || value < -4294967040.0f) return "ovf";
+  std::string out;
+  if (value < 0) {
+    out = "-";
+    value = -value;
+  }
+  value += 0.5f;
+  return out + std::to_string(static_cast<unsigned long>(value));
+}
+
+std::string lcdLine(char axis, int pot, float acc_deg, float gyr_deg) {
+  std::string s(1, axis);
+  s += ':';
+  s += pot <= -10000 ? std::string("--") : std::to_string(pot);
+  s += ';';
+  s += std::isnan(acc_deg) ? std::string("--") : print0(acc_deg);
+  s += ';';
+  s += std::isnan(gyr_deg) ? std::string("--") : print0(gyr_deg);
+  return s;
+}
+
+void accelAngles(const double f[3], double& roll_deg, double& pitch_deg) {
+  const double h = std::sqrt(f[0] * f[0] + f[2] * f[2]);
+  roll_deg = std::atan2(f[1], f[2] >= 0 ? h : -h) / kDeg;
+  pitch_deg = std::atan2(-f[0], f[2]) / kDeg;
+}
+
+// etalonnage()'s message, until the first refresh (the display holds 40 characters a line and shows 16).
+Lcd::Lcd() : line_{"ETALONNAGE EN COURS ", "! Ne pas bouger !     "} {}
+
+bool Lcd::pass(double t_s, int pot_roll, int pot_pitch, float acc_roll, float acc_pitch, float gyr_roll,
+               float gyr_pitch) {
+  const long long ms = static_cast<long long>(std::floor(t_s * 1000.0 + 1e-6));  // millis()
+  if (t1_ms_ < 0) {
+    t1_ms_ = ms;  // setup() ends: t1 = millis()
+    return false;
+  }
+  if (ms - t1_ms_ <= 200) return false;
+  line_[0] = lcdLine('R', pot_roll, acc_roll, gyr_roll);
+  line_[1] = lcdLine('T', pot_pitch, acc_pitch, gyr_pitch);
+  t1_ms_ = ms;
+  return true;
+}
+
+}  // namespace sketch
+
 VideoRecorder::VideoRecorder(const Scenario& s, std::string path)
     : s_(s), path_(std::move(path)), ghost_(s.estimators.size()), at_index_(s.estimators.size()),
       ge_index_(s.estimators.size()),
@@ -31,11 +95,35 @@ void VideoRecorder::onImu(const ImuRow& r) {
     last_raw_[k] = r.raw_g[k];
     last_raw_[3 + k] = r.raw_a[k];
   }
+  has_pots_ = r.has_pots;
+  pot_counts_[0] = r.pot_roll;
+  pot_counts_[1] = r.pot_pitch;
 }
 
 void VideoRecorder::onEstimate(const EstimateRow& r) {
   last_est_ = r;
   have_est_ = true;
+  // The sketch's LCD pass: the accelerometer's angles from the direction accel_tilt found (the specific force in the
+  // body frame, R^T z0), the gyro's from gyro_euler.
+  float acc[2] = {NAN, NAN}, gyr[2] = {NAN, NAN};
+  if (at_index_ < r.q.size()) {
+    const ImuQuaternion& q = r.q[at_index_];
+    const Eigen::Vector3d f = Eigen::Quaterniond(q.w, q.x, q.y, q.z).conjugate() * Eigen::Vector3d::UnitZ();
+    const double fb[3] = {f.x(), f.y(), f.z()};
+    double roll, pitch;
+    sketch::accelAngles(fb, roll, pitch);
+    acc[0] = static_cast<float>(roll);
+    acc[1] = static_cast<float>(pitch);
+  }
+  if (ge_index_ < r.q.size()) {
+    const ImuQuaternion& q = r.q[ge_index_];
+    const Euler e = eulerFromQuat(Eigen::Quaterniond(q.w, q.x, q.y, q.z));
+    gyr[0] = static_cast<float>(e.roll / kDeg);
+    gyr[1] = static_cast<float>(e.pitch / kDeg);
+  }
+  const int none = -32768;
+  sketch_lcd_.pass(r.t, has_pots_ ? sketch::potRollDeg(pot_counts_[0]) : none,
+                   has_pots_ ? sketch::potPitchDeg(pot_counts_[1]) : none, acc[0], acc[1], gyr[0], gyr[1]);
 }
 
 void VideoRecorder::open(World& w) {
@@ -51,39 +139,82 @@ void VideoRecorder::open(World& w) {
   encoder_ = std::make_unique<VideoEncoder>(path_, rs.width, rs.height, s_.video.fps);
 }
 
-// Estimator k's roll, pitch, yaw [deg] as the HUD shows them ("-" before its first estimate or without it).
-std::string VideoRecorder::angles(size_t k) const {
-  char out[48];
+namespace {
+// "+59.9" / "+59,9", "-0.0" never (number() drops the sign of a zero).
+std::string signedAngle(Lang lang, double deg) {
+  std::string v = number(lang, deg, 1);
+  return v[0] == '-' ? v : "+" + v;
+}
+}  // namespace
+
+// Estimator k's roll, pitch, yaw [deg] in the course convention ("-" before its first estimate or without it; no yaw
+// for an estimator without a heading).
+HudRow VideoRecorder::angles(const std::string& label, size_t k, bool heading) const {
+  HudRow row;
+  row.label = label;
   if (!have_est_ || k >= last_est_.q.size()) {
-    std::snprintf(out, sizeof(out), "-");
-    return out;
+    for (auto& c : row.cells) c = "-";
+    return row;
   }
   const ImuQuaternion& q = last_est_.q[k];
   const Euler e = eulerFromQuat(Eigen::Quaterniond(q.w, q.x, q.y, q.z));
-  std::snprintf(out, sizeof(out), "%+6.1f  %+6.1f  %+7.1f", e.roll / kDeg, e.pitch / kDeg, e.yaw / kDeg);
-  return out;
+  row.cells[0] = signedAngle(s_.lang, e.roll / kDeg);
+  row.cells[1] = signedAngle(s_.lang, e.pitch / kDeg);
+  row.cells[2] = heading ? signedAngle(s_.lang, e.yaw / kDeg) : "-";
+  return row;
 }
 
-void VideoRecorder::hud(const TruthSample& t, std::string& labels, std::string& values, std::string& warning) const {
+Overlay VideoRecorder::overlay(const TruthSample& t) const {
+  const Lang L = s_.lang;
+  Overlay o;
+  o.title = "t = " + number(L, t.t, 2) + " s";
+  o.header.label = tr(L, "deg", "degrés");
+  o.header.cells[0] = tr(L, "roll", "ROULIS");
+  o.header.cells[1] = tr(L, "pitch", "TANGAGE");
+  o.header.cells[2] = tr(L, "yaw", "LACET");
   const Euler te = eulerFromQuat(t.q);
-  char tv[64];
-  std::snprintf(tv, sizeof(tv), "%+6.1f  %+6.1f  %+7.1f", te.roll / kDeg, te.pitch / kDeg, te.yaw / kDeg);
-  const std::string av = angles(at_index_), gv = angles(ge_index_), fv = angles(ghost_);
-  char v[400];
-  std::snprintf(v, sizeof(v), "%.2f s\n%s\n%s\n%s\n%s", t.t, tv, av.c_str(), gv.c_str(), fv.c_str());
-  labels = "time\ntrue roll, pitch, yaw\naccel\ngyro (Euler)\n" +
-           (ghost_ < s_.estimators.size() ? s_.estimators[ghost_].name + " (ghost)" : std::string("-"));
-  values = v;
-  if (s_.firmware_mode == "pil" && !lcd_.empty()) {  // the LCD's two lines and its backlight
-    labels += "\nLCD\n\nbacklight";
-    values += "\n" + lcd_;
-  }
+  HudRow truth;
+  truth.label = tr(L, "true", "vrai");
+  truth.cells[0] = signedAngle(L, te.roll / kDeg);
+  truth.cells[1] = signedAngle(L, te.pitch / kDeg);
+  truth.cells[2] = signedAngle(L, te.yaw / kDeg);
+  o.rows.push_back(truth);
+  o.rows.push_back(angles(tr(L, "accelerometer", "accéléromètre"), at_index_, false));
+  o.rows.push_back(angles(tr(L, "gyro (Euler)", "gyromètre"), ge_index_, true));
+  if (ghost_ < s_.estimators.size())
+    o.rows.push_back(angles(s_.estimators[ghost_].name + tr(L, " (ghost)", " (fantôme)"), ghost_, true));
+  // Where the course convention has no pitch or yaw: roll at +-90 deg (the middle angle).
+  if (std::fabs(te.roll / kDeg) > 85.0)
+    o.notes.push_back(tr(L, "roll near ±90°: pitch and yaw undefined", "ROULIS proche de ±90° : TANGAGE, LACET indéfinis"));
   bool gclip = false, aclip = false;
   for (int k = 0; k < 3; ++k) {
     gclip |= last_raw_[k] == 32767 || last_raw_[k] == -32768;
     aclip |= last_raw_[3 + k] == 32767 || last_raw_[3 + k] == -32768;
   }
-  if (gclip || aclip) warning = std::string("SATURATED:") + (gclip ? " gyro" : "") + (aclip ? " accel" : "");
+  if (gclip || aclip)
+    o.notes.push_back(std::string(tr(L, "SATURATED:", "SATURÉ :")) + (gclip ? tr(L, " gyro", " gyromètre") : "") +
+                      (aclip ? tr(L, " accel", " accéléromètre") : ""));
+  o.lcd = true;
+  if (s_.firmware_mode == "pil") {
+    // The sketch on the emulated Uno drew it: its two lines, then "rgb r,g,b" (the PCA9633's PWM).
+    o.lcd_caption = tr(L, "LCD (sketch on the Uno)", "LCD (croquis sur l'Uno)");
+    const size_t a = lcd_.find('\n'), b = a == std::string::npos ? a : lcd_.find('\n', a + 1);
+    if (b != std::string::npos) {
+      o.lcd_line[0] = lcd_.substr(0, a);
+      o.lcd_line[1] = lcd_.substr(a + 1, b - a - 1);
+      int rgb[3] = {0, 0, 0};
+      if (std::sscanf(lcd_.c_str() + b + 1, "rgb %d,%d,%d", &rgb[0], &rgb[1], &rgb[2]) == 3)
+        for (int k = 0; k < 3; ++k) o.lcd_backlight[k] = 0.06f + 0.9f * rgb[k] / 255.0f;
+    } else {
+      for (float& c : o.lcd_backlight) c = 0.06f;  // nothing written yet: the backlight is off
+    }
+  } else {
+    o.lcd_caption = tr(L, "LCD: pot;acc;gyr (sketch)", "LCD : pot;acc;gyr (croquis)");
+    o.lcd_line[0] = sketch_lcd_.line(0);
+    o.lcd_line[1] = sketch_lcd_.line(1);
+  }
+  o.legend = tr(L, "X red  Y green  Z blue", "X rouge  Y vert  Z bleu");
+  return o;
 }
 
 void VideoRecorder::progress() const {
@@ -97,8 +228,7 @@ void VideoRecorder::progress() const {
 void VideoRecorder::frame(World& w, const TruthSample& t) {
   const auto t0 = std::chrono::steady_clock::now();
   if (!renderer_) open(w);
-  std::string labels, values, warning;
-  hud(t, labels, values, warning);
+  const Overlay o = overlay(t);
   double gq[4], gp[3];
   const bool show_ghost = have_est_ && ghost_ < last_est_.q.size();
   if (show_ghost) {
@@ -111,7 +241,7 @@ void VideoRecorder::frame(World& w, const TruthSample& t) {
     for (int k = 0; k < 3; ++k) gp[k] = w.d->site_xpos[3 * site + k];
   }
   std::vector<unsigned char> rgb;
-  renderer_->render(w.m.get(), w.d.get(), show_ghost ? gq : nullptr, gp, labels, values, warning, rgb);
+  renderer_->render(w.m.get(), w.d.get(), show_ghost ? gq : nullptr, gp, o, rgb);
   encoder_->write(rgb);
   render_wall_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   progress();
