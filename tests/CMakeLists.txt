@@ -11,6 +11,7 @@ add_executable(imubench_tests
   test_driver.cc
   test_estimators.cc
   test_render.cc
+  test_video.cc
   test_handoff.cc
   test_accuracy.cc
   test_replay_truth.cc
