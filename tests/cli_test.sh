@@ -322,6 +322,22 @@ printf '\xEF\xBB\xBFt_s,gyro_x_dps,gyro_y_dps,gyro_z_dps,acc_x_g,acc_y_g,acc_z_g
 "$bin" replay --input "$tmp/bom.csv" --rate 100 --out "$tmp/n2" >/dev/null 2>"$tmp/err"
 check "replay CSV with a UTF-8 BOM and a subnormal 1e-320" bash -c "[ \"\$(wc -l <'$tmp/n2/estimates.csv')\" -eq 3 ]"
 
+# The run's summary in the course's language (issue 15): --lang fr and outputs.lang, the decimal comma; English default.
+"$bin" run "$tmp/tiny.yaml" --out "$tmp/fr1" --no-video --lang fr >"$tmp/fr.out" 2>&1
+check "--lang fr: summary names ROULIS and TANGAGE" bash -c "grep -q 'ROULIS' '$tmp/fr.out' && grep -q 'TANGAGE' '$tmp/fr.out'"
+check "--lang fr: the metrics table in French" grep -q '^estimateur  *incl. RMS  *incl. max  *cap RMS$' "$tmp/fr.out"
+check "--lang fr: decimal comma" grep -qE '^madgwick  *[0-9]+,[0-9]{3}°' "$tmp/fr.out"
+check "--lang fr: étalonnage" grep -q 'étalonnage terminé à [0-9]*,[0-9]* s' "$tmp/fr.out"
+check "--lang fr: CSV files unchanged" bash -c "head -1 '$tmp/fr1/estimates.csv' | grep -q '^t_s,' && ! grep -q '[0-9],[0-9]*°' '$tmp/fr1/estimates.csv'"
+"$bin" run "$tmp/tiny.yaml" --out "$tmp/fr2" --no-video --set outputs.lang=en >"$tmp/en.out" 2>&1
+check "outputs.lang=en: English summary" bash -c "grep -q '^estimator  *tilt RMS  *tilt max  *heading RMS$' '$tmp/en.out' && ! grep -q ROULIS '$tmp/en.out'"
+mkdir -p "$tmp/cat"; cp "$tmp/tiny.yaml" "$tmp/cat/"
+"$bin" report-all --dir "$tmp/cat" --lang fr >/dev/null 2>"$tmp/err"
+check "report-all --lang fr runs" test $? -eq 0
+"$bin" report-all --dir "$tmp/cat" --lang xx >/dev/null 2>"$tmp/err"
+check "report-all --lang xx: exit 2" test $? -eq 2
+check "report-all --lang xx: the message names outputs.lang" grep -q 'outputs.lang' "$tmp/err"
+
 "$bin" list >"$tmp/list" 2>&1
 check "list exits 0" test $? -eq 0
 check "list shows spin_36dps with its description" grep -q 'spin_36dps.yaml.*36 °/s' "$tmp/list"
