@@ -18,7 +18,7 @@
     <camera name="front" mode="targetbody" target="hand" pos="0.25 -0.25 1.18"/>
     <camera name="top" mode="targetbody" target="hand" pos="0.001 0 1.6"/>
     <!-- Where the video draws the world axes X0, Y0, Z0 (size: the world axes' length, the body axes'); no physics. -->
-    <site name="axes0" pos="0.08 -0.08 0.95" size="0.05 0.04" rgba="0 0 0 0"/>
+    <site name="axes0" pos="0.08 -0.08 0.95" size="0.04 0.07" rgba="0 0 0 0"/>
     <body name="hand" pos="0 0 1">
       <freejoint name="hand"/>
       <!-- A palm-sized block under the board (0.35 kg), and the board on it with its chip at this body's origin. -->

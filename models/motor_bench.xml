@@ -6,7 +6,7 @@
     <light name="key" pos="0.3 -0.4 0.8" dir="-0.3 0.4 -0.8" diffuse="0.8 0.8 0.8" castshadow="true"/>
     <light name="fill" pos="-0.4 0.3 0.6" dir="0.4 -0.3 -0.6" diffuse="0.3 0.3 0.3" castshadow="false"/>
     <geom name="table" type="plane" size="0.5 0.5 0.01" material="table"/>
-    <camera name="front" pos="0.13 -0.13 0.16" xyaxes="0.71 0.71 0 -0.45 0.45 0.77"/>
+    <camera name="front" pos="0.15 -0.15 0.19" xyaxes="0.71 0.71 0 -0.45 0.45 0.77"/>
     <camera name="top" pos="0 0 0.40" xyaxes="1 0 0 0 1 0"/>
     <!-- Where the video draws the world axes X0, Y0, Z0 (size: the world axes' length, the body axes'); no physics. -->
     <site name="axes0" pos="-0.034 -0.034 0.0062" size="0.03 0.032" rgba="0 0 0 0"/>
