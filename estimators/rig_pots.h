@@ -1,18 +1,19 @@
 /*
  * rig_pots.h - the rig sketch's conversion of its potentiometers' ADC counts (Grove rotary sensor on A0 / A1, 10-bit)
- * into its "real" roll and pitch (course §10.2): two straight lines through the points measured at -90, 0 and +90 deg,
- * 875 / 520 / 157 counts for roll, 153 / 530 / 880 for pitch. The pots themselves are offset and non-linear: the
- * error of this conversion against the gimbals' true angles is part of what the rig measures.
+ * into its "real" roll and pitch (course §10.2): one straight line through the sketch's two calibration points, roll
+ * -90 / +90 deg at 876 / 158 counts and pitch -90 / +90 deg at 161 / 885 (the rig's sketch, GBldN/IMU_Gyroscope
+ * platine_IMU.ino). The pots themselves are offset and non-linear (level reads about 520 / 530 counts, FACTS): the error
+ * of this line against the gimbals' true angles is part of what the rig measures. The sketch prints it with print(x, 0).
  */
 #ifndef IMUBENCH_RIG_POTS_H
 #define IMUBENCH_RIG_POTS_H
 
 static inline float rigPotRollDeg(int counts) {
-    return counts > 520 ? (float)(counts - 520) * (-90.0f / 355.0f) : (float)(520 - counts) * (90.0f / 363.0f);
+    return 90.0f * (2.0f * (float)counts - (float)(158 + 876)) / (float)(158 - 876);
 }
 
 static inline float rigPotPitchDeg(int counts) {
-    return counts < 530 ? (float)(counts - 530) * (90.0f / 377.0f) : (float)(counts - 530) * (90.0f / 350.0f);
+    return 90.0f * (2.0f * (float)counts - (float)(161 + 885)) / (float)(885 - 161);
 }
 
 #endif

@@ -137,14 +137,16 @@ TEST(OwnAngles, MadgwickPrintsTheLibrarysAngles) {
   EXPECT_NEAR(imuQuaternionToEuler(m->quaternion()).yaw, 0.0, 1e-4);
 }
 
-// The rig sketch's conversion: its measured points map onto -90, 0, +90 exactly.
+// The rig sketch's conversion: its two calibration points map onto -90 and +90, their midpoint onto 0.
 TEST(Potentiometers, TheSketchsConversionThroughItsPoints) {
-  EXPECT_FLOAT_EQ(rigPotRollDeg(875), -90.0f);
-  EXPECT_FLOAT_EQ(rigPotRollDeg(520), 0.0f);
-  EXPECT_FLOAT_EQ(rigPotRollDeg(157), 90.0f);
-  EXPECT_FLOAT_EQ(rigPotPitchDeg(153), -90.0f);
-  EXPECT_FLOAT_EQ(rigPotPitchDeg(530), 0.0f);
-  EXPECT_FLOAT_EQ(rigPotPitchDeg(880), 90.0f);
+  // The sketch's two calibration points (876 / 158 counts roll, 161 / 885 pitch) and the line between them.
+  EXPECT_FLOAT_EQ(rigPotRollDeg(876), -90.0f);
+  EXPECT_FLOAT_EQ(rigPotRollDeg(158), 90.0f);
+  EXPECT_FLOAT_EQ(rigPotRollDeg(517), 0.0f);
+  EXPECT_FLOAT_EQ(rigPotPitchDeg(161), -90.0f);
+  EXPECT_FLOAT_EQ(rigPotPitchDeg(885), 90.0f);
+  EXPECT_FLOAT_EQ(rigPotPitchDeg(523), 0.0f);
+
 }
 
 // Heading only where there is one: accelerometer-only estimators have no heading, yaw nor total error (null).
