@@ -623,19 +623,19 @@ std::vector<CourseTableData> CourseTables::tables(const SimStats& st, const std:
     t.id = "potentiometers";
     t.title = tr(l, "The potentiometers as the rig's \"real angle\" (§10.2)",
                  "Les potentiomètres, angle « réel » du banc (§10.2)");
-    t.header = {tr(l, "angle", "angle"), tr(l, "conversion (counts at −90°, 0°, +90°)", "conversion (points à −90°, 0°, +90°)"),
+    t.header = {tr(l, "angle", "angle"), tr(l, "conversion (counts at −90°, +90°)", "conversion (points à −90°, +90°)"),
                 tr(l, "mean error [°]", "erreur moyenne [°]"), tr(l, "RMS error [°]", "erreur RMS [°]"),
                 tr(l, "max abs. error [°]", "erreur max en valeur absolue [°]")};
     const char* names[2] = {"ROULIS (A0)", "TANGAGE (A1)"};
-    const char* points[2] = {"875 / 520 / 157", "153 / 530 / 880"};
+    const char* points[2] = {"876 / 158", "161 / 885"};
     for (int k = 0; k < 2; ++k)
       t.rows.push_back({TableCell::txt(names[k]), TableCell::txt(points[k]), TableCell::num(pot_sum_[k] / pot_n_, 2),
                         TableCell::num(std::sqrt(pot_sum2_[k] / pot_n_), 2), TableCell::num(pot_max_[k], 2)});
-    t.note = tr(l, "imu.csv's pot_roll_deg, pot_pitch_deg: the rig sketch's conversion (two straight lines through the "
-                   "three measured points, estimators/rig_pots.h) of every ADC reading, against the gimbals' true joint "
+    t.note = tr(l, "imu.csv's pot_roll_deg, pot_pitch_deg: the rig sketch's conversion (one straight line through "
+                   "its two calibration points, estimators/rig_pots.h) of every ADC reading, against the gimbals' true joint "
                    "angles at the same instant. The pots are offset and non-linear: the \"real angle\" has its own error.",
-                "Colonnes pot_roll_deg, pot_pitch_deg d'imu.csv : la conversion du programme du banc (deux droites "
-                "passant par les trois points mesurés, estimators/rig_pots.h) de chaque lecture du CAN, comparée aux "
+                "Colonnes pot_roll_deg, pot_pitch_deg d'imu.csv : la conversion du programme du banc (une droite "
+                "passant par ses deux points d'étalonnage, estimators/rig_pots.h) de chaque lecture du CAN, comparée aux "
                 "angles vrais des cardans au même instant. Les potentiomètres sont décalés et non linéaires : l'angle "
                 "« réel » a sa propre erreur.");
     out.push_back(t);
