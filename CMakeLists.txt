@@ -110,6 +110,7 @@ add_library(imubench_app STATIC
   app/outputs/replay_truth.cc
   app/outputs/score.cc
   app/outputs/metrics.cc
+  app/outputs/decimate.cc
   app/outputs/plots.cc
   app/outputs/report.cc
   app/outputs/batch.cc

@@ -755,7 +755,20 @@ void parseRoot(const Ctx& c, const YAML::Node& root, Scenario& s) {
       if (!n) return;
       if (!n.IsScalar() || !YAML::convert<bool>::decode(n, out)) fail(c, n, path, "expected true or false, got " + describe(n));
     };
-    boolean(o["plots"], "outputs.plots", s.plots);
+    if (o["plots"] && o["plots"].IsMap()) {  // key: outputs.plots.estimators (issue 15)
+      checkKeys(c, o["plots"], "outputs.plots", {"enabled", "estimators"});
+      boolean(o["plots"]["enabled"], "outputs.plots.enabled", s.plots);
+      if (const YAML::Node l = o["plots"]["estimators"]) {
+        if (!l.IsSequence()) fail(c, l, "outputs.plots.estimators", "expected a list of estimator names, got " + describe(l));
+        for (size_t i = 0; i < l.size(); ++i) {
+          const std::string n = asString(c, l[i], "outputs.plots.estimators." + std::to_string(i));
+          if (!findEstimator(n)) fail(c, l[i], "outputs.plots.estimators." + std::to_string(i), "unknown estimator '" + n + "'");
+          s.plot_estimators.push_back(n);
+        }
+      }
+    } else {
+      boolean(o["plots"], "outputs.plots", s.plots);
+    }
     boolean(o["report"], "outputs.report", s.report);
     if (o["lang"]) {
       const std::string l = asString(c, o["lang"], "outputs.lang");
@@ -1226,7 +1239,12 @@ std::string toYaml(const Scenario& s) {
   }
   e << YAML::EndMap;
   e << YAML::Key << "outputs" << YAML::Value << YAML::BeginMap << YAML::Key << "truth_every" << YAML::Value
-    << s.truth_every << YAML::Key << "lang" << YAML::Value << langName(s.lang) << YAML::Key << "plots" << YAML::Value << s.plots << YAML::Key << "report" << YAML::Value << s.report;
+    << s.truth_every << YAML::Key << "lang" << YAML::Value << langName(s.lang) << YAML::Key << "plots" << YAML::Value;
+  if (s.plot_estimators.empty()) e << s.plots;
+  else  // key: outputs.plots.estimators (issue 15)
+    e << YAML::Flow << YAML::BeginMap << YAML::Key << "enabled" << YAML::Value
+      << s.plots << YAML::Key << "estimators" << YAML::Value << s.plot_estimators << YAML::EndMap;
+  e << YAML::Key << "report" << YAML::Value << s.report;
   e << YAML::Key << "video" << YAML::Value << YAML::Flow << YAML::BeginMap;
   e << YAML::Key << "enabled" << YAML::Value << s.video.enabled << YAML::Key << "width" << YAML::Value << s.video.width
     << YAML::Key << "height" << YAML::Value << s.video.height << YAML::Key << "fps" << YAML::Value << s.video.fps

@@ -80,6 +80,7 @@ struct Scenario {
   Lang lang = Lang::en;  // outputs.lang; when the file and --set do not say: langFromEnvironment()
   bool lang_given = false;
   bool plots = true;    // angles.png, errors.png, raw.png (and allan.png for static scenarios), via gnuplot
+  std::vector<std::string> plot_estimators;  // key: outputs.plots.estimators (issue 15): the plotted ones (empty: all)
   bool report = true;   // report.md
   struct Video {
     bool enabled = true;

@@ -1,40 +1,30 @@
 #include "app/outputs/plots.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 
+#include "app/util/lang.h"
 #include "app/util/process.h"
-#include "sensors/allan.h"
 
 namespace imubench {
 
-bool writeAllanCsv(const std::string& imu_csv, double odr_hz, const std::string& out_csv) {
-  std::ifstream in(imu_csv);
-  std::string line;
-  if (!std::getline(in, line)) return false;
-  std::vector<double> v[6];
-  while (std::getline(in, line)) {
-    std::stringstream ss(line);
-    std::string f;
-    int col = 0;
-    while (std::getline(ss, f, ',')) {
-      if (col >= 8 && col <= 13) v[col - 8].push_back(std::stod(f));  // gx_dps .. az_g
-      ++col;
-    }
-  }
-  const double T = v[0].size() / odr_hz;
-  if (T < 20) return false;
+bool writeAllanCsv(const PlotSeries& series, double odr_hz, const std::string& out_csv) {
+  if (!series.allan || odr_hz <= 0 || series.allan->samples() / odr_hz < 20) return false;
+  const auto points = series.allan->result(odr_hz);
+  if (points.empty()) return false;
   std::ofstream out(out_csv);
   out << "tau_s,gyro_x_dps,gyro_y_dps,gyro_z_dps,acc_x_g,acc_y_g,acc_z_g\n";
-  for (double tau = 4.0 / odr_hz; tau <= T / 9; tau *= std::pow(10.0, 0.1)) {
+  for (const auto& p : points) {
     char buf[64];
-    std::snprintf(buf, sizeof(buf), "%.6g", tau);
+    std::snprintf(buf, sizeof(buf), "%.6g", static_cast<double>(p.m) / odr_hz);
     out << buf;
-    for (int k = 0; k < 6; ++k) {
-      std::snprintf(buf, sizeof(buf), ",%.6g", allanDeviation(v[k], odr_hz, tau));
+    for (double v : p.adev) {
+      std::snprintf(buf, sizeof(buf), ",%.6g", v);
       out << buf;
     }
     out << "\n";
@@ -76,93 +66,344 @@ bool runGnuplot(const std::string& dir, const std::string& script, std::string& 
   return false;
 }
 
-PlotResult drawPlots(const std::string& dir, const Scenario& s, const PlotInputs& in) {
+int estimatorFamily(const std::string& name) {
+  if (name == "accel_tilt" || name == "quat_acc") return 0;
+  if (name == "gyro_naive" || name == "gyro_euler" || name == "quat_gyro") return 1;
+  return 2;
+}
+
+std::string estimatorColour(const std::string& name) {
+  // One colour per catalogue estimator, far apart in hue and lightness (the truth is black).
+  static const std::map<std::string, std::string> colours = {
+      {"accel_tilt", "#d62728"}, {"quat_acc", "#1f77b4"},     {"gyro_naive", "#ff7f0e"}, {"gyro_euler", "#2ca02c"},
+      {"quat_gyro", "#9467bd"},  {"complementary", "#1f77b4"}, {"rig_blend", "#ff7f0e"},  {"madgwick", "#2ca02c"},
+      {"mahony", "#d62728"},     {"kalman", "#9467bd"},       {"adaptive", "#8c564b"},   {"vqf", "#e377c2"}};
+  const auto it = colours.find(name);
+  return it == colours.end() ? "#7f7f7f" : it->second;
+}
+
+namespace {
+
+// gnuplot dash types: solid, long dashes, dash-dot, short dashes, dash-dot-dot.
+const char* kDashes[] = {"1", "(12,6)", "(12,5,3,5)", "(5,4)", "(12,4,3,4,3,4)"};
+
+struct Curve {
+  const DecimatedSeries* s;
+  std::string title;
+  std::string style;  // "lc rgb '#..' dt .. lw .."
+};
+
+// One plot's script: its data as one datablock ($D, a series an index), its panels after.
+class Script {
+ public:
+  int put(const DecimatedSeries& s, double floor) {
+    const auto key = std::make_pair(&s, floor);
+    const auto it = index_.find(key);
+    if (it != index_.end()) return it->second;
+    if (blocks_ > 0) data_ << "\n\n";
+    bool blank = true;  // never two blank lines in a row: that would start the next index
+    char buf[64];
+    for (int c = 0; c < s.columns(); ++c) {
+      float a, b;
+      if (!s.points(c, a, b)) continue;
+      if (std::isnan(a)) {
+        if (!blank) data_ << "\n";
+        blank = true;
+        continue;
+      }
+      std::snprintf(buf, sizeof(buf), "%.7g %.6g\n%.7g %.6g\n", s.columnTime(c, 0), std::max<double>(a, floor),
+                    s.columnTime(c, 1), std::max<double>(b, floor));
+      data_ << buf;
+      blank = false;
+    }
+    index_[key] = blocks_;
+    return blocks_++;
+  }
+  std::string data() const { return "$D << EOD\n" + data_.str() + "EOD\n"; }
+
+ private:
+  std::ostringstream data_;
+  std::map<std::pair<const DecimatedSeries*, double>, int> index_;
+  int blocks_ = 0;
+};
+
+struct PanelOptions {
+  bool log = false;
+  double min_span = 1;                       // the y range spans at least this (linear plots)
+  std::vector<std::pair<double, std::string>> hlines;  // horizontal lines: value, style and title
+  std::vector<std::string> extra;            // more plot elements (their data defined before the panel)
+};
+
+// One panel: its y range from its curves' data with a 6 % margin above and below (never a curve on the border).
+void panel(std::ostream& g, Script& sc, const std::vector<Curve>& curves, const std::string& title,
+           const std::string& ylabel, const PanelOptions& o = {}) {
+  const double floor = o.log ? 1e-4 : -INFINITY;
+  double lo = INFINITY, hi = -INFINITY;
+  for (const Curve& c : curves) {
+    double a, b;
+    if (!c.s->range(a, b)) continue;
+    lo = std::min(lo, std::max(a, floor));
+    hi = std::max(hi, std::max(b, floor));
+  }
+  for (const auto& h : o.hlines) {
+    lo = std::min(lo, h.first);
+    hi = std::max(hi, h.first);
+  }
+  g << "set title " << gnuplotQuoted(title) << "\nset ylabel " << gnuplotQuoted(ylabel) << "\n";
+  if (!(lo <= hi)) {  // nothing to draw: an empty frame with a word
+    g << "unset logscale y\nset yrange [-1:1]\nset label 1 'no data' at graph 0.5, 0.5 center\nplot NaN notitle\n"
+         "unset label 1\n";
+    return;
+  }
+  if (o.log) {
+    double l = std::log10(lo), h = std::log10(hi);
+    if (h - l < 1) l = h - 1;
+    const double m = 0.06 * (h - l);
+    g << "set logscale y\nset format y '%g'\nset yrange [" << std::pow(10, l - m) << ":" << std::pow(10, h + m) << "]\n";
+  } else {
+    if (hi - lo < o.min_span) {
+      const double mid = 0.5 * (lo + hi);
+      lo = mid - 0.5 * o.min_span;
+      hi = mid + 0.5 * o.min_span;
+    }
+    const double m = 0.06 * (hi - lo);
+    g << "unset logscale y\nset format y '%g'\nset yrange [" << lo - m << ":" << hi + m << "]\n";
+  }
+  g << "plot ";
+  bool first = true;
+  for (const Curve& c : curves) {
+    double a, b;
+    if (!c.s->range(a, b)) continue;
+    g << (first ? "" : ", ") << "$D index " << sc.put(*c.s, floor) << " using 1:2 with lines " << c.style << " title "
+      << gnuplotQuoted(c.title);
+    first = false;
+  }
+  for (const auto& h : o.hlines) {
+    g << (first ? "" : ", ") << h.first << " with lines " << h.second;
+    first = false;
+  }
+  for (const auto& x : o.extra) {
+    g << (first ? "" : ", ") << x;
+    first = false;
+  }
+  g << "\n";
+}
+
+std::string style(const std::string& colour, int dash, double width = 1.5) {
+  char b[96];
+  std::snprintf(b, sizeof(b), "lc rgb '%s' dt %s lw %.1f", colour.c_str(), kDashes[dash % 5], width);
+  return b;
+}
+
+const char* kTruthStyle = "lc rgb 'black' dt (6,4) lw 2.2";
+
+}  // namespace
+
+PlotResult drawPlots(const std::string& dir, const Scenario& s, const PlotSeries& ps, const SimStats& st, bool allan) {
   PlotResult res;
-  if (in.truth_rows < 2) {
-    res.warnings.push_back("no plots: the run has " + std::to_string(in.truth_rows) +
+  const Lang L = s.lang;
+  if (ps.truth_rows < 2) {
+    res.warnings.push_back("no plots: the run has " + std::to_string(ps.truth_rows) +
                            " truth row(s) and a plot needs two (duration_s shorter than two physics steps)");
     return res;
   }
-  const bool has_estimates = in.estimate_rows >= 2, has_imu = in.imu_rows >= 2;
+  const bool has_estimates = ps.estimate_rows >= 2, has_imu = ps.imu_rows >= 2;
+  // The plotted estimators by family, each with its dash within its family.
+  const char* family_name[3] = {tr(L, "accelerometer only", "accéléromètre seul"),
+                                tr(L, "gyroscope only", "gyromètre seul"), tr(L, "fusion", "fusion")};
+  std::vector<std::vector<const PlotSeries::Estimator*>> families(3);
+  if (has_estimates)
+    for (const auto& e : ps.estimators) families[static_cast<size_t>(estimatorFamily(e.name))].push_back(&e);
+  std::vector<int> shown;  // the families with an estimator
+  for (int f = 0; f < 3; ++f)
+    if (!families[static_cast<size_t>(f)].empty()) shown.push_back(f);
+  auto estStyle = [&](const PlotSeries::Estimator* e) {
+    const auto& fam = families[static_cast<size_t>(estimatorFamily(e->name))];
+    const int dash = static_cast<int>(std::find(fam.begin(), fam.end(), e) - fam.begin());
+    return style(estimatorColour(e->name), dash);
+  };
+  std::ostringstream pre;
+  pre << "set encoding utf8\nset grid\nset key outside right top\nset xlabel " << gnuplotQuoted(tr(L, "time [s]", "temps [s]"))
+      << "\nset xrange [0:" << s.duration_s << "]\nset lmargin 11\nset rmargin 22\n";
+  const std::string preamble = pre.str();
   std::vector<std::pair<std::string, std::string>> plots;  // PNG, its script after the preamble
-  std::ostringstream g;
-  g << "set datafile separator ','\nset terminal pngcairo size 1400,1000 font 'DejaVu Sans,10' noenhanced\n"
-    << "set grid\nset key outside right top\nset xlabel 't [s]'\n";
-  // Eleven distinguishable colours for the estimators; the truth is black.
-  const char* colours[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b",
-                           "#e377c2", "#7f7f7f", "#bcbd22", "#17becf", "#0000aa", "#aa5500"};
-  for (int i = 0; i < 12; ++i) g << "set linetype " << i + 1 << " lc rgb '" << colours[i] << "' lw 1.5\n";
-  // Pitch and yaw are +-180 deg in the course convention (roll +-90). Yaw is drawn unwrapped, each curve from its own
-  // start (a turn through 180 deg would otherwise show 360 deg jumps at slightly different instants); pitch only passes
-  // +-180 upside down, where the Euler angles also flip by 180 deg near gimbal lock, so it keeps its range and the line
-  // is broken where it wraps instead of drawn across the plot. A step of more than 270 deg between two samples is a wrap;
-  // the 180 deg flips stay visible as what they are. A curve restarts when time goes back (the plot's next curve).
-  g << "tprev = 1e30; prev = 0; k = 0\n"
-    << "wrapped(t, y) = (t <= tprev ? (k = 0, prev = y) : 0, tprev = t, d = y - prev, prev = y, "
-    << "d > 270 ? -360 : (d < -270 ? 360 : 0))\n"
-    << "unwrap(t, y) = (w = wrapped(t, y), k = k + w, y + k)\n"
-    << "gap(t, y) = (wrapped(t, y) != 0 ? NaN : y)\n";
-  const std::string preamble = g.str();
-  g.str("");
-  const char* angle[3] = {"roll", "pitch", "yaw"};
-  const int truth_col[3] = {6, 7, 8};
-  // angles.png
-  g << "set output 'angles.png'\nset multiplot layout 3,1 title '" << s.name
-    << ": angles, course convention (R = Rz(yaw) Rx(roll) Ry(pitch))'\n";
-  for (int a = 0; a < 3; ++a) {
-    auto column = [&](int c) {
-      const std::string n = std::to_string(c);
-      return a == 2 ? "(unwrap($1, $" + n + "))" : a == 1 ? "(gap($1, $" + n + "))" : n;
-    };
-    g << "set ylabel '" << angle[a] << (a == 2 ? ", unwrapped" : "") << " [deg]'\nplot ";
-    for (size_t e = 0; has_estimates && e < s.estimators.size(); ++e)
-      g << "'estimates.csv' using 1:" << column(static_cast<int>(2 + 7 * e + 4 + a)) << " with lines lt " << e + 1
-        << " title '" << s.estimators[e].name << "', ";
-    g << "'truth.csv' every " << std::max(1, 10 / s.truth_every) << " using 1:" << column(truth_col[a])
-      << " with lines lw 2.5 dt 2 lc rgb 'black' title 'truth'\n";
+  auto terminal = [](int w, int h, const std::string& file) {
+    return "set terminal pngcairo size " + std::to_string(w) + "," + std::to_string(h) +
+           " font 'DejaVu Sans,10' noenhanced\nset output '" + file + "'\n";
+  };
+  const char* angle_name[3] = {tr(L, "roll", "ROULIS"), tr(L, "pitch", "TANGAGE"), tr(L, "yaw", "LACET")};
+  const int ncol = std::max<int>(1, static_cast<int>(shown.size()));
+  // angles.png: a row per angle, a column per family.
+  {
+    Script sc;
+    std::ostringstream g;
+    g << terminal(std::min(700 + 500 * ncol, 2000), 1100, "angles.png") << "set multiplot layout 3," << ncol
+      << " title " << gnuplotQuoted(s.name + ": " + tr(L, "angles, course convention (R = Rz(yaw) Rx(roll) Ry(pitch))",
+                                                            "angles, convention du cours (R = Rz(lacet) Rx(roulis) Ry(tangage))"))
+      << "\n";
+    for (int a = 0; a < 3; ++a)
+      for (int c = 0; c < ncol; ++c) {
+        std::vector<Curve> curves;
+        std::string title = angle_name[a];
+        if (!shown.empty()) {
+          bool any = false;
+          for (const auto* e : families[static_cast<size_t>(shown[static_cast<size_t>(c)])])
+            if (a != 2 || e->has_heading) {  // gravity alone gives no yaw: not drawn as if it were one
+              curves.push_back({&e->angle[static_cast<size_t>(a)].series(), e->name, estStyle(e)});
+              any = true;
+            }
+          if (shown.size() > 1) title += std::string(" — ") + family_name[shown[static_cast<size_t>(c)]];
+          if (!any)
+            title += tr(L, " (no heading: gravity alone says nothing about yaw)",
+                        " (pas de cap : la gravité seule ne dit rien du lacet)");
+        }
+        curves.push_back({&ps.truth_angle[static_cast<size_t>(a)].series(), tr(L, "truth", "vérité"), kTruthStyle});
+        std::string yl = std::string(angle_name[a]) + (a == 2 ? tr(L, ", unwrapped [°]", ", déroulé [°]") : " [°]");
+        panel(g, sc, curves, title, yl, {false, 2.0, {}, {}});
+      }
+    g << "unset multiplot\n";
+    plots.emplace_back("angles.png", sc.data() + g.str());
   }
-  g << "unset multiplot\n";
-  plots.emplace_back("angles.png", g.str());
-  // errors.png
+  // errors.png: tilt per family (log); heading (wrapped) per family with a heading.
   if (has_estimates) {
-  g.str("");
-  g << "set output 'errors.png'\nset multiplot layout 2,1 title '" << s.name << ": errors against the truth'\n";
-  g << "set ylabel 'tilt error [deg]'\nset logscale y\nset yrange [0.001:*]\nplot ";
-  for (size_t e = 0; e < s.estimators.size(); ++e)
-    g << (e ? ", " : "") << "'errors.csv' using 1:($" << 2 + 2 * e << "+1e-6) with lines title '" << s.estimators[e].name << "'";
-  // Heading errors are +-180 deg: one near 180 (accel_tilt, which has no heading, after a half turn) flips sign from
-  // sample to sample, so they are unwrapped like yaw (unwrap() is defined in the preamble).
-  g << "\nunset logscale y\nset yrange [*:*]\nset ylabel 'heading error, unwrapped [deg]'\nplot ";
-  for (size_t e = 0; e < s.estimators.size(); ++e)
-    g << (e ? ", " : "") << "'errors.csv' using 1:(unwrap($1, $" << 3 + 2 * e << ")) with lines title '"
-      << s.estimators[e].name << "'";
-  g << "\nunset multiplot\n";
-  plots.emplace_back("errors.png", g.str());
+    Script sc;
+    std::ostringstream g;
+    g << terminal(std::min(700 + 500 * ncol, 2000), 900, "errors.png") << "set multiplot layout 2," << ncol << " title "
+      << gnuplotQuoted(s.name + ": " + tr(L, "errors against the truth", "erreurs par rapport à la vérité")) << "\n";
+    for (int c = 0; c < ncol; ++c) {
+      const int f = shown[static_cast<size_t>(c)];
+      std::vector<Curve> curves;
+      for (const auto* e : families[static_cast<size_t>(f)]) curves.push_back({&e->tilt_err, e->name, estStyle(e)});
+      panel(g, sc, curves, std::string(tr(L, "tilt error", "erreur d'inclinaison")) + (ncol > 1 ? std::string(" — ") + family_name[f] : ""),
+            tr(L, "tilt error [°]", "erreur d'inclinaison [°]"), {true, 1, {}, {}});
+    }
+    for (int c = 0; c < ncol; ++c) {
+      const int f = shown[static_cast<size_t>(c)];
+      std::vector<Curve> curves;
+      for (const auto* e : families[static_cast<size_t>(f)])
+        if (e->has_heading) curves.push_back({&e->heading_err.series(), e->name, estStyle(e)});
+      if (curves.empty()) {  // gravity alone gives no heading: said, not drawn
+        g << "set title " << gnuplotQuoted(tr(L, "heading error", "erreur de cap")) << "\nunset logscale y\nset yrange [-1:1]\n"
+          << "set ylabel " << gnuplotQuoted(tr(L, "heading error [°]", "erreur de cap [°]")) << "\n"
+          << "set label 1 " << gnuplotQuoted(tr(L, "no heading: gravity alone says nothing about it",
+                                                "pas de cap : la gravité seule n'en dit rien"))
+          << " at graph 0.5, 0.5 center\nplot NaN notitle\nunset label 1\n";
+        continue;
+      }
+      panel(g, sc, curves, std::string(tr(L, "heading error", "erreur de cap")) + (ncol > 1 ? std::string(" — ") + family_name[f] : ""),
+            tr(L, "heading error [°]", "erreur de cap [°]"), {false, 2.0, {}, {}});
+    }
+    g << "unset multiplot\n";
+    plots.emplace_back("errors.png", sc.data() + g.str());
   }
-  // raw.png
   if (has_imu) {
-  g.str("");
-  g << "set output 'raw.png'\nset multiplot layout 2,1 title '" << s.name
-    << ": raw register values (int16) as the firmware read them'\n";
-  g << "set ylabel 'gyro [LSB]  (+-" << in.gyro_fs_dps << " dps)'\nplot 'imu.csv' using 1:2 with lines title 'raw gx', '' using 1:3 "
-    << "with lines title 'raw gy', '' using 1:4 with lines title 'raw gz', 32767 with lines dt 2 lc rgb 'red' title "
-    << "'int16 limits', -32768 with lines dt 2 lc rgb 'red' notitle\n";
-  g << "set ylabel 'accel [LSB]  (+-" << in.accel_fs_g << " g)'\nplot 'imu.csv' using 1:5 with lines title 'raw ax', '' using 1:6 "
-    << "with lines title 'raw ay', '' using 1:7 with lines title 'raw az', 32767 with lines dt 2 lc rgb 'red' title "
-    << "'int16 limits', -32768 with lines dt 2 lc rgb 'red' notitle\nunset multiplot\n";
-  plots.emplace_back("raw.png", g.str());
+    // raw.png: scaled to the data; the int16 limits only when a value comes within a quarter of them.
+    Script sc;
+    std::ostringstream g;
+    g << terminal(1400, 900, "raw.png") << "set multiplot layout 2,1 title "
+      << gnuplotQuoted(s.name + ": " + tr(L, "raw register values (int16) as the firmware read them",
+                                         "valeurs brutes des registres (int16) lues par le firmware"))
+      << "\n";
+    const char* axis_colour[3] = {"#d62728", "#2ca02c", "#1f77b4"};
+    for (int sensor = 0; sensor < 2; ++sensor) {
+      std::vector<Curve> curves;
+      int peak = 0;
+      for (int k = 0; k < 3; ++k) {
+        const size_t i = static_cast<size_t>(3 * sensor + k);
+        curves.push_back({&ps.raw[i], std::string("raw ") + (sensor ? "a" : "g") + "xyz"[k], style(axis_colour[k], 0, 1.2)});
+        peak = std::max({peak, std::abs(static_cast<int>(ps.raw_min[i])), std::abs(static_cast<int>(ps.raw_max[i]))});
+      }
+      PanelOptions o{false, 20, {}, {}};
+      if (peak > 24576) {
+        o.hlines.push_back({32767, "dt 2 lc rgb 'red' title 'int16 limits'"});
+        o.hlines.push_back({-32768, "dt 2 lc rgb 'red' notitle"});
+      }
+      char yl[128];
+      if (sensor == 0)
+        std::snprintf(yl, sizeof(yl), "%s [LSB]  (±%g °/s)", tr(L, "gyroscope", "gyromètre"), st.gyro_fs_dps);
+      else
+        std::snprintf(yl, sizeof(yl), "%s [LSB]  (±%g g)", tr(L, "accelerometer", "accéléromètre"), st.accel_fs_g);
+      panel(g, sc, curves, sensor ? tr(L, "accelerometer", "accéléromètre") : tr(L, "gyroscope", "gyromètre"), yl, o);
+    }
+    g << "unset multiplot\n";
+    plots.emplace_back("raw.png", sc.data() + g.str());
+    // rates.png: the gyro in °/s per axis, the true rate, the segment means after calibration.
+    Script rs;
+    std::ostringstream r;
+    r << terminal(1400, 1100, "rates.png") << "set rmargin " << (L == Lang::fr ? 38 : 33) << "\nset multiplot layout 3,1 title "
+      << gnuplotQuoted(s.name + ": " + tr(L, "angular rate: the gyroscope as the driver converted it, and the truth",
+                                         "vitesse angulaire : le gyromètre converti par le driver, et la vérité"))
+      << "\n";
+    const bool calibrated = s.calibration_samples > 0 && st.calibration_end_s >= 0;
+    for (int k = 0; k < 3; ++k) {
+      std::vector<Curve> curves = {
+          {&ps.conv[static_cast<size_t>(k)], tr(L, "gyroscope (uncalibrated)", "gyromètre (non étalonné)"),
+           style(axis_colour[k], 0, 1.2)},
+          {&ps.truth_rate[static_cast<size_t>(k)], tr(L, "truth", "vérité"), kTruthStyle}};
+      // The segment means: a short horizontal line over each segment of at least 1 s, after the firmware's offset.
+      std::ostringstream means;
+      const double off = calibrated ? st.offsets_lsb[k] * ps.gyro_dps_per_lsb : 0.0;
+      for (const auto& sg : ps.segments)
+        if (sg.n > 0 && sg.t1 - sg.t0 >= 1) {
+          char b[128];
+          const double mean = sg.sum[k] / static_cast<double>(sg.n) - off;
+          std::snprintf(b, sizeof(b), "%.6g %.6g\n%.6g %.6g\n\n", sg.t0, mean, sg.t1, mean);
+          means << b;
+        }
+      char yl[64];
+      std::snprintf(yl, sizeof(yl), "%s%c [°/s]", tr(L, "rate ", "vitesse "), "xyz"[k]);
+      PanelOptions o{false, 2.0, {}, {}};
+      if (!means.str().empty()) {
+        r << "$M" << k << " << EOD\n" << means.str() << "EOD\n";
+        o.extra.push_back("$M" + std::to_string(k) + " using 1:2 with lines lc rgb '#555555' lw 3.5 title " +
+                          gnuplotQuoted(calibrated ? tr(L, "segment mean (calibrated)", "moyenne du segment (étalonnée)")
+                                                   : tr(L, "segment mean", "moyenne du segment")));
+      }
+      panel(r, rs, curves, std::string(tr(L, "gyroscope ", "gyromètre ")) + "xyz"[k], yl, o);
+    }
+    r << "unset multiplot\n";
+    plots.emplace_back("rates.png", rs.data() + r.str());
   }
-  if (in.allan) {
-    g.str("");
+  // quaternion.png
+  {
+    Script sc;
+    std::ostringstream g;
+    g << terminal(std::min(700 + 500 * ncol, 2000), 1300, "quaternion.png") << "set multiplot layout 4," << ncol << " title "
+      << gnuplotQuoted(s.name + ": " + tr(L, "attitude quaternion (body to world, w >= 0)",
+                                         "quaternion d'attitude (corps vers monde, w >= 0)"))
+      << "\n";
+    const char* comp[4] = {"w", "x", "y", "z"};
+    for (int k = 0; k < 4; ++k)
+      for (int c = 0; c < ncol; ++c) {
+        std::vector<Curve> curves;
+        std::string title = std::string("q_") + comp[k];
+        if (!shown.empty()) {
+          for (const auto* e : families[static_cast<size_t>(shown[static_cast<size_t>(c)])])
+            curves.push_back({&e->q[static_cast<size_t>(k)], e->name, estStyle(e)});
+          if (shown.size() > 1) title += std::string(" — ") + family_name[shown[static_cast<size_t>(c)]];
+        }
+        curves.push_back({&ps.truth_q[static_cast<size_t>(k)], tr(L, "truth", "vérité"), kTruthStyle});
+        panel(g, sc, curves, title, std::string("q_") + comp[k], {false, 0.05, {}, {}});
+      }
+    g << "unset multiplot\n";
+    plots.emplace_back("quaternion.png", sc.data() + g.str());
+  }
+  if (allan) {
+    std::ostringstream g;
     const double ng = s.chipError("gyro_noise_dps_rthz"), na = s.chipError("accel_noise_g_rthz");
-    g << "set output 'allan.png'\nset multiplot layout 1,2 title '" << s.name
-      << ": Allan deviation (overlapping) with the datasheet noise density N / sqrt(tau)'\nset logscale xy\n"
-      << "set xlabel 'tau [s]'\nset format y '%g'\nset ylabel 'gyro [dps]'\nplot 'allan.csv' using 1:2 with linespoints "
-      << "title 'x', '' using 1:3 with linespoints title 'y', '' using 1:4 with linespoints title 'z', " << ng
-      << "/sqrt(x) with lines dt 2 lw 2 lc rgb 'black' title 'datasheet " << ng * 1000 << " mdps/sqrt(Hz)'\n"
-      << "set ylabel 'accel [g]'\nplot 'allan.csv' using 1:5 with linespoints title 'x', '' using 1:6 with linespoints "
-      << "title 'y', '' using 1:7 with linespoints title 'z', " << na << "/sqrt(x) with lines dt 2 lw 2 lc rgb 'black' "
-      << "title 'datasheet " << na * 1e6 << " ug/sqrt(Hz)'\nunset multiplot\n";
+    g << terminal(1400, 700, "allan.png") << "set datafile separator ','\nset multiplot layout 1,2 title "
+      << gnuplotQuoted(s.name + ": " + tr(L, "Allan deviation (overlapping) with the datasheet noise density N / sqrt(tau)",
+                                         "écart-type d'Allan (recouvrant) et densité de bruit de la fiche technique N / sqrt(tau)"))
+      << "\nset logscale xy\nset xrange [*:*]\nset xlabel 'tau [s]'\nset format y '%g'\nset offsets 0, 0, graph 0.06, graph 0.06\n"
+      << "set ylabel " << gnuplotQuoted(tr(L, "gyroscope [°/s]", "gyromètre [°/s]"))
+      << "\nplot 'allan.csv' using 1:2 with linespoints title 'x', '' using 1:3 with linespoints title 'y', '' using 1:4 "
+      << "with linespoints title 'z', " << ng << "/sqrt(x) with lines dt 2 lw 2 lc rgb 'black' title "
+      << gnuplotQuoted(tr(L, "datasheet ", "fiche technique ") + std::to_string(ng * 1000).substr(0, 5) + " mdps/sqrt(Hz)")
+      << "\nset ylabel " << gnuplotQuoted(tr(L, "accelerometer [g]", "accéléromètre [g]"))
+      << "\nplot 'allan.csv' using 1:5 with linespoints title 'x', '' using 1:6 with linespoints title 'y', '' using 1:7 "
+      << "with linespoints title 'z', " << na << "/sqrt(x) with lines dt 2 lw 2 lc rgb 'black' title "
+      << gnuplotQuoted(tr(L, "datasheet ", "fiche technique ") + std::to_string(na * 1e6).substr(0, 5) + " ug/sqrt(Hz)")
+      << "\nunset multiplot\n";
     plots.emplace_back("allan.png", g.str());
   }
   // One gnuplot per PNG, its script on stdin: a plot gnuplot cannot draw is a warning; the other plots and the run stay.

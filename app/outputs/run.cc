@@ -5,6 +5,7 @@
 #include <ctime>
 #include <fstream>
 
+#include "app/outputs/decimate.h"
 #include "app/outputs/metrics.h"
 #include "app/outputs/plots.h"
 #include "app/outputs/report.h"
@@ -46,14 +47,11 @@ void checkAgainstModel(const Scenario& s, bool video) {
                       " has no camera '" + s.video.camera + "' (cameras: " + names + "free; or outputs.video.track)");
 }
 
-// plots/ (and allan.csv when the whole run is at rest): the warnings go into the stats, after metrics.json.
-void drawRunPlots(const RunDir& dir, const Scenario& s, size_t imu_rows, size_t truth_rows, size_t estimate_rows,
-                  ReportExtras& extras, SimStats& stats) {
-  bool is_static = true;
-  for (const auto& seg : s.motion) is_static &= seg.kind == "hold";
-  extras.has_allan = is_static && imu_rows > 0 && writeAllanCsv(dir.file("imu.csv"), stats.odr_xl_hz, dir.file("allan.csv"));
-  PlotResult pr = drawPlots(dir.file(""), s, {extras.has_allan, stats.gyro_fs_dps, stats.accel_fs_g, truth_rows,
-                                              estimate_rows, imu_rows});
+// The PNGs (and allan.csv when the whole run is at rest), from the series kept in memory: the warnings go into the
+// stats, after metrics.json.
+void drawRunPlots(const RunDir& dir, const Scenario& s, const PlotSeries& series, ReportExtras& extras, SimStats& stats) {
+  extras.has_allan = writeAllanCsv(series, stats.odr_xl_hz, dir.file("allan.csv"));
+  PlotResult pr = drawPlots(dir.file(""), s, series, stats, extras.has_allan);
   extras.plots = pr.files;
   stats.warnings.insert(stats.warnings.end(), pr.warnings.begin(), pr.warnings.end());
 }
@@ -71,23 +69,29 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& o) {
   EstimatesCsv estimates(dir.file("estimates.csv"), s.estimators);
   ErrorsCsv errors(dir.file("errors.csv"), s.estimators);
   CourseTable table(s);
+  PlotSeries series(s);  // every plotted series, decimated in memory (the PNGs and report.html are drawn from it)
   VideoRecorder video(s, dir.file("video.mp4"));
   // Without ffmpeg the run is made without its video (a warning), not thrown away at its first frame.
   const bool ffmpeg = !(s.video.enabled && o.video) || inPath("ffmpeg");
   const bool with_video = s.video.enabled && o.video && ffmpeg;
 
   SimHooks hooks;
-  hooks.truth = [&](const TruthSample& t) { truth.add(t); };
+  hooks.truth = [&](const TruthSample& t) {
+    truth.add(t);
+    series.addTruth(t);
+  };
   hooks.imu = [&](const ImuRow& r) {
     video.onImu(r);
     table.addImu(r);
     imu.add(r);
+    series.addImu(r);
   };
   hooks.estimate = [&](const EstimateRow& r) {
     video.onEstimate(r);
     estimates.add(r);
     errors.add(r);
     table.addEstimate(r);
+    series.addEstimate(r);
   };
   hooks.lcd = [&](const std::string& text) { video.onLcd(text); };
   if (with_video) {
@@ -111,7 +115,7 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& o) {
   writeText(dir.file("metrics.json"), metricsJson(s, res.metrics, res.stats.warnings));
   ReportExtras extras;
   extras.has_video = res.video_frames > 0;
-  if (s.plots) drawRunPlots(dir, s, imu.rows(), truth.rows(), estimates.rows(), extras, res.stats);
+  if (s.plots) drawRunPlots(dir, s, series, extras, res.stats);
   table.fill(extras);
   if (s.report) writeText(dir.file("report.md"), reportMarkdown(s, res.stats, res.metrics, extras) + pilReport(res.stats));
   res.truth_rows = truth.rows();
