@@ -113,6 +113,7 @@ add_library(imubench_app STATIC
   app/outputs/decimate.cc
   app/outputs/plots.cc
   app/outputs/report.cc
+  app/outputs/report_html.cc
   app/outputs/batch.cc
   app/outputs/simreal.cc
   app/outputs/sinks.cc

@@ -30,3 +30,7 @@ add_test(NAME bad_inputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bad_input_test
 # README "Layout": app/'s includes point one way (cli -> outputs -> pipeline -> config -> sim/sensors/estimators).
 add_test(NAME layout COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layout_check.sh ${PROJECT_SOURCE_DIR})
 add_subdirectory(fuzz)
+# report.html in headless Chromium (skipped, exit 77, when none is installed); the screenshot stays in report_html/.
+add_test(NAME report_html COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report_html_test.sh $<TARGET_FILE:imubench> ${PROJECT_SOURCE_DIR}
+         ${CMAKE_CURRENT_BINARY_DIR}/report_html)
+set_tests_properties(report_html PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)

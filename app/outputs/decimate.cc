@@ -142,8 +142,17 @@ std::vector<AllanAccumulator::Point> AllanAccumulator::result(double fs_hz) cons
 
 bool estimatorHasHeading(const std::string& name) { return name != "accel_tilt" && name != "quat_acc"; }
 
-PlotSeries::PlotSeries(const Scenario& s, int cols) : duration_s(s.duration_s), columns(cols) {
+namespace {
+int columnsFor(const Scenario& s, int cols) {
+  if (cols > 0) return cols;
+  const double passes = s.duration_s * s.loop_hz / 2;
+  return passes >= PlotSeries::kColumns ? PlotSeries::kColumns : std::max(100, static_cast<int>(passes));
+}
+}  // namespace
+
+PlotSeries::PlotSeries(const Scenario& s, int c) : duration_s(s.duration_s), columns(columnsFor(s, c)) {
   const double d = s.duration_s;
+  const int cols = columns;
   for (int a = 0; a < 3; ++a) truth_angle.emplace_back(d, cols, a == 2);
   for (int k = 0; k < 4; ++k) truth_q.emplace_back(d, cols);
   for (int k = 0; k < 3; ++k) truth_rate.emplace_back(d, cols);

@@ -97,7 +97,8 @@ class AllanAccumulator {
 class PlotSeries {
  public:
   static constexpr int kColumns = 1000;  // two points a column: 2000 points per curve
-  PlotSeries(const Scenario& s, int columns = kColumns);
+  // columns <= 0: kColumns, fewer for a short run (about two firmware loop passes a column, at least 100).
+  explicit PlotSeries(const Scenario& s, int columns = 0);
   void addTruth(const TruthSample& t);
   void addImu(const ImuRow& r);
   void addEstimate(const EstimateRow& r);

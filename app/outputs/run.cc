@@ -9,6 +9,7 @@
 #include "app/outputs/metrics.h"
 #include "app/outputs/plots.h"
 #include "app/outputs/report.h"
+#include "app/outputs/report_html.h"
 #include "app/outputs/sinks.h"
 #include "app/outputs/video.h"
 #include "app/pipeline/pil_run.h"
@@ -117,7 +118,17 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& o) {
   extras.has_video = res.video_frames > 0;
   if (s.plots) drawRunPlots(dir, s, series, extras, res.stats);
   table.fill(extras);
-  if (s.report) writeText(dir.file("report.md"), reportMarkdown(s, res.stats, res.metrics, extras) + pilReport(res.stats));
+  if (s.report) {
+    const std::string md = reportMarkdown(s, res.stats, res.metrics, extras) + pilReport(res.stats);
+    writeText(dir.file("report.md"), md);
+    // report.html: the same sections (the course's tables among them), the interactive plots, the video.
+    ReportHtmlInputs hin{md, toYaml(s), extras.has_video};
+    std::string html, error;
+    if (reportHtml(s, series, hin, html, error))
+      writeText(dir.file("report.html"), html);
+    else
+      res.stats.warnings.push_back(error);
+  }
   res.truth_rows = truth.rows();
   res.imu_rows = imu.rows();
   res.estimate_rows = estimates.rows();

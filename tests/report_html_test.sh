@@ -1,0 +1,59 @@
+#!/usr/bin/env bash
+# report.html in a real browser: headless Chromium opens a short catalogue run's page with #selftest, the page checks
+# itself (no script error, every plot drawn: a canvas of its box's size with ink on it, hiding an estimator changes the
+# plot and showing it restores it, the video's duration is the run's) and writes its verdict into the DOM, which
+# Chromium dumps. The console must hold no error either. A copy of the page pointed at a missing video must FAIL (the
+# test can fail). A screenshot is kept: OUT/report.png.
+#   report_html_test.sh IMUBENCH SOURCE_DIR OUT_DIR
+# Exit 77 (ctest: skipped) when no headless Chromium is installed.
+set -u
+bin="$1"
+src="$2"
+out="$3"
+chrome=""
+for c in chromium-headless-shell chromium chromium-browser; do
+  if command -v "$c" >/dev/null 2>&1; then chrome="$(command -v "$c")"; break; fi
+done
+if [ -z "$chrome" ]; then
+  echo "SKIP: no headless Chromium in PATH (apt-get install chromium-headless-shell): report.html not tested in a browser"
+  exit 77
+fi
+rm -rf "$out"
+mkdir -p "$out"
+fail=0
+check() {  # check NAME COMMAND...
+  if "${@:2}"; then echo "ok   $1"; else echo "FAIL $1"; fail=1; fi
+}
+# A short catalogue run with its video (3 s, 10 fps, small frames): report.html beside video.mp4.
+"$bin" run "$src/scenarios/spin_36dps.yaml" --duration 3 --set outputs.video.fps=10 --set outputs.video.width=160 \
+  --set outputs.video.height=120 --out "$out/run" --force >/dev/null 2>"$out/run.err"
+check "the run exits 0" test $? -eq 0
+check "report.html written" test -s "$out/run/report.html"
+check "no network reference in the page" bash -c "! grep -Eq '(src|href)=\"(https?:)?//' '$out/run/report.html'"
+browse() {  # browse PAGE_URL DOM_OUT LOG_OUT [extra args]: the DOM after the page settled (virtual time: timers run at once)
+  local url="$1" dom="$2" log="$3"
+  shift 3
+  timeout 90 "$chrome" --headless --no-sandbox --disable-gpu --no-first-run --mute-audio --hide-scrollbars \
+    --user-data-dir="$out/profile" --enable-logging=stderr --v=0 --window-size=1400,1000 --virtual-time-budget=20000 \
+    "$@" --dump-dom "$url" >"$dom" 2>"$log"
+}
+browse "file://$out/run/report.html#selftest" "$out/dom.html" "$out/chromium.log"
+check "Chromium ran" test -s "$out/dom.html"
+verdict="$(sed -n '/<pre id="selftest">/,/<\/pre>/p' "$out/dom.html" | sed 's/<[^>]*>//g')"
+printf '%s\n' "$verdict" | sed 's/^/    /'
+check "the page's self-test passed" grep -q '^SELFTEST PASS' <<<"$verdict"
+check "every plot checked" bash -c "[ \$(grep -c '^ok   plot [0-9]*: [0-9]* inked' <<<'$verdict') -ge 9 ]"
+check "the estimator toggle checked" grep -q '^ok   hiding .* changes plot 0' <<<"$verdict"
+check "the video's duration checked" grep -q '^ok   video duration 3 s, the run 3 s' <<<"$verdict"
+check "no console error" bash -c "! grep -E 'CONSOLE.*(Uncaught|rror)' '$out/chromium.log'"
+# The test can fail: the same page with its video missing.
+sed 's|src="video.mp4"|src="missing.mp4"|' "$out/run/report.html" >"$out/run/broken.html"
+browse "file://$out/run/broken.html#selftest" "$out/broken_dom.html" "$out/broken.log"
+check "a page without its video fails its self-test" grep -q 'SELFTEST FAIL' "$out/broken_dom.html"
+# A screenshot for a person to look at.
+timeout 90 "$chrome" --headless --no-sandbox --disable-gpu --no-first-run --mute-audio --hide-scrollbars \
+  --user-data-dir="$out/profile" --window-size=1400,1600 --virtual-time-budget=10000 \
+  --screenshot="$out/report.png" "file://$out/run/report.html" >/dev/null 2>&1
+check "screenshot kept: $out/report.png" bash -c "[ \$(stat -c %s '$out/report.png' 2>/dev/null || echo 0) -gt 20000 ]"
+rm -rf "$out/profile"
+exit $fail
