@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 
@@ -93,38 +94,62 @@ struct Curve {
   std::string style;  // "lc rgb '#..' dt .. lw .."
 };
 
-// One plot's script: its data as one datablock ($D, a series an index), its panels after.
+// One plot's data: a small binary file per series (float32 time, value; NaN where the curve breaks) in the run's
+// directory while its gnuplot runs, removed after: gnuplot reads them in microseconds, where the same points inline in
+// its script (datablocks) took it a second per plot. Never the run's CSVs.
 class Script {
  public:
-  int put(const DecimatedSeries& s, double floor) {
+  explicit Script(std::string prefix) : prefix_(std::move(prefix)) {}
+  std::string put(const DecimatedSeries& s, double floor) {
     const auto key = std::make_pair(&s, floor);
     const auto it = index_.find(key);
-    if (it != index_.end()) return it->second;
-    if (blocks_ > 0) data_ << "\n\n";
-    bool blank = true;  // never two blank lines in a row: that would start the next index
-    char buf[64];
+    if (it != index_.end()) return name(it->second);
+    std::vector<float> v;
+    v.reserve(4 * static_cast<size_t>(s.columns()));
+    bool broken = true;  // one NaN point per break
     for (int c = 0; c < s.columns(); ++c) {
       float a, b;
       if (!s.points(c, a, b)) continue;
       if (std::isnan(a)) {
-        if (!blank) data_ << "\n";
-        blank = true;
+        if (!broken) {
+          v.push_back(static_cast<float>(s.columnTime(c, 0)));
+          v.push_back(a);
+        }
+        broken = true;
         continue;
       }
-      std::snprintf(buf, sizeof(buf), "%.7g %.6g\n%.7g %.6g\n", s.columnTime(c, 0), std::max<double>(a, floor),
-                    s.columnTime(c, 1), std::max<double>(b, floor));
-      data_ << buf;
-      blank = false;
+      v.push_back(static_cast<float>(s.columnTime(c, 0)));
+      v.push_back(static_cast<float>(std::max<double>(a, floor)));
+      v.push_back(static_cast<float>(s.columnTime(c, 1)));
+      v.push_back(static_cast<float>(std::max<double>(b, floor)));
+      broken = false;
     }
-    index_[key] = blocks_;
-    return blocks_++;
+    const int n = static_cast<int>(files_.size());
+    files_.push_back(std::move(v));
+    index_[key] = n;
+    return name(n);
   }
-  std::string data() const { return "$D << EOD\n" + data_.str() + "EOD\n"; }
+  // gnuplot's reference to series n: the file, read as pairs of float32.
+  std::string name(int n) const { return "'" + file(n) + "' binary format='%float32%float32'"; }
+  std::string file(int n) const { return prefix_ + std::to_string(n) + ".bin"; }
+  size_t size() const { return files_.size(); }
+  // Writes the files into dir (false if one cannot be written); remove() takes them away.
+  bool write(const std::string& dir) const {
+    for (size_t i = 0; i < files_.size(); ++i) {
+      std::ofstream f(dir + "/" + file(static_cast<int>(i)), std::ios::binary);
+      f.write(reinterpret_cast<const char*>(files_[i].data()), static_cast<std::streamsize>(files_[i].size() * sizeof(float)));
+      if (!f) return false;
+    }
+    return true;
+  }
+  void remove(const std::string& dir) const {
+    for (size_t i = 0; i < files_.size(); ++i) std::remove((dir + "/" + file(static_cast<int>(i))).c_str());
+  }
 
  private:
-  std::ostringstream data_;
+  std::string prefix_;
+  std::vector<std::vector<float>> files_;
   std::map<std::pair<const DecimatedSeries*, double>, int> index_;
-  int blocks_ = 0;
 };
 
 struct PanelOptions {
@@ -174,7 +199,7 @@ void panel(std::ostream& g, Script& sc, const std::vector<Curve>& curves, const 
   for (const Curve& c : curves) {
     double a, b;
     if (!c.s->range(a, b)) continue;
-    g << (first ? "" : ", ") << "$D index " << sc.put(*c.s, floor) << " using 1:2 with lines " << c.style << " title "
+    g << (first ? "" : ", ") << sc.put(*c.s, floor) << " using 1:2 with lines " << c.style << " title "
       << gnuplotQuoted(c.title);
     first = false;
   }
@@ -226,7 +251,11 @@ PlotResult drawPlots(const std::string& dir, const Scenario& s, const PlotSeries
   pre << "set encoding utf8\nset grid\nset key outside right top\nset xlabel " << gnuplotQuoted(tr(L, "time [s]", "temps [s]"))
       << "\nset xrange [0:" << s.duration_s << "]\nset lmargin 11\nset rmargin 22\n";
   const std::string preamble = pre.str();
-  std::vector<std::pair<std::string, std::string>> plots;  // PNG, its script after the preamble
+  struct Plot {
+    std::string png, script;      // its script after the preamble
+    std::shared_ptr<Script> data;  // its curves' files (none: allan.png reads allan.csv)
+  };
+  std::vector<Plot> plots;
   auto terminal = [](int w, int h, const std::string& file) {
     return "set terminal pngcairo size " + std::to_string(w) + "," + std::to_string(h) +
            " font 'DejaVu Sans,10' noenhanced\nset output '" + file + "'\n";
@@ -235,7 +264,8 @@ PlotResult drawPlots(const std::string& dir, const Scenario& s, const PlotSeries
   const int ncol = std::max<int>(1, static_cast<int>(shown.size()));
   // angles.png: a row per angle, a column per family.
   {
-    Script sc;
+    auto scp = std::make_shared<Script>(".plot-angles-");
+    Script& sc = *scp;
     std::ostringstream g;
     g << terminal(std::min(700 + 500 * ncol, 2000), 1100, "angles.png") << "set multiplot layout 3," << ncol
       << " title " << gnuplotQuoted(s.name + ": " + tr(L, "angles, course convention (R = Rz(yaw) Rx(roll) Ry(pitch))",
@@ -262,11 +292,12 @@ PlotResult drawPlots(const std::string& dir, const Scenario& s, const PlotSeries
         panel(g, sc, curves, title, yl, {false, 2.0, {}, {}});
       }
     g << "unset multiplot\n";
-    plots.emplace_back("angles.png", sc.data() + g.str());
+    plots.push_back({"angles.png", g.str(), scp});
   }
   // errors.png: tilt per family (log); heading (wrapped) per family with a heading.
   if (has_estimates) {
-    Script sc;
+    auto scp = std::make_shared<Script>(".plot-errors-");
+    Script& sc = *scp;
     std::ostringstream g;
     g << terminal(std::min(700 + 500 * ncol, 2000), 900, "errors.png") << "set multiplot layout 2," << ncol << " title "
       << gnuplotQuoted(s.name + ": " + tr(L, "errors against the truth", "erreurs par rapport à la vérité")) << "\n";
@@ -294,11 +325,12 @@ PlotResult drawPlots(const std::string& dir, const Scenario& s, const PlotSeries
             tr(L, "heading error [°]", "erreur de cap [°]"), {false, 2.0, {}, {}});
     }
     g << "unset multiplot\n";
-    plots.emplace_back("errors.png", sc.data() + g.str());
+    plots.push_back({"errors.png", g.str(), scp});
   }
   if (has_imu) {
     // raw.png: scaled to the data; the int16 limits only when a value comes within a quarter of them.
-    Script sc;
+    auto scp = std::make_shared<Script>(".plot-raw-");
+    Script& sc = *scp;
     std::ostringstream g;
     g << terminal(1400, 900, "raw.png") << "set multiplot layout 2,1 title "
       << gnuplotQuoted(s.name + ": " + tr(L, "raw register values (int16) as the firmware read them",
@@ -326,9 +358,10 @@ PlotResult drawPlots(const std::string& dir, const Scenario& s, const PlotSeries
       panel(g, sc, curves, sensor ? tr(L, "accelerometer", "accéléromètre") : tr(L, "gyroscope", "gyromètre"), yl, o);
     }
     g << "unset multiplot\n";
-    plots.emplace_back("raw.png", sc.data() + g.str());
+    plots.push_back({"raw.png", g.str(), scp});
     // rates.png: the gyro in °/s per axis, the true rate, the segment means after calibration.
-    Script rs;
+    auto rsp = std::make_shared<Script>(".plot-rates-");
+    Script& rs = *rsp;
     std::ostringstream r;
     r << terminal(1400, 1100, "rates.png") << "set rmargin " << (L == Lang::fr ? 38 : 33) << "\nset multiplot layout 3,1 title "
       << gnuplotQuoted(s.name + ": " + tr(L, "angular rate: the gyroscope as the driver converted it, and the truth",
@@ -362,11 +395,12 @@ PlotResult drawPlots(const std::string& dir, const Scenario& s, const PlotSeries
       panel(r, rs, curves, std::string(tr(L, "gyroscope ", "gyromètre ")) + "xyz"[k], yl, o);
     }
     r << "unset multiplot\n";
-    plots.emplace_back("rates.png", rs.data() + r.str());
+    plots.push_back({"rates.png", r.str(), rsp});
   }
   // quaternion.png
   {
-    Script sc;
+    auto scp = std::make_shared<Script>(".plot-quaternion-");
+    Script& sc = *scp;
     std::ostringstream g;
     g << terminal(std::min(700 + 500 * ncol, 2000), 1300, "quaternion.png") << "set multiplot layout 4," << ncol << " title "
       << gnuplotQuoted(s.name + ": " + tr(L, "attitude quaternion (body to world, w >= 0)",
@@ -386,7 +420,7 @@ PlotResult drawPlots(const std::string& dir, const Scenario& s, const PlotSeries
         panel(g, sc, curves, title, std::string("q_") + comp[k], {false, 0.05, {}, {}});
       }
     g << "unset multiplot\n";
-    plots.emplace_back("quaternion.png", sc.data() + g.str());
+    plots.push_back({"quaternion.png", g.str(), scp});
   }
   if (allan) {
     std::ostringstream g;
@@ -404,21 +438,27 @@ PlotResult drawPlots(const std::string& dir, const Scenario& s, const PlotSeries
       << "with linespoints title 'z', " << na << "/sqrt(x) with lines dt 2 lw 2 lc rgb 'black' title "
       << gnuplotQuoted(tr(L, "datasheet ", "fiche technique ") + std::to_string(na * 1e6).substr(0, 5) + " ug/sqrt(Hz)")
       << "\nunset multiplot\n";
-    plots.emplace_back("allan.png", g.str());
+    plots.push_back({"allan.png", g.str(), nullptr});
   }
   // One gnuplot per PNG, its script on stdin: a plot gnuplot cannot draw is a warning; the other plots and the run stay.
   for (const auto& p : plots) {
     std::string error;
-    if (runGnuplot(dir, preamble + p.second, error)) {
-      res.files.push_back(p.first);
+    bool drawn = false;
+    if (p.data && !p.data->write(dir))
+      error = "cannot write its data into " + dir;
+    else
+      drawn = runGnuplot(dir, preamble + p.script, error);
+    if (p.data) p.data->remove(dir);
+    if (drawn) {
+      res.files.push_back(p.png);
       continue;
     }
-    std::remove((dir + "/" + p.first).c_str());  // half drawn
+    std::remove((dir + "/" + p.png).c_str());  // half drawn
     if (error.find("not found in PATH") != std::string::npos) {
       res.warnings.push_back("no plots: " + error);
       break;
     }
-    res.warnings.push_back(p.first + " not drawn: " + error);
+    res.warnings.push_back(p.png + " not drawn: " + error);
   }
   return res;
 }

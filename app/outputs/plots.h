@@ -1,5 +1,5 @@
 // The run's PNG plots, drawn by gnuplot from the series decimated in memory while the run went (decimate.h), handed to
-// it inline (datablocks in its script), never from the run's CSV files:
+// it as small float32 files in the run's directory removed after each plot, never from the run's CSV files:
 //   angles.png     roll, pitch, yaw: the truth and the plotted estimators (outputs.plots.estimators), one column per
 //                  family (accelerometer only, gyroscope only, fusion) when more than one family is plotted;
 //   errors.png     tilt error per family (log scale), heading error (wrapped to ±180°, broken where it wraps) only for
@@ -31,7 +31,7 @@ struct PlotResult {
   std::vector<std::string> warnings;  // the plots not drawn, and why
 };
 
-// Runs one gnuplot per PNG in `dir`, its script (data included) on stdin. A plot gnuplot cannot draw (or gnuplot missing
+// Runs one gnuplot per PNG in `dir`, its script on stdin (its data beside it, .plot-*.bin, removed after). A plot gnuplot cannot draw (or gnuplot missing
 // from PATH) is a warning, never an error: the run keeps its data and its other plots. Fewer than two estimate rows
 // (calibration never finished) leaves angles.png with the truth alone and no errors.png; fewer than two chip samples
 // (power-down) no raw.png or rates.png; fewer than two truth rows no plot. `allan`: allan.csv was written.
