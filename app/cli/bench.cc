@@ -208,6 +208,98 @@ nlohmann::ordered_json pipelineSection(double long_s, const std::string& self_ex
   return p;
 }
 
+// End to end, as a user waits for it: one `imubench run` without video (simulation, every CSV, metrics, the PNGs,
+// report.md and report.html), from the call to the run directory in place, beside the bare physics of the same motion.
+nlohmann::ordered_json endToEndSection(const std::string& self_exe) {
+  nlohmann::ordered_json e;
+  const std::string home = imubenchHome();
+  const auto dir = std::filesystem::temp_directory_path() / ("imubench-e2e-" + std::to_string(::getpid()));
+  RunOptions o;
+  o.out = dir.string();
+  o.force = true;
+  o.video = false;
+  // rig_sweep's 28 s of motion, then still until 600 s.
+  const Scenario rig = loadScenario(home + "/scenarios/rig_sweep.yaml",
+                                    {"duration_s=600", "motion.11.hold_s=573", "outputs.video=false"});
+  const long long steps = std::llround(rig.duration_s / rig.timestep_s);
+  auto seconds = [](std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
+  std::vector<double> bare, full, ratio;
+  long long html_bytes = 0;
+  const CpuTicks before = cpuTicks();
+  for (int pair = 0; pair < 3; ++pair) {
+    World w = scenarioWorld(rig);
+    MotionDriver driver = scenarioDriver(w, rig);
+    mjModel* m = w.m.get();
+    mjData* d = w.d.get();
+    auto t0 = std::chrono::steady_clock::now();
+    for (long long i = 0; i < steps; ++i) {
+      mj_step1(m, d);
+      driver.apply(w, d->time);
+      mj_step2(m, d);
+    }
+    bare.push_back(seconds(t0));
+    t0 = std::chrono::steady_clock::now();
+    runScenario(rig, o);
+    full.push_back(seconds(t0));
+    ratio.push_back(bare.back() / full.back());  // end-to-end speed over bare speed
+    html_bytes = static_cast<long long>(std::filesystem::file_size(dir / "report.html"));
+  }
+  // static_flat as the catalogue has it (600 s at rest: its Allan deviation and allan.png too).
+  const Scenario flat = loadScenario(home + "/scenarios/static_flat.yaml", {"outputs.video=false"});
+  std::vector<double> flat_s;
+  for (int k = 0; k < 2; ++k) {
+    const auto t0 = std::chrono::steady_clock::now();
+    runScenario(flat, o);
+    flat_s.push_back(seconds(t0));
+  }
+  const CpuTicks after = cpuTicks();
+  std::filesystem::remove_all(dir);
+  const double steal = after.total > before.total
+                           ? static_cast<double>(after.steal - before.steal) / static_cast<double>(after.total - before.total)
+                           : 0.0;
+  auto median = [](std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+  };
+  // Peak memory against duration: the same run of 60 s and of 600 s, every output but the video, in a child process.
+  auto rss = [&](int seconds_run) {
+    const auto out = std::filesystem::temp_directory_path() / ("imubench-e2e-rss-" + std::to_string(::getpid()));
+    ProcessOptions po;
+    po.out = po.err = ProcessOptions::Out::Null;
+    const ProcessResult r = runProcess({self_exe, "run", home + "/scenarios/rig_sweep.yaml", "--duration",
+                                        std::to_string(seconds_run), "--set",
+                                        "motion.11.hold_s=" + std::to_string(seconds_run - 27), "--no-video", "--out",
+                                        out.string(), "--force"},
+                                       po);
+    std::filesystem::remove_all(out);
+    if (!r.ok()) throw std::runtime_error("the end-to-end memory run of " + std::to_string(seconds_run) + " s failed (" + r.describe() + ")");
+    return r.max_rss_kb / 1024.0;
+  };
+  const double rss60 = rss(60), rss600 = rss(600);
+  auto r3 = [](double v) { return std::round(v * 1000) / 1000; };
+  e["scenario"] = "rig_sweep, 600 s (28 s of motion, then still), no video";
+  e["bare_s"] = r3(median(bare));
+  e["end_to_end_s"] = r3(median(full));
+  e["ratio"] = r3(median(ratio));
+  e["ratio_range"] = {r3(*std::min_element(ratio.begin(), ratio.end())), r3(*std::max_element(ratio.begin(), ratio.end()))};
+  e["report_html_bytes"] = html_bytes;
+  e["static_flat_600s_s"] = r3(median(flat_s));
+  e["peak_rss_mb_60s"] = std::round(rss60 * 10) / 10;
+  e["peak_rss_mb_600s"] = std::round(rss600 * 10) / 10;
+  e["cpu_steal_fraction"] = r3(steal);
+  std::printf("\nend to end (imubench run without video: simulation, every CSV, metrics, PNGs, report.md, report.html)\n"
+              "  rig_sweep 600 s: bare physics %.2f s, end to end %.2f s: speed ratio %.3f (pairs %.3f to %.3f; target >= 0.5)\n"
+              "  static_flat 600 s: %.2f s wall (target < 10 s)\n"
+              "  report.html of the 600 s rig_sweep: %.2f MB (target < 5 MB)\n"
+              "  peak RSS, rig_sweep with every output but the video: %.1f MB for 60 s, %.1f MB for 600 s\n"
+              "  CPU time stolen by the hypervisor meanwhile: %.0f %%\n",
+              median(bare), median(full), median(ratio), *std::min_element(ratio.begin(), ratio.end()),
+              *std::max_element(ratio.begin(), ratio.end()), median(flat_s), html_bytes / 1e6, rss60, rss600, 100 * steal);
+  return e;
+}
+
 nlohmann::ordered_json renderSection() {
   nlohmann::ordered_json r;
   std::printf("\nrender (rig model, default 'fast' preset, OSMesa llvmpipe, no encoding)\n");
@@ -234,8 +326,17 @@ nlohmann::ordered_json renderSection() {
 
 }  // namespace
 
-int runBench(const std::string& json_path, double long_s, const std::string& self_exe) {
+int runBench(const std::string& json_path, double long_s, const std::string& self_exe, const std::string& only) {
   if (!json_path.empty()) checkOutputFile(json_path, "--json");  // before minutes of benchmarking, not after
+  if (only == "end_to_end") {
+    nlohmann::ordered_json j;
+    j["end_to_end"] = endToEndSection(self_exe);
+    if (!json_path.empty()) {
+      writeFile(json_path, j.dump(2) + "\n");
+      std::printf("written: %s\n", json_path.c_str());
+    }
+    return 0;
+  }
   const std::string fw = std::string(IMUBENCH_BUILD_DIR) + "/firmware";
   // Two images: the 32 KB of flash do not hold every estimator at once (tests/firmware/bench_entries.h).
   const std::string out = capture({"simavr", "-m", "atmega328p", "-f", "16000000", fw + "/avr/cycle_bench.elf"}, true) +
@@ -272,6 +373,7 @@ int runBench(const std::string& json_path, double long_s, const std::string& sel
   std::printf("ImubenchRig sketch: flash %ld / 32256 bytes, RAM %ld / 2048 bytes\n", flash, ram);
   nlohmann::ordered_json host = hostSection();
   nlohmann::ordered_json pipeline = pipelineSection(long_s, self_exe);
+  nlohmann::ordered_json e2e = endToEndSection(self_exe);
   nlohmann::ordered_json render = renderSection();
   nlohmann::ordered_json pil = pilBenchSection();
   if (!json_path.empty()) {
@@ -279,6 +381,7 @@ int runBench(const std::string& json_path, double long_s, const std::string& sel
     j["avr"] = avr;
     j["host"] = host;
     j["pipeline"] = pipeline;
+    j["end_to_end"] = e2e;
     j["render"] = render;
     j["pil"] = pil;
     writeFile(json_path, j.dump(2) + "\n");

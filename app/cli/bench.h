@@ -6,8 +6,9 @@
 
 namespace imubench {
 
-// Prints the tables and, when json_path is not empty, writes {"avr", "host", "pipeline", "render"} there.
-// long_s: the duration of the flat-memory run (peak RSS of a child `imubench run`), 0 to skip it.
-int runBench(const std::string& json_path, double long_s, const std::string& self_exe);
+// Prints the tables and, when json_path is not empty, writes {"avr", "host", "pipeline", "end_to_end", "render", "pil"}
+// there. long_s: the duration of the flat-memory run (peak RSS of a child `imubench run`), 0 to skip it. only:
+// "end_to_end" runs that section alone (and writes {"end_to_end"}); empty: every section.
+int runBench(const std::string& json_path, double long_s, const std::string& self_exe, const std::string& only = "");
 
 }  // namespace imubench

@@ -206,6 +206,8 @@ int main(int argc, char** argv) {
   CLI::App* bench = app.add_subcommand("bench", "Performance: AVR cycles (simavr), host ns/update, pipeline, memory, render");
   bench->add_option("--json", bench_json, "Also write the figures as JSON");
   bench->add_option("--long-s", bench_long, "Duration of the flat-memory run (0: skip it)")->check(CLI::Range(0.0, 86400.0));
+  std::string bench_only;  // issue 16
+  bench->add_option("--only", bench_only, "Only this section: end_to_end")->check(CLI::IsMember({"end_to_end"}));
   CLI::Validator finite([](std::string& v) {
     double x = 0;
     return parseNumber(v, x) == NumberParse::Ok ? std::string() : "expected a finite number, got '" + v + "'";
@@ -261,7 +263,7 @@ int main(int argc, char** argv) {
       return flushed(cmdRun(file, out, force, no_video, sets, seed, duration, estimators));
     }
     if (*list) return flushed(cmdList(list_dir));
-    if (*bench) return flushed(runBench(bench_json, bench_long, std::filesystem::read_symlink("/proc/self/exe").string()));
+    if (*bench) return flushed(runBench(bench_json, bench_long, std::filesystem::read_symlink("/proc/self/exe").string(), bench_only));
     if (*sweep) return flushed(runSweep(sw));
     if (*report_all) return flushed(runCatalogue(cat));
     if (*replay) {

@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "app/util/lang.h"
+#include "app/util/parallel.h"
 #include "app/util/process.h"
 
 namespace imubench {
@@ -99,7 +100,9 @@ struct Curve {
 // its script (datablocks) took it a second per plot. Never the run's CSVs.
 class Script {
  public:
-  explicit Script(std::string prefix) : prefix_(std::move(prefix)) {}
+  // merge: columns drawn as one (a panel a third of the picture wide needs a third of the columns: same picture, less
+  // for gnuplot to draw); the group keeps its minimum and maximum in the order they came.
+  Script(std::string prefix, int merge) : prefix_(std::move(prefix)), merge_(std::max(1, merge)) {}
   std::string put(const DecimatedSeries& s, double floor) {
     const auto key = std::make_pair(&s, floor);
     const auto it = index_.find(key);
@@ -107,21 +110,39 @@ class Script {
     std::vector<float> v;
     v.reserve(4 * static_cast<size_t>(s.columns()));
     bool broken = true;  // one NaN point per break
-    for (int c = 0; c < s.columns(); ++c) {
-      float a, b;
-      if (!s.points(c, a, b)) continue;
-      if (std::isnan(a)) {
+    const double w = s.columnTime(1, 0) - s.columnTime(0, 0);  // a column's width
+    for (int c0 = 0; c0 < s.columns(); c0 += merge_) {
+      float lo = INFINITY, hi = -INFINITY;
+      int lo_at = 0, hi_at = 0, n = 0;
+      bool gap = false;
+      for (int c = c0; c < std::min(s.columns(), c0 + merge_); ++c) {
+        float a, b;
+        if (!s.points(c, a, b)) continue;
+        if (std::isnan(a)) {
+          gap = true;
+          break;
+        }
+        const float ab[2] = {a, b};
+        for (int k = 0; k < 2; ++k, ++n) {
+          if (ab[k] < lo) lo = ab[k], lo_at = n;
+          if (ab[k] > hi) hi = ab[k], hi_at = n;
+        }
+      }
+      const double t0 = w * (c0 + 0.25 * merge_), t1 = w * (c0 + 0.75 * merge_);
+      if (gap) {
         if (!broken) {
-          v.push_back(static_cast<float>(s.columnTime(c, 0)));
-          v.push_back(a);
+          v.push_back(static_cast<float>(t0));
+          v.push_back(NAN);
         }
         broken = true;
         continue;
       }
-      v.push_back(static_cast<float>(s.columnTime(c, 0)));
-      v.push_back(static_cast<float>(std::max<double>(a, floor)));
-      v.push_back(static_cast<float>(s.columnTime(c, 1)));
-      v.push_back(static_cast<float>(std::max<double>(b, floor)));
+      if (n == 0) continue;
+      const float first = lo_at <= hi_at ? lo : hi, second = lo_at <= hi_at ? hi : lo;
+      v.push_back(static_cast<float>(t0));
+      v.push_back(static_cast<float>(std::max<double>(first, floor)));
+      v.push_back(static_cast<float>(t1));
+      v.push_back(static_cast<float>(std::max<double>(second, floor)));
       broken = false;
     }
     const int n = static_cast<int>(files_.size());
@@ -148,6 +169,7 @@ class Script {
 
  private:
   std::string prefix_;
+  int merge_;
   std::vector<std::vector<float>> files_;
   std::map<std::pair<const DecimatedSeries*, double>, int> index_;
 };
@@ -264,7 +286,7 @@ PlotResult drawPlots(const std::string& dir, const Scenario& s, const PlotSeries
   const int ncol = std::max<int>(1, static_cast<int>(shown.size()));
   // angles.png: a row per angle, a column per family.
   {
-    auto scp = std::make_shared<Script>(".plot-angles-");
+    auto scp = std::make_shared<Script>(".plot-angles-", ncol);
     Script& sc = *scp;
     std::ostringstream g;
     g << terminal(std::min(700 + 500 * ncol, 2000), 1100, "angles.png") << "set multiplot layout 3," << ncol
@@ -296,7 +318,7 @@ PlotResult drawPlots(const std::string& dir, const Scenario& s, const PlotSeries
   }
   // errors.png: tilt per family (log); heading (wrapped) per family with a heading.
   if (has_estimates) {
-    auto scp = std::make_shared<Script>(".plot-errors-");
+    auto scp = std::make_shared<Script>(".plot-errors-", ncol);
     Script& sc = *scp;
     std::ostringstream g;
     g << terminal(std::min(700 + 500 * ncol, 2000), 900, "errors.png") << "set multiplot layout 2," << ncol << " title "
@@ -329,7 +351,7 @@ PlotResult drawPlots(const std::string& dir, const Scenario& s, const PlotSeries
   }
   if (has_imu) {
     // raw.png: scaled to the data; the int16 limits only when a value comes within a quarter of them.
-    auto scp = std::make_shared<Script>(".plot-raw-");
+    auto scp = std::make_shared<Script>(".plot-raw-", 1);
     Script& sc = *scp;
     std::ostringstream g;
     g << terminal(1400, 900, "raw.png") << "set multiplot layout 2,1 title "
@@ -360,7 +382,7 @@ PlotResult drawPlots(const std::string& dir, const Scenario& s, const PlotSeries
     g << "unset multiplot\n";
     plots.push_back({"raw.png", g.str(), scp});
     // rates.png: the gyro in °/s per axis, the true rate, the segment means after calibration.
-    auto rsp = std::make_shared<Script>(".plot-rates-");
+    auto rsp = std::make_shared<Script>(".plot-rates-", 1);
     Script& rs = *rsp;
     std::ostringstream r;
     r << terminal(1400, 1100, "rates.png") << "set rmargin " << (L == Lang::fr ? 38 : 33) << "\nset multiplot layout 3,1 title "
@@ -399,7 +421,7 @@ PlotResult drawPlots(const std::string& dir, const Scenario& s, const PlotSeries
   }
   // quaternion.png
   {
-    auto scp = std::make_shared<Script>(".plot-quaternion-");
+    auto scp = std::make_shared<Script>(".plot-quaternion-", ncol);
     Script& sc = *scp;
     std::ostringstream g;
     g << terminal(std::min(700 + 500 * ncol, 2000), 1300, "quaternion.png") << "set multiplot layout 4," << ncol << " title "
@@ -441,24 +463,29 @@ PlotResult drawPlots(const std::string& dir, const Scenario& s, const PlotSeries
     plots.push_back({"allan.png", g.str(), nullptr});
   }
   // One gnuplot per PNG, its script on stdin: a plot gnuplot cannot draw is a warning; the other plots and the run stay.
-  for (const auto& p : plots) {
-    std::string error;
-    bool drawn = false;
+  // Two at a time (the run's threads are done: both cores are free), each its own files; the results in plot order.
+  std::vector<std::string> errors(plots.size());
+  std::vector<char> drawn(plots.size(), 0);
+  parallelFor(plots.size(), 2, [&](size_t i) {
+    const Plot& p = plots[i];
     if (p.data && !p.data->write(dir))
-      error = "cannot write its data into " + dir;
+      errors[i] = "cannot write its data into " + dir;
     else
-      drawn = runGnuplot(dir, preamble + p.script, error);
+      drawn[i] = runGnuplot(dir, preamble + p.script, errors[i]);
     if (p.data) p.data->remove(dir);
-    if (drawn) {
-      res.files.push_back(p.png);
+    if (!drawn[i]) std::remove((dir + "/" + p.png).c_str());  // half drawn
+  });
+  for (size_t i = 0; i < plots.size(); ++i) {
+    if (drawn[i]) {
+      res.files.push_back(plots[i].png);
       continue;
     }
-    std::remove((dir + "/" + p.png).c_str());  // half drawn
-    if (error.find("not found in PATH") != std::string::npos) {
-      res.warnings.push_back("no plots: " + error);
+    if (errors[i].find("not found in PATH") != std::string::npos) {
+      res.files.clear();
+      res.warnings.assign(1, "no plots: " + errors[i]);
       break;
     }
-    res.warnings.push_back(p.png + " not drawn: " + error);
+    res.warnings.push_back(plots[i].png + " not drawn: " + errors[i]);
   }
   return res;
 }
