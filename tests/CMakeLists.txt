@@ -14,7 +14,8 @@ add_executable(imubench_tests
   test_handoff.cc
   test_accuracy.cc
   test_replay_truth.cc
-  test_pil.cc)
+  test_pil.cc
+  test_outputs.cc)
 target_link_libraries(imubench_tests PRIVATE imubench_app imubench_avr GTest::gtest_main)
 # The sketches test_pil.cc runs on the emulated Uno.
 target_compile_definitions(imubench_tests PRIVATE IMUBENCH_FIRMWARE_DIR="${CMAKE_BINARY_DIR}/firmware")

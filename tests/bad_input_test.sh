@@ -73,6 +73,10 @@ scenario "$good"'outputs: { video: { width: 641 } }
 '; case_ "odd video width" "width and height must be even" -- run
 scenario "$good"'outputs: { video: { ghost: kalmann } }
 '; case_ "ghost not running" "key 'outputs.video.ghost': estimator 'kalmann' does not run" -- run
+scenario "$good"'outputs: { plots: { estimators: [madgwik] } }
+'; case_ "unknown plotted estimator" "key 'outputs.plots.estimators.0': unknown estimator 'madgwik'" -- run
+scenario "$good"'outputs: { plots: { estimator: [madgwick] } }
+'; case_ "unknown key under outputs.plots" "key 'outputs.plots.estimator': unknown key" -- run
 scenario "$good"'duration_s: 2
 '; case_ "duplicate key" "key 'duration_s': duplicate key" -- run
 scenario "$good"; case_ "--set on a key that does not exist" "--set physics.timestep=0.002: key 'physics.timestep': unknown key" -- run --set physics.timestep=0.002

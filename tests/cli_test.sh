@@ -83,6 +83,14 @@ for png in angles errors raw; do
 done
 check "report has the metrics table" grep -q '^| estimator | tilt RMS' "$tmp/vid/report.md"
 check "report shows the plots" grep -q '!\[angles\](angles.png)' "$tmp/vid/report.md"
+for png in rates quaternion; do
+  check "$png.png decodes" bash -c "ffprobe -v error -show_entries stream=codec_name -of csv=p=0 '$tmp/vid/$png.png' | grep -q png"
+done
+check "the plots' data files are removed" bash -c "! ls -A '$tmp/vid' | grep -q '^\.plot-'"
+check "report.html written" test -s "$tmp/vid/report.html"
+check "report.html fetches nothing" bash -c "! grep -Eq '(src|href)=\"(https?:)?//' '$tmp/vid/report.html'"
+check "report.html embeds the video" grep -q '<video id="video" src="video.mp4"' "$tmp/vid/report.html"
+check "report.html has report.md's metrics table" grep -q '<th>estimator</th><th>tilt RMS' "$tmp/vid/report.html"
 check "metrics.json names every estimator" grep -q '"adaptive": {' "$tmp/vid/metrics.json"
 "$bin" run "$src/scenarios/rig_sweep.yaml" --out "$tmp/novid" --duration 1 --no-video >/dev/null 2>&1
 check "--no-video writes no MP4" test ! -e "$tmp/novid/video.mp4"
@@ -287,6 +295,13 @@ check "a scenario from a pipe runs" test -s "$tmp/sg5/truth.csv"
 pid=$!; sleep 1; kill -TERM $pid; reap $pid; rc=$?
 check "SIGTERM during a large sweep: 143" test $rc -eq 143
 check "... no sweep directory" test ! -e "$tmp/sg6"
+
+# outputs.plots.estimators chooses the plotted ones; --lang fr: the page and the plots in French.
+"$bin" run "$tmp/tiny.yaml" --out "$tmp/pe" --no-video --lang fr --set 'outputs.plots.estimators=[madgwick, accel_tilt]' >/dev/null 2>&1
+check "plots.estimators: two estimators plotted" bash -c "grep -o 'est:\[[^]]*\]' '$tmp/pe/report.html' | grep -q '^est:\[{name:\"madgwick\",heading:true},{name:\"accel_tilt\",heading:false}\]\$' || grep -o 'est:\[[^]]*\]' '$tmp/pe/report.html' | grep -q '^est:\[{name:\"accel_tilt\",heading:false},{name:\"madgwick\",heading:true}\]\$'"
+check "... every estimator still runs" test "$(head -1 "$tmp/pe/estimates.csv" | tr ',' '\n' | grep -c '_q_w$')" -eq "$(head -1 "$tmp/spin/estimates.csv" | tr ',' '\n' | grep -c '_q_w$')"
+check "... and scenario.yaml says which" grep -q 'plots: {enabled: true, estimators: \[madgwick, accel_tilt\]}' "$tmp/pe/scenario.yaml"
+check "--lang fr: report.html in French" bash -c "grep -q '<html lang=\"fr\">' '$tmp/pe/report.html' && grep -q 'ROULIS' '$tmp/pe/report.html' && grep -q 'temps \[s\]' '$tmp/pe/report.html'"
 
 # --set keeps the other estimators, --estimators keeps the file's parameters.
 "$bin" run "$tmp/tiny.yaml" --out "$tmp/est1" --no-video --set estimators.madgwick.beta=0.2 >/dev/null 2>&1

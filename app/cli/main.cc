@@ -231,6 +231,8 @@ int main(int argc, char** argv) {
   report_all->add_option("--dir", cat.dir, "Scenario folder");
   report_all->add_option("--jobs", cat.jobs, "Parallel runs (default: all cores)");
   report_all->add_option("--out", cat.out, "Also write the Markdown table to this file");
+  report_all->add_option("--runs", cat.runs, "Also keep every run's directory (no video) here, with index.html");  // issue 16
+  report_all->add_flag("--force", cat.force, "Replace an existing non-empty --runs directory");  // issue 16
 
   std::string list_dir = imubenchHome() + "/scenarios";
   CLI::App* list = app.add_subcommand("list", "List the scenarios with their descriptions");

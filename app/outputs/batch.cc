@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <sstream>
 #include <thread>
@@ -17,6 +18,8 @@
 #include "app/outputs/csv.h"
 #include "app/outputs/metrics.h"
 #include "app/outputs/plots.h"
+#include "app/outputs/report_html.h"
+#include "app/util/lang.h"
 #include "app/util/parallel.h"
 #include "app/util/run_dir.h"
 #include "app/outputs/run.h"
@@ -158,11 +161,41 @@ int runSweep(const SweepOptions& o) {
   std::string error;
   const bool drawn = runGnuplot(dir.file(""), g.str(), error);
   if (!drawn) std::remove(dir.file("sweep.png").c_str());
+  {  // index.html: the summary table (mean, min, max per value) and the files; a sweep's runs keep no directory.
+    const Lang lang = scenarioAt(0, 1).lang;
+    std::ostringstream t;
+    t << "| " << key << " | mean " << o.metric << " | min | max | |\n|---|---|---|---|---|\n";
+    for (long long i = 0; i < n; ++i) {
+      double sum = 0, mn = INFINITY, mx = -INFINITY;
+      for (int sd = 0; sd < o.seeds; ++sd) {
+        const double r = result[i * o.seeds + sd];
+        sum += r;
+        mn = std::min(mn, r);
+        mx = std::max(mx, r);
+      }
+      char b[160];
+      std::snprintf(b, sizeof(b), "| %.8g | %s | %s | %s | %s |\n", values[i], number(lang, sum / o.seeds, 4).c_str(),
+                    number(lang, mn, 4).c_str(), number(lang, mx, 4).c_str(),
+                    values[i] == best ? tr(lang, "**best**", "**meilleure**") : "");
+      t << b;
+    }
+    char intro[512];
+    std::snprintf(intro, sizeof(intro), "%s `%s`, %s `%s`: %lld %s x %d %s. %s `%s` = %.6g.", tr(lang, "Scenario", "Scénario"),
+                  name.c_str(), tr(lang, "parameter", "paramètre"), key.c_str(), n, tr(lang, "values", "valeurs"), o.seeds,
+                  tr(lang, "seed(s)", "graine(s)"), tr(lang, "Best", "Meilleure valeur :"), key.c_str(), best);
+    std::vector<std::pair<std::string, std::string>> links = {{"sweep.csv", "sweep.csv"}, {"sweep_stats.csv", "sweep_stats.csv"}};
+    if (drawn) links.emplace_back("sweep.png", "sweep.png");
+    writeFile(dir.file("index.html"),
+              indexHtml(lang, "imubench sweep: " + name, std::string(intro) + "\n\n" +
+                        tr(lang, "The runs of a sweep keep only their metrics (no run directory).",
+                           "Les exécutions d'un balayage ne gardent que leurs métriques (pas de répertoire)."),
+                        t.str(), links));
+  }
   dir.commit();
   if (!drawn) std::fprintf(stderr, "imubench: warning: sweep.png not drawn: %s\n", error.c_str());
   std::printf("best %s = %.6g: mean %s %s = %.4f over %d seed(s)\nsweep directory: %s (sweep.csv, sweep_stats.csv%s)\n",
               key.c_str(), best, estimator.c_str(), o.metric.c_str(), best_mean, o.seeds, dir.finalPath().c_str(),
-              drawn ? ", sweep.png" : "");
+              drawn ? ", sweep.png, index.html" : ", index.html");
   return 0;
 }
 
@@ -179,9 +212,21 @@ int runCatalogue(const CatalogueOptions& o) {
   for (const auto& f : files) scenarios.push_back(loadScenario(f.string(), {"outputs.video=false"}));
   std::vector<std::vector<EstimatorMetrics>> res(scenarios.size());
   std::atomic<size_t> done{0};
+  // --runs: every run's own directory (its CSVs, PNGs, report.md, report.html) inside one directory made whole.
+  std::unique_ptr<RunDir> runs;
+  if (!o.runs.empty()) runs = std::make_unique<RunDir>(o.runs, o.force);
+  std::vector<std::string> run_names(scenarios.size());
+  for (size_t i = 0; i < scenarios.size(); ++i) run_names[i] = files[i].stem().string();
   parallelFor(scenarios.size(), o.jobs, [&](size_t i) {
     if (stopRequested()) throw Interrupted("interrupted");
-    res[i] = metricsOf(scenarios[i]);
+    if (runs) {
+      RunOptions ro;
+      ro.out = runs->file(run_names[i]);
+      ro.video = false;
+      res[i] = runScenario(scenarios[i], ro).metrics;
+    } else {
+      res[i] = metricsOf(scenarios[i]);
+    }
     const size_t d = ++done;
     if (::isatty(STDERR_FILENO)) std::fprintf(stderr, "\rreport-all: %zu/%zu scenarios", d, scenarios.size());
   });
@@ -210,6 +255,21 @@ int runCatalogue(const CatalogueOptions& o) {
     md << "\n";
   }
   std::printf("%s", md.str().c_str());
+  if (runs) {
+    const Lang lang = scenarios.front().lang;
+    std::vector<std::pair<std::string, std::string>> links;
+    for (size_t i = 0; i < scenarios.size(); ++i)
+      links.emplace_back(scenarios[i].name + ": " + scenarios[i].description, run_names[i] + "/report.html");
+    writeFile(runs->file("index.html"),
+              indexHtml(lang, tr(lang, "imubench: the scenario catalogue", "imubench : le catalogue des scénarios"),
+                        tr(lang, "Every scenario of the catalogue run with its file's seed, without video; each run's "
+                                 "report.html is linked below.",
+                           "Chaque scénario du catalogue exécuté avec la graine de son fichier, sans vidéo ; le "
+                           "report.html de chaque exécution est lié ci-dessous."),
+                        md.str(), links));
+    runs->commit();
+    std::printf("runs: %s (index.html)\n", runs->finalPath().c_str());
+  }
   if (!o.out.empty()) writeFile(o.out, md.str());
   return 0;
 }

@@ -30,6 +30,8 @@ struct CatalogueOptions {
   std::string dir;       // scenarios/
   int jobs = 0;
   std::string out;       // Markdown file (default: print only)
+  std::string runs;      // a folder for every run's directory (no video) and index.html linking them (empty: none)
+  bool force = false;    // replace an existing non-empty `runs`
 };
 
 int runCatalogue(const CatalogueOptions& o);

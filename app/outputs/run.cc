@@ -71,6 +71,7 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& o) {
   ErrorsCsv errors(dir.file("errors.csv"), s.estimators);
   CourseTable table(s);
   PlotSeries series(s);  // every plotted series, decimated in memory (the PNGs and report.html are drawn from it)
+  const bool keep = s.plots || s.report;
   VideoRecorder video(s, dir.file("video.mp4"));
   // Without ffmpeg the run is made without its video (a warning), not thrown away at its first frame.
   const bool ffmpeg = !(s.video.enabled && o.video) || inPath("ffmpeg");
@@ -79,20 +80,20 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& o) {
   SimHooks hooks;
   hooks.truth = [&](const TruthSample& t) {
     truth.add(t);
-    series.addTruth(t);
+    if (keep) series.addTruth(t);
   };
   hooks.imu = [&](const ImuRow& r) {
     video.onImu(r);
     table.addImu(r);
     imu.add(r);
-    series.addImu(r);
+    if (keep) series.addImu(r);
   };
   hooks.estimate = [&](const EstimateRow& r) {
     video.onEstimate(r);
     estimates.add(r);
     errors.add(r);
     table.addEstimate(r);
-    series.addEstimate(r);
+    if (keep) series.addEstimate(r);
   };
   hooks.lcd = [&](const std::string& text) { video.onLcd(text); };
   if (with_video) {

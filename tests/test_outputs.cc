@@ -1,0 +1,133 @@
+// The run's in-memory series (app/outputs/decimate.h) and report.html's Markdown (app/outputs/report_html.h).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "app/outputs/decimate.h"
+#include "app/outputs/report_html.h"
+#include "sensors/allan.h"
+
+using namespace imubench;
+
+namespace {
+
+// Every point a column gives, in time order (NaN for a broken column).
+std::vector<float> pointsOf(const DecimatedSeries& s) {
+  std::vector<float> v;
+  for (int c = 0; c < s.columns(); ++c) {
+    float a, b;
+    if (s.points(c, a, b)) {
+      v.push_back(a);
+      v.push_back(b);
+    }
+  }
+  return v;
+}
+
+}  // namespace
+
+TEST(Decimate, KeepsEveryColumnsExtremesInTheirOrder) {
+  // A 1 kHz sine with a one-sample spike: 100 columns of 10 s keep the spike and the sine's exact peaks.
+  DecimatedSeries s(10, 100);
+  double lo = INFINITY, hi = -INFINITY;
+  for (int i = 0; i < 10000; ++i) {
+    const double t = i * 1e-3;
+    double v = std::sin(2 * M_PI * 0.5 * t);
+    if (i == 4321) v = 7.5;  // one sample in column 43
+    s.add(t, v);
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+  }
+  EXPECT_EQ(s.columns(), 100);
+  const std::vector<float> p = pointsOf(s);
+  ASSERT_EQ(p.size(), 200u);
+  EXPECT_FLOAT_EQ(*std::max_element(p.begin(), p.end()), 7.5f);
+  EXPECT_NEAR(*std::min_element(p.begin(), p.end()), -1.0, 1e-6);
+  double a, b;
+  ASSERT_TRUE(s.range(a, b));
+  EXPECT_EQ(a, lo);
+  EXPECT_EQ(b, hi);
+  // A falling column gives its maximum first.
+  float first, second;
+  ASSERT_TRUE(s.points(12, first, second));  // 1.2-1.3 s: sin(pi t) falls from -0.588 to -0.809
+  EXPECT_GT(first, second);
+  EXPECT_NEAR(first, std::sin(M_PI * 1.2), 1e-3);
+  EXPECT_NEAR(s.columnTime(12, 0), 1.225, 1e-12);
+}
+
+TEST(Decimate, MemoryIsFixedWhateverTheLength) {
+  // An hour at 1 kHz into 1000 columns: still 2000 points, every column filled.
+  DecimatedSeries s(3600, 1000);
+  for (long i = 0; i < 3600000; ++i) s.add(i * 1e-3, static_cast<double>(i % 1000));
+  const std::vector<float> p = pointsOf(s);
+  EXPECT_EQ(p.size(), 2000u);
+  EXPECT_FLOAT_EQ(p[0], 0.f);
+  EXPECT_FLOAT_EQ(p[1], 999.f);
+}
+
+TEST(Decimate, AWrapBreaksTheCurveAndYawUnwraps) {
+  AngleSeries pitch(4, 4, false), yaw(4, 4, true);
+  // Through +180 once per second: 170, 179, -179 (a wrap: +2 deg), -170.
+  const double v[4] = {170, 179, -179, -170};
+  for (int k = 0; k < 4; ++k) {
+    pitch.add(k + 0.5, v[k]);
+    yaw.add(k + 0.5, v[k]);
+  }
+  float a, b;
+  ASSERT_TRUE(pitch.series().points(2, a, b));
+  EXPECT_TRUE(std::isnan(a));  // broken where it wraps
+  ASSERT_TRUE(yaw.series().points(2, a, b));
+  EXPECT_FLOAT_EQ(a, 181.f);  // continuous
+  ASSERT_TRUE(yaw.series().points(3, a, b));
+  EXPECT_FLOAT_EQ(a, 190.f);
+}
+
+TEST(Allan, BoundedAccumulatorIsTheOverlappingEstimator) {
+  // White noise of sigma at fs: ADEV(tau) = sigma / sqrt(fs tau). For m <= 16 the accumulator is exactly IEEE 952's
+  // overlapping estimator; above, its terms thinned to 16 per cluster length stay within a few percent of it.
+  const double fs = 100, sigma = 0.5;
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> n(0, sigma);
+  const long N = 200000;
+  std::vector<double> x[2];
+  AllanAccumulator acc(2, N);
+  for (long i = 0; i < N; ++i) {
+    const double v[2] = {n(rng), 3 + n(rng)};  // a bias changes nothing
+    x[0].push_back(v[0]);
+    x[1].push_back(v[1]);
+    acc.add(v);
+  }
+  const auto pts = acc.result(fs);
+  ASSERT_GT(pts.size(), 30u);
+  for (const auto& p : pts) {
+    const double tau = p.m / fs;
+    for (int c = 0; c < 2; ++c) {
+      const double full = allanDeviation(x[c], fs, tau);
+      if (p.m <= 16)
+        EXPECT_NEAR(p.adev[static_cast<size_t>(c)], full, 1e-9 * full) << "m " << p.m;
+      else
+        EXPECT_NEAR(p.adev[static_cast<size_t>(c)], full, 0.05 * full) << "m " << p.m;
+      if (p.m <= 2000)  // enough clusters for a few percent of statistical spread
+        EXPECT_NEAR(p.adev[static_cast<size_t>(c)], sigma / std::sqrt(fs * tau), 0.1 * sigma / std::sqrt(fs * tau))
+            << "m " << p.m;
+    }
+    EXPECT_LE(p.m, N / 9);
+  }
+}
+
+TEST(ReportHtml, MarkdownTablesHeadingsAndCode) {
+  const std::string h = markdownToHtml(
+      "# T\n\nSome `code` and **bold** [link](a.html).\n\n## Table\n\n| a | b |\n|---|---|\n| 1 | <2> |\n\n"
+      "![angles](angles.png)\n\n```\nx < y\n```\n- one\n- two\n");
+  EXPECT_NE(h.find("<h1>T</h1>"), std::string::npos);
+  EXPECT_NE(h.find("<code>code</code>"), std::string::npos);
+  EXPECT_NE(h.find("<strong>bold</strong>"), std::string::npos);
+  EXPECT_NE(h.find("<a href=\"a.html\">link</a>"), std::string::npos);
+  EXPECT_NE(h.find("<tr><th>a</th><th>b</th></tr>"), std::string::npos);
+  EXPECT_NE(h.find("<tr><td>1</td><td>&lt;2&gt;</td></tr>"), std::string::npos);
+  EXPECT_EQ(h.find("angles.png"), std::string::npos);  // the page draws its own plots
+  EXPECT_NE(h.find("<pre>x &lt; y\n</pre>"), std::string::npos);
+  EXPECT_NE(h.find("<li>two</li>"), std::string::npos);
+}
