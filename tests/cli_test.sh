@@ -271,10 +271,10 @@ outputs: { report: false }
 '
 printf '%s' "$long_plots" >"$tmp/lp.yaml"
 "$bin" run "$tmp/lp.yaml" --out "$tmp/sg1" --no-video >/dev/null 2>&1 &
-pid=$!; g=$(child_of $pid gnuplot); kill -TERM $pid; reap $pid; rc=$?
+pid=$!; g=$(child_of $pid gnuplot | tr '\n' ' '); kill -TERM $pid; reap $pid; rc=$?  # one or two (two plots at a time)
 check "SIGTERM while gnuplot draws: 143" test $rc -eq 143
 check "... gnuplot was running" test -n "$g"
-check "... and is reaped" bash -c "! kill -0 $g 2>/dev/null"
+check "... and is reaped" bash -c "for p in $g; do kill -0 \$p 2>/dev/null && exit 1; done; exit 0"
 check "... no run directory" bash -c "[ ! -e '$tmp/sg1' ] && ! ls -A '$tmp' | grep -q '^\.sg1\.'"
 setsid "$bin" run "$tmp/lp.yaml" --out "$tmp/sg2" --no-video >/dev/null 2>&1 &
 pid=$!; g=$(child_of $pid gnuplot); kill -INT -- -$pid; reap $pid; rc=$?

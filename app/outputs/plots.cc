@@ -450,7 +450,8 @@ PlotResult drawPlots(const std::string& dir, const Scenario& s, const PlotSeries
     g << terminal(1400, 700, "allan.png") << "set datafile separator ','\nset multiplot layout 1,2 title "
       << gnuplotQuoted(s.name + ": " + tr(L, "Allan deviation (overlapping) with the datasheet noise density N / sqrt(tau)",
                                          "écart-type d'Allan (recouvrant) et densité de bruit de la fiche technique N / sqrt(tau)"))
-      << "\nset logscale xy\nset xrange [*:*]\nset xlabel 'tau [s]'\nset format y '%g'\nset offsets 0, 0, graph 0.06, graph 0.06\n"
+      << "\nset logscale xy\nset xrange [*:*]\nset autoscale fix\nset offsets graph 0.04, graph 0.04, graph 0.08, graph 0.08\n"
+      << "set key inside bottom left\nset rmargin 4\nset xlabel 'tau [s]'\nset format y '%g'\n"
       << "set ylabel " << gnuplotQuoted(tr(L, "gyroscope [°/s]", "gyromètre [°/s]"))
       << "\nplot 'allan.csv' using 1:2 with linespoints title 'x', '' using 1:3 with linespoints title 'y', '' using 1:4 "
       << "with linespoints title 'z', " << ng << "/sqrt(x) with lines dt 2 lw 2 lc rgb 'black' title "
