@@ -441,6 +441,7 @@ bool reportHtml(const Scenario& s, const PlotSeries& ps, const ReportHtmlInputs&
     h << "<div class=\"chart\"><div class=\"plot\" id=\"c" << c << "\"></div><div class=\"legend\" id=\"l" << c
       << "\"></div></div>\n";
   h << markdownToHtml(rest_md);
+  for (const auto& md : in.extra_sections_md) h << markdownToHtml(md);
   h << "<h2>" << tr(L, "Scenario (as resolved)", "Scénario (tel que résolu)") << "</h2>\n<details><summary>scenario.yaml</summary><pre>"
     << escape(in.scenario_yaml) << "</pre></details>\n<pre id=\"selftest\"></pre>\n";
   h << "<script>" << lib << "</script>\n<script>\n" << d.str() << "</script>\n<script>" << kScript << "</script>\n</body>\n</html>\n";

@@ -29,6 +29,8 @@ struct ReportHtmlInputs {
   std::string report_md;      // the run's report.md: every section of it is rendered (the course's tables included)
   std::string scenario_yaml;  // scenario.yaml as written
   bool has_video = false;     // video.mp4 is beside the page
+  // More sections (Markdown) after report.md's: the place for tables a run has that report.md does not show.
+  std::vector<std::string> extra_sections_md;
 };
 
 // The page; false with `error` set when dygraphs is not installed (the run then has no report.html and a warning).

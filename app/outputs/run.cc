@@ -123,7 +123,9 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& o) {
     const std::string md = reportMarkdown(s, res.stats, res.metrics, extras) + pilReport(res.stats);
     writeText(dir.file("report.md"), md);
     // report.html: the same sections (the course's tables among them), the interactive plots, the video.
-    ReportHtmlInputs hin{md, toYaml(s), extras.has_video};
+    // The course's tables reach the page through report.md's sections (markdownToHtml renders every table of it);
+    // hin.extra_sections_md takes any that report.md does not hold.
+    ReportHtmlInputs hin{md, toYaml(s), extras.has_video, {}};
     std::string html, error;
     if (reportHtml(s, series, hin, html, error))
       writeText(dir.file("report.html"), html);
