@@ -220,9 +220,9 @@ void PlotSeries::addImu(const ImuRow& r) {
   if (allan) allan->add(v);
 }
 
-void PlotSeries::addEstimate(const EstimateRow& r) {
+void PlotSeries::addEstimate(const EstimateRow& r, const std::vector<AttitudeError>* errors) {
   ++estimate_rows;
-  const Euler te = eulerFromQuat(r.truth.q);
+  const Euler te = errors ? Euler{} : eulerFromQuat(r.truth.q);
   for (Estimator& e : estimators) {
     if (e.index >= r.q.size()) continue;
     const ImuQuaternion& qf = r.q[e.index];
@@ -235,7 +235,8 @@ void PlotSeries::addEstimate(const EstimateRow& r) {
     e.q[1].add(r.t, q.x());
     e.q[2].add(r.t, q.y());
     e.q[3].add(r.t, q.z());
-    const AttitudeError err = attitudeError(q, r.truth.q, te);
+    const AttitudeError err =
+        errors && e.index < errors->size() ? (*errors)[e.index] : attitudeError(q, r.truth.q, te);
     e.tilt_err.add(r.t, err.tilt);
     e.heading_err.add(r.t, err.heading);
   }

@@ -101,7 +101,8 @@ class PlotSeries {
   explicit PlotSeries(const Scenario& s, int columns = 0);
   void addTruth(const TruthSample& t);
   void addImu(const ImuRow& r);
-  void addEstimate(const EstimateRow& r);
+  // errors: the row's errors per estimator (ErrorsCsv's), if already computed.
+  void addEstimate(const EstimateRow& r, const std::vector<AttitudeError>* errors = nullptr);
 
   struct Estimator {
     std::string name;

@@ -93,7 +93,7 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& o) {
     estimates.add(r);
     errors.add(r);
     table.addEstimate(r);
-    if (keep) series.addEstimate(r);
+    if (keep) series.addEstimate(r, &errors.lastErrors());
   };
   hooks.lcd = [&](const std::string& text) { video.onLcd(text); };
   if (with_video) {

@@ -66,6 +66,7 @@ class ErrorsCsv {
   void add(const EstimateRow& r);
   void close() { csv_.close(); }
   std::vector<EstimatorMetrics> metrics() const { return metrics_.result(); }
+  const std::vector<AttitudeError>& lastErrors() const { return row_errors_; }  // the last row's (issue 16: the plots)
 
  private:
   static std::vector<std::string> columns(const std::vector<EstimatorSpec>& estimators);
