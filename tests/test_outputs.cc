@@ -105,13 +105,12 @@ TEST(Allan, BoundedAccumulatorIsTheOverlappingEstimator) {
     const double tau = p.m / fs;
     for (int c = 0; c < 2; ++c) {
       const double full = allanDeviation(x[c], fs, tau);
-      if (p.m <= 16)
-        EXPECT_NEAR(p.adev[static_cast<size_t>(c)], full, 1e-9 * full) << "m " << p.m;
-      else
-        EXPECT_NEAR(p.adev[static_cast<size_t>(c)], full, 0.05 * full) << "m " << p.m;
-      if (p.m <= 2000)  // enough clusters for a few percent of statistical spread
-        EXPECT_NEAR(p.adev[static_cast<size_t>(c)], sigma / std::sqrt(fs * tau), 0.1 * sigma / std::sqrt(fs * tau))
-            << "m " << p.m;
+      const double tol = p.m <= 16 ? 1e-9 : 0.05;
+      EXPECT_NEAR(p.adev[static_cast<size_t>(c)], full, tol * full) << "m " << p.m;
+      const double white = sigma / std::sqrt(fs * tau);
+      if (p.m <= 2000) {  // enough clusters for a few percent of statistical spread
+        EXPECT_NEAR(p.adev[static_cast<size_t>(c)], white, 0.1 * white) << "m " << p.m;
+      }
     }
     EXPECT_LE(p.m, N / 9);
   }
