@@ -117,9 +117,11 @@ add_library(imubench_app STATIC
   app/outputs/replay_truth.cc
   app/outputs/score.cc
   app/outputs/metrics.cc
+  app/outputs/decimate.cc
   app/outputs/plots.cc
   app/outputs/report.cc
   app/outputs/course_tables.cc
+  app/outputs/report_html.cc
   app/outputs/batch.cc
   app/outputs/simreal.cc
   app/outputs/sinks.cc

@@ -16,7 +16,9 @@ add_executable(imubench_tests
   test_accuracy.cc
   test_replay_truth.cc
   test_pil.cc
-  test_course.cc)
+  test_course.cc
+
+  test_outputs.cc)
 target_link_libraries(imubench_tests PRIVATE imubench_app imubench_avr GTest::gtest_main)
 # The sketches test_pil.cc runs on the emulated Uno.
 target_compile_definitions(imubench_tests PRIVATE IMUBENCH_FIRMWARE_DIR="${CMAKE_BINARY_DIR}/firmware")
@@ -33,3 +35,7 @@ add_test(NAME bad_inputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bad_input_test
 add_test(NAME layout COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layout_check.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME readme_schema COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/readme_schema_check.sh $<TARGET_FILE:imubench> ${PROJECT_SOURCE_DIR})
 add_subdirectory(fuzz)
+# report.html in headless Chromium (skipped, exit 77, when none is installed); the screenshot stays in report_html/.
+add_test(NAME report_html COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report_html_test.sh $<TARGET_FILE:imubench> ${PROJECT_SOURCE_DIR}
+         ${CMAKE_CURRENT_BINARY_DIR}/report_html)
+set_tests_properties(report_html PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)

@@ -228,6 +228,8 @@ int main(int argc, char** argv) {
   CLI::App* bench = app.add_subcommand("bench", "Performance: AVR cycles (simavr), host ns/update, pipeline, memory, render");
   bench->add_option("--json", bench_json, "Also write the figures as JSON");
   bench->add_option("--long-s", bench_long, "Duration of the flat-memory run (0: skip it)")->check(CLI::Range(0.0, 86400.0));
+  std::string bench_only;  // issue 16
+  bench->add_option("--only", bench_only, "Only this section: end_to_end")->check(CLI::IsMember({"end_to_end"}));
   CLI::Validator finite([](std::string& v) {
     double x = 0;
     return parseNumber(v, x) == NumberParse::Ok ? std::string() : "expected a finite number, got '" + v + "'";
@@ -252,6 +254,8 @@ int main(int argc, char** argv) {
   report_all->add_option("--dir", cat.dir, "Scenario folder");
   report_all->add_option("--jobs", cat.jobs, "Parallel runs (default: all cores)");
   report_all->add_option("--out", cat.out, "Also write the Markdown table to this file");
+  report_all->add_option("--runs", cat.runs, "Also keep every run's directory (no video) here, with index.html");  // issue 16
+  report_all->add_flag("--force", cat.force, "Replace an existing non-empty --runs directory");  // issue 16
   report_all->add_option("--lang", cat.lang, "en or fr: every run's outputs.lang (default: the scenario's)");
 
   std::string resolve_file;
@@ -303,7 +307,7 @@ int main(int argc, char** argv) {
       std::fputs(toYaml(loadScenario(resolve_file, resolve_sets, resolve_estimators)).c_str(), stdout);
       return flushed(0);
     }
-    if (*bench) return flushed(runBench(bench_json, bench_long, std::filesystem::read_symlink("/proc/self/exe").string()));
+    if (*bench) return flushed(runBench(bench_json, bench_long, std::filesystem::read_symlink("/proc/self/exe").string(), bench_only));
     if (*sweep) return flushed(runSweep(sw));
     if (*report_all) return flushed(runCatalogue(cat));
     if (*replay) {

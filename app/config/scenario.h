@@ -98,6 +98,7 @@ struct Scenario {
   Lang lang = Lang::en;  // outputs.lang; when the file and --set do not say: langFromEnvironment()
   bool lang_given = false;
   bool plots = true;    // angles.png, errors.png, raw.png (and allan.png for static scenarios), via gnuplot
+  std::vector<std::string> plot_estimators;  // key: outputs.plots.estimators (issue 15): the plotted ones (empty: all)
   bool report = true;   // report.md
   bool own_angles = false;  // key: outputs.angles (issue 15): course (false) | own: the angles the report and plots show
   struct Video {

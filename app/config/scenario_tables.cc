@@ -239,6 +239,36 @@ void emitVideo(YAML::Emitter& e, const S& s) {
   e << YAML::EndMap;
 }
 
+// outputs.plots: true | false, or { enabled: true, estimators: [names] } choosing the estimators plotted.
+void parsePlots(const Ctx& c, const YAML::Node& n, const std::string& path, S& s) {
+  if (n.IsScalar()) {
+    s.plots = asBool(c, n, path);
+    return;
+  }
+  requireMap(c, n, path);
+  checkKeys(c, n, path, {"enabled", "estimators"});
+  if (n["enabled"]) s.plots = asBool(c, n["enabled"], joinPath(path, "enabled"));
+  if (const YAML::Node l = n["estimators"]) {
+    const std::string lp = joinPath(path, "estimators");
+    if (!l.IsSequence()) fail(c, l, lp, "expected a list of estimator names, got " + describe(l));
+    for (size_t i = 0; i < l.size(); ++i) {
+      const std::string ip = joinPath(lp, std::to_string(i));
+      const std::string name = asString(c, l[i], ip);
+      if (!findEstimator(name)) fail(c, l[i], ip, "unknown estimator '" + name + "'");
+      s.plot_estimators.push_back(name);
+    }
+  }
+}
+
+void emitPlots(YAML::Emitter& e, const S& s) {
+  if (s.plot_estimators.empty()) {
+    e << s.plots;
+    return;
+  }
+  e << YAML::Flow << YAML::BeginMap << YAML::Key << "enabled" << YAML::Value << s.plots << YAML::Key << "estimators"
+    << YAML::Value << s.plot_estimators << YAML::EndMap;
+}
+
 void parseName(const Ctx& c, const YAML::Node& n, const std::string& path, S& s) {
   s.name = asString(c, n, path);
   if (s.name.empty() || s.name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_.-") !=
@@ -311,7 +341,10 @@ const std::vector<Field<S>>& rootRows() {
       section<S>("outputs",
                  {integer("truth_every", &S::truth_every, 1, 1000000, "write every Nth physics step to truth.csv"),
                   langRow(),
-                  flag("plots", &S::plots, "angles.png, errors.png, raw.png (+ allan.png when every segment is a hold)"),
+                  defaultDoc(custom<S>("plots", "true / false, or { enabled, estimators: [names] }",
+                                       "the PNGs (README \"Output\"); `estimators` chooses those plotted (default all)",
+                                       parsePlots, emitPlots),
+                             "true"),
                   flag("report", &S::report, "report.md"),
                   choice("angles", &S::own_angles, {"course", "own"},
                          "the angles the report and plots show: the course convention, or each estimator's own"),

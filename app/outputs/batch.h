@@ -32,6 +32,8 @@ struct CatalogueOptions {
   int jobs = 0;
   std::string out;       // Markdown file (default: print only)
   std::string lang;      // --lang: every run's outputs.lang (empty: the scenario's)
+  std::string runs;      // a folder for every run's directory (no video) and index.html linking them (empty: none)
+  bool force = false;    // replace an existing non-empty `runs`
 };
 
 int runCatalogue(const CatalogueOptions& o);
