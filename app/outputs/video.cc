@@ -101,7 +101,7 @@ void VideoRecorder::onEstimate(const EstimateRow& r) {
   last_est_ = r;
   have_est_ = true;
   // The sketch's LCD pass: the accelerometer's angles from the direction accel_tilt found (the specific force in the
-  // body frame, R^T z0), the gyro's from gyro_euler.
+  // body frame, R^T z0), the gyro's as gyro_euler sums them (its own angles; its quaternion where they are unknown).
   float acc[2] = {NAN, NAN}, gyr[2] = {NAN, NAN};
   if (at_index_ < r.q.size()) {
     const ImuQuaternion& q = r.q[at_index_];
@@ -112,7 +112,10 @@ void VideoRecorder::onEstimate(const EstimateRow& r) {
     acc[0] = static_cast<float>(roll);
     acc[1] = static_cast<float>(pitch);
   }
-  if (ge_index_ < r.q.size()) {
+  if (ge_index_ < r.own.size()) {
+    gyr[0] = r.own[ge_index_].roll;
+    gyr[1] = r.own[ge_index_].pitch;
+  } else if (ge_index_ < r.q.size()) {
     const ImuQuaternion& q = r.q[ge_index_];
     const Euler e = eulerFromQuat(Eigen::Quaterniond(q.w, q.x, q.y, q.z));
     gyr[0] = static_cast<float>(e.roll / kDeg);
