@@ -211,8 +211,9 @@ TEST(VideoHud, FrenchUsesTheCoursesTermsAndTheDecimalComma) {
   locked.roll = 89 * kDeg;
   t.q = quatFromEuler(locked);
   const Overlay lo = v.overlay(t);
-  ASSERT_EQ(lo.notes.size(), 1u);
+  ASSERT_EQ(lo.notes.size(), 2u);  // "ROULIS proche de ±90° :" and "TANGAGE, LACET indéfinis"
   EXPECT_NE(lo.notes[0].find("ROULIS proche de ±90°"), std::string::npos);
+  EXPECT_NE(lo.notes[1].find("TANGAGE, LACET indéfinis"), std::string::npos);
   const Scenario en = loadScenario(imubenchHome() + "/scenarios/rig_sweep.yaml", {"outputs.lang=en"});
   VideoRecorder ve(en, "/nonexistent/video.mp4");
   EXPECT_EQ(ve.overlay(t).header.cells[0], "roll");

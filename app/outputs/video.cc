@@ -185,8 +185,10 @@ Overlay VideoRecorder::overlay(const TruthSample& t) const {
   if (ghost_ < s_.estimators.size())
     o.rows.push_back(angles(s_.estimators[ghost_].name + tr(L, " (ghost)", " (fantôme)"), ghost_, true));
   // Where the course convention has no pitch or yaw: roll at +-90 deg (the middle angle).
-  if (std::fabs(te.roll / kDeg) > 85.0)
-    o.notes.push_back(tr(L, "roll near ±90°: pitch and yaw undefined", "ROULIS proche de ±90° : TANGAGE, LACET indéfinis"));
+  if (std::fabs(te.roll / kDeg) > 85.0) {  // two short lines: the panel is a third of the frame
+    o.notes.push_back(tr(L, "roll near ±90°:", "ROULIS proche de ±90° :"));
+    o.notes.push_back(tr(L, "pitch and yaw undefined", "TANGAGE, LACET indéfinis"));
+  }
   bool gclip = false, aclip = false;
   for (int k = 0; k < 3; ++k) {
     gclip |= last_raw_[k] == 32767 || last_raw_[k] == -32768;
