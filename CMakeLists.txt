@@ -103,6 +103,8 @@ add_library(imubench_app STATIC
   app/config/hand_motion.cc
   app/pipeline/estimator_bank.cc
   app/pipeline/pil_run.cc
+  app/pipeline/chip_reader.cc
+  app/pipeline/firmware_loop.cc
   app/pipeline/simulate.cc
   app/outputs/csv.cc
   app/outputs/replay.cc

@@ -2,6 +2,8 @@
 
 #include <cstdio>
 
+#include "sim/attitude.h"
+
 namespace imubench {
 
 namespace {
@@ -101,6 +103,22 @@ std::string describeConfig(const Lsm6ds3Registers& r, const ChipConfig& c) {
                 c.odr_g_hz, c.fs_g_dps, c.sens_g_dps * 1e3,
                 c.g_high_performance ? "high-performance" : "normal/low-power", c.lpf_g_hz, c.hp_g ? ", high-pass on" : "",
                 c.if_inc, c.ble, c.bdu);
+  return buf;
+}
+
+std::string describeDraw(const TriadDraw& g, const TriadDraw& a, double temp_offset_c) {
+  char buf[600];
+  std::snprintf(buf, sizeof(buf),
+                "gyro turn-on bias (X, Y, Z): %+.3f, %+.3f, %+.3f dps; sensitivity error %+.3f, %+.3f, %+.3f %%\n"
+                "accel turn-on bias (X, Y, Z): %+.2f, %+.2f, %+.2f mg; sensitivity error %+.3f, %+.3f, %+.3f %%\n"
+                "gyro bias drift %+.4f, %+.4f, %+.4f dps/degC; accel bias drift %+.3f, %+.3f, %+.3f mg/degC\n"
+                "temperature sensor offset %+.2f degC\n",
+                g.bias[0] / kDeg, g.bias[1] / kDeg, g.bias[2] / kDeg, 100 * (g.gain(0, 0) - 1), 100 * (g.gain(1, 1) - 1),
+                100 * (g.gain(2, 2) - 1), a.bias[0] / kStandardGravity * 1e3, a.bias[1] / kStandardGravity * 1e3,
+                a.bias[2] / kStandardGravity * 1e3, 100 * (a.gain(0, 0) - 1), 100 * (a.gain(1, 1) - 1),
+                100 * (a.gain(2, 2) - 1), g.bias_tempco[0] / kDeg, g.bias_tempco[1] / kDeg, g.bias_tempco[2] / kDeg,
+                a.bias_tempco[0] / kStandardGravity * 1e3, a.bias_tempco[1] / kStandardGravity * 1e3,
+                a.bias_tempco[2] / kStandardGravity * 1e3, temp_offset_c);
   return buf;
 }
 

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <string>
 
+#include "sensors/error_model.h"
 #include "sensors/registers.h"
 
 namespace imubench {
@@ -42,5 +43,9 @@ ChipConfig decodeConfig(const Lsm6ds3Registers& r);
 
 // One line per setting, for reports: "CTRL1_XL 0x64: accel 416 Hz, +-16 g (0.488 mg/LSB), anti-alias 400 Hz", ...
 std::string describeConfig(const Lsm6ds3Registers& r, const ChipConfig& c);
+
+// This device's error-model draw, one line per term, for reports: "gyro turn-on bias (X, Y, Z): +0.123, ... dps;
+// sensitivity error ... %", the same for the accelerometer, their bias drifts, the temperature sensor's offset.
+std::string describeDraw(const TriadDraw& gyro, const TriadDraw& accel, double temp_offset_c);
 
 }  // namespace imubench

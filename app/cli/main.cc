@@ -46,7 +46,7 @@ int cmdRun(const std::string& file, const std::string& out, bool force, bool no_
   std::printf("  imu.csv        %zu rows (%lld gyro, %lld accel samples read from the registers)\n", r.imu_rows,
               r.stats.gyro_samples, r.stats.accel_samples);
   std::printf("  estimates.csv  %zu rows (%zu estimators; firmware loop %.0f Hz on %s, calibration done at %.3f s)\n",
-              r.estimate_rows, s.estimators.size(), s.loop_hz, s.clock.c_str(), r.stats.calibration_end_s);
+              r.estimate_rows, s.estimators.size(), s.loop_hz, loopClockName(s.clock), r.stats.calibration_end_s);
   std::printf("  metrics.json, errors.csv%s%s\n", s.plots ? ", plots (PNG)" : "", s.report ? ", report.md" : "");
   if (r.video_frames)
     std::printf("  video.mp4      %lld frames %dx%d at %d fps (rendered at %.0f fps)\n", r.video_frames, s.video.width,

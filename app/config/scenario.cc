@@ -555,9 +555,9 @@ void parseFirmware(const Ctx& c, const YAML::Node& n, Scenario& s) {
   }
   if (n["loop_hz"]) s.loop_hz = asNumber(c, n["loop_hz"], "firmware.loop_hz", 1, 1000);
   if (n["clock"]) {
-    s.clock = asString(c, n["clock"], "firmware.clock");
-    if (s.clock != "millis" && s.clock != "micros" && s.clock != "exact")
-      fail(c, n["clock"], "firmware.clock", "expected millis, micros or exact, got '" + s.clock + "'");
+    const std::string clock = asString(c, n["clock"], "firmware.clock");
+    if (!parseLoopClock(clock, &s.clock))
+      fail(c, n["clock"], "firmware.clock", "expected millis, micros or exact, got '" + clock + "'");
   }
   if (n["calibration_samples"])
     s.calibration_samples = static_cast<int>(asInteger(c, n["calibration_samples"], "firmware.calibration_samples", 0, 65535));
@@ -1196,7 +1196,7 @@ std::string toYaml(const Scenario& s) {
   for (const auto& kv : s.registers) e << YAML::Key << kv.first << YAML::Value << YAML::Hex << kv.second << YAML::Dec;
   e << YAML::EndMap;
   e << YAML::Key << "loop_hz" << YAML::Value << s.loop_hz;
-  e << YAML::Key << "clock" << YAML::Value << s.clock;
+  e << YAML::Key << "clock" << YAML::Value << loopClockName(s.clock);
   e << YAML::Key << "calibration_samples" << YAML::Value << s.calibration_samples;
   e << YAML::Key << "calibrate_accel" << YAML::Value << s.calibrate_accel;
   e << YAML::Key << "loop_cost_us" << YAML::Value << s.loop_cost_us;

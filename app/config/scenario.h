@@ -11,6 +11,7 @@
 
 #include "app/config/estimators.h"
 #include "app/config/hand_motion.h"
+#include "app/config/loop_clock.h"
 #include "app/config/trajectory.h"
 #include "app/util/lang.h"
 #include "sim/motion.h"
@@ -101,7 +102,7 @@ struct Scenario {
   int firmware_address = 0x6A;
   std::vector<std::pair<std::string, int>> registers;  // register name -> value, every writable CTRL register
   double loop_hz = 250;                 // the sketch's f_ech
-  std::string clock = "millis";         // millis | micros | exact: how the loop measures its period
+  LoopClock clock = LoopClock::millis;  // millis | micros | exact: how the loop measures its period
   int calibration_samples = 500;        // at rest, at the start (0: none)
   bool calibrate_accel = true;          // false: gyro offsets only (a board that starts tilted, e.g. on a wedge)
   double boot_s = 0;                    // when setup() runs (begin(), then the loop); the chip is off before

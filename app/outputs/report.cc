@@ -47,7 +47,7 @@ std::string reportMarkdown(const Scenario& s, const SimStats& st, const std::vec
   r << "# " << s.name << "\n\n" << s.description << "\n\n";
   std::snprintf(buf, sizeof(buf), "Setup `%s`%s, %.1f s, seed %llu, physics step %.4g s, firmware loop %.0f Hz on %s.\n\n",
                 s.setup.c_str(), s.setup == "wedge" ? (" (" + std::to_string(s.wedge_deg) + "°)").c_str() : "",
-                s.duration_s, static_cast<unsigned long long>(s.seed), s.timestep_s, s.loop_hz, s.clock.c_str());
+                s.duration_s, static_cast<unsigned long long>(s.seed), s.timestep_s, s.loop_hz, loopClockName(s.clock));
   r << buf;
   if (x.has_video) r << "Video: [video.mp4](video.mp4) (the translucent board is `" << s.video.ghost << "`'s attitude).\n\n";
   if (st.bursts_without_increment > 0) r << "**" << st.warnings.front() << ".**\n\n";

@@ -177,7 +177,7 @@ void PilFirmware::step(const TruthSample& sample) {
   }
 }
 
-void PilFirmware::imuRow(const ChipEvent& ev, const TruthSample& sample, ImuRow& row) const {
+void PilFirmware::imuRow(const ChipEvent& ev, ImuRow& row) const {
   const Lsm6ds3Registers& r = chip_.registers();
   row.t = ev.t;
   for (int k = 0; k < 3; ++k) {
@@ -189,7 +189,6 @@ void PilFirmware::imuRow(const ChipEvent& ev, const TruthSample& sample, ImuRow&
   row.raw_temp = r.output(0);
   row.temp_c = static_cast<float>(row.raw_temp / (s_.chip_variant == "lsm6ds3trc" ? 256.0 : 16.0) + 25.0);
   row.has_pots = false;
-  (void)sample;
 }
 
 namespace {
@@ -294,7 +293,7 @@ void PilFirmware::finish(SimStats& stats) {
     if (differs) ignored += std::string(ignored.empty() ? "" : ", ") + key;
   };
   note(s_.loop_hz != std::round(s_.loop_hz), "firmware.loop_hz (rounded to an integer F_ECH)");
-  note(s_.clock != "millis", "firmware.clock");
+  note(s_.clock != LoopClock::millis, "firmware.clock");
   note(s_.loop_cost_us != 0, "firmware.loop_cost_us");
   note(s_.firmware_preset != "rig_sketch", "firmware.preset");
   for (const auto& p : registerPresets())

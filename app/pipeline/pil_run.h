@@ -46,7 +46,7 @@ class PilFirmware {
   // set from this sample for the next interval.
   void step(const TruthSample& sample);
   // The chip's output sample as imu.csv shows it (the registers' values, read without touching BDU or STATUS).
-  void imuRow(const ChipEvent& ev, const TruthSample& sample, ImuRow& row) const;
+  void imuRow(const ChipEvent& ev, ImuRow& row) const;
   // serial.txt's text, the loop's measured period / jitter / CPU load, warnings.
   void finish(SimStats& stats);
   const std::string& lcdText() const { return lcd_text_; }

@@ -10,23 +10,19 @@ namespace imubench {
 struct VirtualBus {
   Lsm6ds3Chip* chip = nullptr;
   uint8_t address = 0x6A;
-  long long transactions = 0;
-  long long nacks = 0;
 
   ImuBus bus() {
     ImuBus b;
     b.context = this;
     b.write = [](void* ctx, uint8_t addr, uint8_t reg, uint8_t value) {
       auto* self = static_cast<VirtualBus*>(ctx);
-      ++self->transactions;
-      if (addr != self->address) return ++self->nacks, false;
+      if (addr != self->address) return false;
       self->chip->registers().write(reg, value);
       return true;
     };
     b.read = [](void* ctx, uint8_t addr, uint8_t reg, uint8_t n, uint8_t* buf) {
       auto* self = static_cast<VirtualBus*>(ctx);
-      ++self->transactions;
-      if (addr != self->address) return ++self->nacks, false;
+      if (addr != self->address) return false;
       self->chip->registers().read(reg, n, buf);
       return true;
     };

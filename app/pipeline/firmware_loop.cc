@@ -1,0 +1,143 @@
+#include "app/pipeline/firmware_loop.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+#include <utility>
+
+#include "sim/attitude.h"
+
+namespace imubench {
+
+Lsm6ds3Settings firmwareSettings(const Scenario& s) {
+  Lsm6ds3Settings f = lsm6ds3DefaultSettings;
+  f.address = static_cast<uint8_t>(s.firmware_address);
+  for (const auto& kv : s.registers) {
+    const uint8_t v = static_cast<uint8_t>(kv.second);
+    const std::string& n = kv.first;
+    if (n == "CTRL1_XL") f.ctrl1_xl = v;
+    else if (n == "CTRL2_G") f.ctrl2_g = v;
+    else if (n == "CTRL3_C") f.ctrl3_c = v;
+    else if (n == "CTRL4_C") f.ctrl4_c = v;
+    else if (n == "CTRL5_C") f.ctrl5_c = v;
+    else if (n == "CTRL6_C") f.ctrl6_c = v;
+    else if (n == "CTRL7_G") f.ctrl7_g = v;
+    else if (n == "CTRL8_XL") f.ctrl8_xl = v;
+    else if (n == "CTRL9_XL") f.ctrl9_xl = v;
+    else if (n == "CTRL10_C") f.ctrl10_c = v;
+    else if (n == "ORIENT_CFG_G") f.orient_cfg_g = v;
+    else throw std::logic_error("firmware register " + n + " has no driver setting");
+  }
+  return f;
+}
+
+namespace {
+
+// millis() and micros() (4 us resolution on a 16 MHz Uno) at simulated time t.
+uint32_t millisAt(double t) { return static_cast<uint32_t>(std::floor(t * 1000.0 + 1e-6)); }
+uint32_t microsAt(double t) { return 4u * static_cast<uint32_t>(std::floor(t * 250000.0 + 1e-6)); }
+
+ImuCalibrationSettings calibrationSettings(const Scenario& s) {
+  ImuCalibrationSettings c = imuCalibrationDefaultSettings;
+  c.samples = static_cast<uint16_t>(s.calibration_samples);
+  c.calibrateAccel = s.calibrate_accel;
+  return c;
+}
+
+}  // namespace
+
+FirmwareLoop::FirmwareLoop(const Scenario& s, const ImuBus& bus, std::function<void(const EstimateRow&)> on_estimate)
+    : s_(s),
+      host_(s.firmware_mode != "pil"),
+      bus_(bus),
+      settings_(firmwareSettings(s)),
+      on_estimate_(std::move(on_estimate)),
+      bank_(s.estimators, s.loop_hz),
+      cal_settings_(calibrationSettings(s)),
+      loop_hz_int_(std::max(1LL, static_cast<long long>(s.loop_hz))) {
+  imuCalibrationInit(&cal_, &cal_settings_);
+  if (cal_.done) calibration_end_s_ = 0;
+  est_.q.resize(bank_.size());
+  if (host_ && s.boot_s <= 0) boot(0);
+}
+
+void FirmwareLoop::boot(double t) {
+  const Lsm6ds3Result begun = lsm6ds3Begin(&dev_, &bus_, &settings_);
+  if (begun == LSM6DS3_ERROR_BUS) {
+    char msg[200];
+    std::snprintf(msg, sizeof(msg),
+                  "%s: firmware.address 0x%02X: lsm6ds3Begin() got no acknowledge (the chip is at chip.address 0x%02X)",
+                  s_.source.c_str(), s_.firmware_address, s_.chip_address);
+    throw ScenarioError(msg);
+  }
+  if (begun != LSM6DS3_OK) throw SimError("lsm6ds3Begin() failed: WHO_AM_I " + std::to_string(dev_.whoAmI));
+  booted_ = true;
+  loop_t0_ = s_.clock == LoopClock::micros ? microsAt(t) : millisAt(t);
+  loop_t0_exact_ = t;
+}
+
+bool FirmwareLoop::due(double t, float* dt) {
+  if (s_.clock == LoopClock::exact) {
+    if (t - loop_t0_exact_ < 1.0 / s_.loop_hz - 1e-9) return false;
+    *dt = static_cast<float>(t - loop_t0_exact_);
+    loop_t0_exact_ = t;
+    return true;
+  }
+  const bool ms = s_.clock == LoopClock::millis;
+  const uint32_t now = ms ? millisAt(t) : microsAt(t);
+  const uint32_t elapsed = now - loop_t0_;
+  const long long unit = ms ? 1000 : 1000000;  // clock ticks per second
+  if (elapsed < static_cast<uint32_t>(unit / loop_hz_int_)) return false;
+  *dt = static_cast<float>(elapsed) / (ms ? 1000.0f : 1000000.0f);
+  loop_t0_ = now;
+  return true;
+}
+
+void FirmwareLoop::step(double t, const TruthSample& truth) {
+  if (!host_) return;
+  if (!booted_) {
+    if (t + 1e-9 >= s_.boot_s) boot(t);
+    return;
+  }
+  float dt = 0;
+  if (t + 1e-9 < busy_until_ || !due(t, &dt)) return;
+  busy_until_ = t + s_.loop_cost_us * 1e-6;
+  int16_t g[3], a[3];
+  bus_ok_ &= lsm6ds3ReadGyroRaw(&dev_, g) == LSM6DS3_OK;
+  bus_ok_ &= lsm6ds3ReadAccelRaw(&dev_, a) == LSM6DS3_OK;
+  if (!cal_.done) {
+    if (imuCalibrationAdd(&cal_, g, a, 1.0f / dev_.accelGPerLsb)) calibration_end_s_ = t;
+    cal_rate_sum_ += truth.omega_body.norm();
+    ++cal_rate_n_;
+    return;
+  }
+  float gl[3], al[3];
+  imuCalibrationApply(&cal_, g, a, gl, al);
+  const float gs = dev_.gyroDpsPerLsb, as = dev_.accelGPerLsb;
+  bank_.update(ImuVector{gl[0] * gs, gl[1] * gs, gl[2] * gs}, ImuVector{al[0] * as, al[1] * as, al[2] * as}, dt);
+  est_.t = t;
+  est_.truth = truth;
+  for (size_t k = 0; k < bank_.size(); ++k) est_.q[k] = bank_.quaternion(k);
+  if (on_estimate_) on_estimate_(est_);
+}
+
+void FirmwareLoop::finish(SimStats& stats) const {
+  stats.calibration_end_s = calibration_end_s_;
+  for (int k = 0; k < 6; ++k) stats.offsets_lsb[k] = cal_.offset[k];
+  if (!host_) return;
+  const double cal_mean_rate = cal_rate_n_ ? cal_rate_sum_ / cal_rate_n_ : 0;
+  if (cal_mean_rate > 0.1 * kDeg) {
+    char msg[240];
+    std::snprintf(msg, sizeof(msg),
+                  "the board moved during the firmware's calibration (mean rate %.2f deg/s before t = %.2f s): its "
+                  "offsets are wrong; hold the board still for firmware.calibration_samples / loop_hz seconds first",
+                  cal_mean_rate / kDeg, stats.calibration_end_s);
+    stats.warnings.emplace_back(msg);
+  }
+  if (!cal_.done)
+    stats.warnings.push_back("the firmware's calibration (" + std::to_string(s_.calibration_samples) +
+                             " samples) did not finish: no estimates");
+}
+
+}  // namespace imubench
