@@ -38,7 +38,7 @@ TriadDraw drawTriad(const TriadParams& p, RandomStream& rng) {
 }
 
 TriadErrors::TriadErrors(const TriadParams& p, uint64_t seed, const char* name)
-    : p_(p), bias_rng_(seed, std::string(name) + ".bias"), noise_rng_(seed, std::string(name) + ".noise") {
+    : bias_rng_(seed, std::string(name) + ".bias"), noise_rng_(seed, std::string(name) + ".noise") {
   RandomStream draw_rng(seed, std::string(name) + ".draw");
   draw_ = drawTriad(p, draw_rng);
   for (int i = 0; i < 3; ++i) {

@@ -73,10 +73,8 @@ class TriadErrors {
   Eigen::Vector3d noise(double fs_hz);
 
   const TriadDraw& draw() const { return draw_; }
-  const TriadParams& params() const { return p_; }
 
  private:
-  TriadParams p_;
   TriadDraw draw_;
   GaussMarkov gm_[3];
   RandomWalk rw_[3];

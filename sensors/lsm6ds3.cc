@@ -154,10 +154,10 @@ void Lsm6ds3Chip::reconfigure(long long count, double a) {
   cfg_odr_xl_ = odr_xl;
   cfg_lpf_g_ = cfg_.lpf_g_hz;
   cfg_aa_ = cfg_.aa_xl_hz;
-  if (temp_starts) sampleTemp(clockTime(count), a);
+  if (temp_starts) sampleTemp(a);
 }
 
-void Lsm6ds3Chip::sampleGyro(double t, double a) {
+void Lsm6ds3Chip::sampleGyro(double a) {
   const double odr = cfg_odr_g_;
   const Eigen::Vector3d x = prev_g_f_ + a * (now_g_f_ - prev_g_f_);
   const double temp = prev_.temp_c + a * (now_.temp_c - prev_.temp_c);
@@ -173,13 +173,12 @@ void Lsm6ds3Chip::sampleGyro(double t, double a) {
     out[i] = cfg_.g_axis[i] ? quantize(v, cfg_.sens_g_dps, &c) : 0;
     clipped |= c;
   }
-  (void)t;
   regs_.publishGyro(out);
   ++n_g_;
   clipped_g_ += clipped;
 }
 
-void Lsm6ds3Chip::sampleAccel(double t, double a) {
+void Lsm6ds3Chip::sampleAccel(double a) {
   const double odr = cfg_odr_xl_;
   const Eigen::Vector3d x = prev_xl_f_ + a * (now_xl_f_ - prev_xl_f_);
   const double temp = prev_.temp_c + a * (now_.temp_c - prev_.temp_c);
@@ -195,13 +194,12 @@ void Lsm6ds3Chip::sampleAccel(double t, double a) {
     out[i] = cfg_.xl_axis[i] ? quantize(g, cfg_.sens_xl_g, &c) : 0;
     clipped |= c;
   }
-  (void)t;
   regs_.publishAccel(out);
   ++n_xl_;
   clipped_xl_ += clipped;
 }
 
-void Lsm6ds3Chip::sampleTemp(double, double a) {
+void Lsm6ds3Chip::sampleTemp(double a) {
   const double temp = prev_.temp_c + a * (now_.temp_c - prev_.temp_c) + temp_offset_c_;
   regs_.publishTemperature(quantize(temp - 25.0, trc_ ? 1.0 / 256 : 1.0 / 16));
 }
@@ -236,17 +234,17 @@ void Lsm6ds3Chip::feed(const ChipInput& in, const std::function<void(const ChipE
     ChipEvent ev;
     ev.t = tn;
     if (next_g_ == next) {
-      sampleGyro(tn, a);
+      sampleGyro(a);
       next_g_ += period_g_;
       ev.gyro = true;
     }
     if (next_xl_ == next) {
-      sampleAccel(tn, a);
+      sampleAccel(a);
       next_xl_ += period_xl_;
       ev.accel = true;
     }
     if (next_t_ == next) {
-      sampleTemp(tn, a);
+      sampleTemp(a);
       next_t_ += period_t_;
       ev.temp = true;
     }

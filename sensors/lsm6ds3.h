@@ -74,9 +74,10 @@ class Lsm6ds3Chip {
 
  private:
   void reconfigure(long long count, double a);
-  void sampleGyro(double t, double a);
-  void sampleAccel(double t, double a);
-  void sampleTemp(double t, double a);
+  // One sample of each sensor, its input interpolated at fraction a of the physics step (0: its start, 1: its end).
+  void sampleGyro(double a);
+  void sampleAccel(double a);
+  void sampleTemp(double a);
 
  public:
   // The chip's clock: counts of kClockHz (LCM of 13, 26, 52, ..., 6660 Hz) periods, scaled by clock_ppm.

@@ -36,10 +36,8 @@ class Renderer {
   void render(const mjModel* m, mjData* d, const double* ghost, const double* ghost_pos, const std::string& hud_labels,
               const std::string& hud_values, const std::string& warning, std::vector<unsigned char>& rgb);
 
-  int width() const { return s_.width; }
   // How many GL contexts this process has made (tests: --no-video makes none).
   static int contextsCreated();
-  int height() const { return s_.height; }
 
  private:
   struct Impl;

@@ -1,5 +1,6 @@
-// imubench: the command-line interface. Verbs: run, list. Exit codes: 0 done, 2 bad input (scenario, --set, output
-// directory, usage), 1 a failure inside the run, 128 + signal when stopped by SIGINT/SIGTERM.
+// imubench: the command-line interface. Verbs: run, replay, score, simreal, bench, sweep, report-all, list.
+// Exit codes: 0 done, 2 bad input (scenario, --set, output directory, usage), 1 a failure inside the run, 128 + signal
+// when stopped by SIGINT/SIGTERM.
 #include <CLI/CLI.hpp>
 
 #include <algorithm>

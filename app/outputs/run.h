@@ -29,7 +29,8 @@ struct RunResult {
   double stepping_wall_s = 0;  // from the first physics step until every CSV was written and closed (the bench)
 };
 
-// Writes scenario.yaml, truth.csv and imu.csv into a run directory that appears only when complete.
+// Runs the scenario and writes every output of the contract (README "Output of imubench run") into a run directory
+// that appears only when complete.
 RunResult runScenario(const Scenario& s, const RunOptions& o);
 
 }  // namespace imubench

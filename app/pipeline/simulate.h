@@ -1,5 +1,5 @@
 // The pipeline of one run: the MuJoCo world set up as the scenario says, the motion driver, truth every physics step,
-// the virtual chip and the firmware loop, handing samples to hooks (the output sinks are app/outputs/run.h's).
+// the virtual chip and the firmware loop, handing samples to hooks (the output sinks, app/outputs/sinks.h).
 #pragma once
 
 #include <chrono>

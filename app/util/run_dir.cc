@@ -78,8 +78,7 @@ bool stopRequested() { return g_signal != 0; }
 int stopSignal() { return g_signal; }
 
 RunDir::RunDir(const std::string& final_path, bool force) {
-  static const bool registered = [] { return std::atexit(removePending) == 0; }();
-  (void)registered;
+  [[maybe_unused]] static const bool registered = [] { return std::atexit(removePending) == 0; }();
   static std::atomic<int> counter{0};
   fs::path p = fs::absolute(final_path).lexically_normal();
   if (p.filename().empty()) p = p.parent_path();
