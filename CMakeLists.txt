@@ -43,7 +43,8 @@ target_include_directories(imubench_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(imubench_sim PUBLIC mujoco_imported Eigen3::Eigen)
 
 # --- app/util: child programs without a shell, run directories, stop signals (sim/render and the app use them) -----------
-add_library(imubench_os STATIC app/util/process.cc app/util/run_dir.cc app/util/text.cc app/util/lang.cc)
+add_library(imubench_os STATIC app/util/process.cc app/util/run_dir.cc app/util/text.cc app/util/lang.cc
+  app/util/progress.cc)
 target_include_directories(imubench_os PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(imubench_os PUBLIC ZLIB::ZLIB)
 

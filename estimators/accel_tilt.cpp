@@ -33,8 +33,8 @@ void accelTiltAngles(uint8_t choice, ImuVector a, float *roll, float *pitch) {
 }
 
 void accelTiltUpdate(AccelTilt *f, ImuVector a) {
-    if (a.x == 0.0f && a.y == 0.0f && a.z == 0.0f) return; /* free fall: no information */
-    if (!imuIsFinite(a.x) || !imuIsFinite(a.y) || !imuIsFinite(a.z)) return;
+    if (imuVectorIsZero(a)) return; /* free fall: no information */
+    if (!imuVectorIsFinite(a)) return;
     accelTiltAngles(f->settings.choice, a, &f->roll, &f->pitch);
 }
 

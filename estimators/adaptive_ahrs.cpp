@@ -17,9 +17,7 @@ void adaptiveAhrsInit(AdaptiveAhrs *f, const AdaptiveAhrsSettings *s) {
 }
 
 void adaptiveAhrsUpdate(AdaptiveAhrs *f, ImuVector g, ImuVector a, float dt) {
-    if (!imuIsFinite(g.x) || !imuIsFinite(g.y) || !imuIsFinite(g.z) || !imuIsFinite(a.x) || !imuIsFinite(a.y) ||
-        !imuIsFinite(a.z) || !imuIsFinite(dt) || dt < 0.0f)
-        return;
+    if (!imuVectorIsFinite(g) || !imuVectorIsFinite(a) || !imuIsFinite(dt) || dt < 0.0f) return;
     const AdaptiveAhrsSettings *s = &f->settings;
     const float n = imuVectorNorm(a);
     if (!f->started) {

@@ -19,13 +19,12 @@ void complementaryInit(Complementary *f, const ComplementarySettings *s) {
 }
 
 static bool validInputs(ImuVector g, ImuVector a, float dt) {
-    return imuIsFinite(g.x) && imuIsFinite(g.y) && imuIsFinite(g.z) && imuIsFinite(a.x) && imuIsFinite(a.y) &&
-           imuIsFinite(a.z) && imuIsFinite(dt) && dt >= 0.0f;
+    return imuVectorIsFinite(g) && imuVectorIsFinite(a) && imuIsFinite(dt) && dt >= 0.0f;
 }
 
 void complementaryUpdate(Complementary *f, ImuVector g, ImuVector a, float dt) {
     if (!validInputs(g, a, dt)) return;
-    const bool haveAccel = !(a.x == 0.0f && a.y == 0.0f && a.z == 0.0f);
+    const bool haveAccel = !imuVectorIsZero(a);
     float accRoll = f->roll, accPitch = f->pitch;
     if (haveAccel) accelTiltAngles(1, a, &accRoll, &accPitch);
     if (!f->started) {
@@ -59,7 +58,7 @@ void rigBlendUpdate(RigBlend *f, ImuVector g, ImuVector a, float dt) {
     if (!validInputs(g, a, dt)) return;
     gyroNaiveUpdate(&f->gyro, g, dt);
     float accRoll = 0.0f, accPitch = 0.0f;
-    if (!(a.x == 0.0f && a.y == 0.0f && a.z == 0.0f)) accelTiltAngles(1, a, &accRoll, &accPitch);
+    if (!imuVectorIsZero(a)) accelTiltAngles(1, a, &accRoll, &accPitch);
     const float w = f->settings.gyroWeight;
     f->roll = w * f->gyro.roll + (1.0f - w) * accRoll;
     f->pitch = w * f->gyro.pitch + (1.0f - w) * accPitch;

@@ -21,7 +21,7 @@ ImuEuler imuEulerRates(float rollDeg, float pitchDeg, ImuVector w) {
 void gyroNaiveInit(GyroNaive *f) { f->roll = f->pitch = f->yaw = 0.0f; }
 
 void gyroNaiveUpdate(GyroNaive *f, ImuVector g, float dt) {
-    if (!imuIsFinite(g.x) || !imuIsFinite(g.y) || !imuIsFinite(g.z) || !imuIsFinite(dt)) return;
+    if (!imuVectorIsFinite(g) || !imuIsFinite(dt)) return;
     f->roll += g.x * dt;
     f->pitch += g.y * dt;
     f->yaw += g.z * dt;
@@ -38,9 +38,9 @@ void gyroEulerInit(GyroEuler *f, const GyroEulerSettings *s) {
 }
 
 void gyroEulerUpdate(GyroEuler *f, ImuVector g, ImuVector a, float dt) {
-    if (!imuIsFinite(g.x) || !imuIsFinite(g.y) || !imuIsFinite(g.z) || !imuIsFinite(dt)) return;
+    if (!imuVectorIsFinite(g) || !imuIsFinite(dt)) return;
     float roll = f->roll, pitch = f->pitch;
-    if (f->settings.useAccelAngles && !(a.x == 0.0f && a.y == 0.0f && a.z == 0.0f)) accelTiltAngles(1, a, &roll, &pitch);
+    if (f->settings.useAccelAngles && !imuVectorIsZero(a)) accelTiltAngles(1, a, &roll, &pitch);
     const ImuEuler d = imuEulerRates(roll, pitch, g);
     f->roll = imuWrap180(f->roll + d.roll * dt);
     f->pitch = imuWrap180(f->pitch + d.pitch * dt);

@@ -51,5 +51,9 @@ float imuInvSqrt(float x);
 float imuClamp(float x, float lo, float hi);
 /* True when x is neither NaN nor infinite. */
 int imuIsFinite(float x);
+/* True when every component of v is finite (imuIsFinite). */
+static inline int imuVectorIsFinite(ImuVector v) { return imuIsFinite(v.x) && imuIsFinite(v.y) && imuIsFinite(v.z); }
+/* True when every component of v is exactly 0 (an accelerometer that read nothing, or free fall: no direction). */
+static inline int imuVectorIsZero(ImuVector v) { return v.x == 0.0f && v.y == 0.0f && v.z == 0.0f; }
 
 #endif

@@ -44,10 +44,8 @@ void kalmanAxisStep(KalmanAxis *a, const KalmanSettings *s, float rate, float me
 }
 
 void kalmanUpdate(Kalman *f, ImuVector g, ImuVector a, float dt) {
-    if (!imuIsFinite(g.x) || !imuIsFinite(g.y) || !imuIsFinite(g.z) || !imuIsFinite(a.x) || !imuIsFinite(a.y) ||
-        !imuIsFinite(a.z) || !imuIsFinite(dt))
-        return;
-    const bool haveAccel = !(a.x == 0.0f && a.y == 0.0f && a.z == 0.0f);
+    if (!imuVectorIsFinite(g) || !imuVectorIsFinite(a) || !imuIsFinite(dt)) return;
+    const bool haveAccel = !imuVectorIsZero(a);
     float roll = f->roll.angle, pitch = f->pitch.angle;
     if (haveAccel) accelTiltAngles(1, a, &roll, &pitch);
     if (!f->started) {

@@ -3,6 +3,8 @@
    J^T f, normalised and scaled by beta, subtracted from the gyro's quaternion rate. */
 #include "madgwick.h"
 
+#include "quaternion_filters.h"
+
 #include <string.h>
 
 const MadgwickSettings madgwickDefaultSettings = {0.1f, 512.0f, false, true};
@@ -28,36 +30,22 @@ void madgwickInit(MadgwickState *f, const MadgwickSettings *s) {
     f->started = false;
 }
 
-static void startFromAccel(MadgwickState *f, float ax, float ay, float az) {
-    /* The tilt-only quaternion that maps the measured up direction onto world Z (see quaternion_filters.h). */
-    const float n = sqrtf(ax * ax + ay * ay + az * az);
-    if (!(n > 0.0f)) return;
-    ax /= n;
-    ay /= n;
-    az /= n;
-    if (az >= 0.0f) {
-        const float s = sqrtf(2.0f * (1.0f + az));
-        f->q0 = 0.5f * s;
-        f->q1 = ay / s;
-        f->q2 = -ax / s;
-        f->q3 = 0.0f;
-    } else {
-        const float s = sqrtf(2.0f * (1.0f - az));
-        f->q0 = ay / s;
-        f->q1 = 0.5f * s;
-        f->q2 = 0.0f;
-        f->q3 = ax / s;
-    }
+static void startFromAccel(MadgwickState *f, ImuVector a) {
+    /* The tilt-only quaternion that maps the measured up direction onto world Z (quaternion_filters.h). */
+    const ImuQuaternion q = quatFromAccel(a);
+    f->q0 = q.w;
+    f->q1 = q.x;
+    f->q2 = q.y;
+    f->q3 = q.z;
     f->started = true;
 }
 
 void madgwickUpdateImuDt(MadgwickState *f, float gx, float gy, float gz, float ax, float ay, float az, float dt) {
-    if (!imuIsFinite(gx) || !imuIsFinite(gy) || !imuIsFinite(gz) || !imuIsFinite(ax) || !imuIsFinite(ay) ||
-        !imuIsFinite(az) || !imuIsFinite(dt))
-        return;
-    const bool haveAccel = !(ax == 0.0f && ay == 0.0f && az == 0.0f);
+    const ImuVector g = {gx, gy, gz}, a = {ax, ay, az};
+    if (!imuVectorIsFinite(g) || !imuVectorIsFinite(a) || !imuIsFinite(dt)) return;
+    const bool haveAccel = !imuVectorIsZero(a);
     if (f->settings.initFromAccel && !f->started) {
-        if (haveAccel) startFromAccel(f, ax, ay, az);
+        if (haveAccel) startFromAccel(f, a);
         return;
     }
     gx *= 0.0174533f; /* deg/s to rad/s, with the Arduino library's constant */

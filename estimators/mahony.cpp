@@ -10,12 +10,10 @@ void mahonyInit(Mahony *f, const MahonySettings *s) {
 }
 
 void mahonyUpdate(Mahony *f, ImuVector g, ImuVector a, float dt) {
-    if (!imuIsFinite(g.x) || !imuIsFinite(g.y) || !imuIsFinite(g.z) || !imuIsFinite(a.x) || !imuIsFinite(a.y) ||
-        !imuIsFinite(a.z) || !imuIsFinite(dt))
-        return;
+    if (!imuVectorIsFinite(g) || !imuVectorIsFinite(a) || !imuIsFinite(dt)) return;
     float gx = g.x * IMU_DEG_TO_RAD, gy = g.y * IMU_DEG_TO_RAD, gz = g.z * IMU_DEG_TO_RAD;
     const ImuQuaternion q = f->q;
-    if (!(a.x == 0.0f && a.y == 0.0f && a.z == 0.0f)) {
+    if (!imuVectorIsZero(a)) {
         const float r = imuInvSqrt(a.x * a.x + a.y * a.y + a.z * a.z);
         const float ax = a.x * r, ay = a.y * r, az = a.z * r;
         /* Predicted up direction in the body frame, and the error (measured x predicted). */

@@ -41,9 +41,9 @@ void quatGyroInit(QuatGyro *f, const QuatGyroSettings *s) {
 }
 
 void quatGyroUpdate(QuatGyro *f, ImuVector g, ImuVector a, float dt) {
-    if (!imuIsFinite(g.x) || !imuIsFinite(g.y) || !imuIsFinite(g.z) || !imuIsFinite(dt)) return;
+    if (!imuVectorIsFinite(g) || !imuIsFinite(dt)) return;
     if (f->settings.startFromAccel && !f->started) {
-        if (a.x == 0.0f && a.y == 0.0f && a.z == 0.0f) return;
+        if (imuVectorIsZero(a)) return;
         f->q = quatFromAccel(a);
         f->started = true;
         return;
@@ -57,8 +57,8 @@ ImuQuaternion quatGyroQuaternion(const QuatGyro *f) { return f->q; }
 void quatAccInit(QuatAcc *f) { f->q = imuQuaternionIdentity; }
 
 void quatAccUpdate(QuatAcc *f, ImuVector a) {
-    if (a.x == 0.0f && a.y == 0.0f && a.z == 0.0f) return;
-    if (!imuIsFinite(a.x) || !imuIsFinite(a.y) || !imuIsFinite(a.z)) return;
+    if (imuVectorIsZero(a)) return;
+    if (!imuVectorIsFinite(a)) return;
     f->q = quatFromAccel(a);
 }
 

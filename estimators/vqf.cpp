@@ -128,9 +128,7 @@ void vqfInit(Vqf *f, const VqfSettings *s) {
 }
 
 void vqfUpdate(Vqf *f, ImuVector g, ImuVector a, float dt) {
-    if (!imuIsFinite(g.x) || !imuIsFinite(g.y) || !imuIsFinite(g.z) || !imuIsFinite(a.x) || !imuIsFinite(a.y) ||
-        !imuIsFinite(a.z) || !imuIsFinite(dt) || !(dt > 0.0f))
-        return;
+    if (!imuVectorIsFinite(g) || !imuVectorIsFinite(a) || !imuIsFinite(dt) || !(dt > 0.0f)) return;
     const VqfSettings *s = &f->settings;
     if (!f->started) {
         /* The first reading with a direction: every filter starts in its steady state there, the inclination at it. */

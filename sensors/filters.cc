@@ -2,11 +2,9 @@
 
 #include <cmath>
 
-namespace imubench {
+#include "sim/attitude.h"
 
-namespace {
-constexpr double kPi = 3.14159265358979323846;
-}
+namespace imubench {
 
 LowPass2::LowPass2(double fc_hz, double fs_hz) {
   if (!(fc_hz > 0) || fc_hz >= 0.45 * fs_hz) return;  // bypass

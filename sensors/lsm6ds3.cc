@@ -6,11 +6,11 @@
 #include <stdexcept>
 #include <string>
 
+#include "sim/attitude.h"
+
 namespace imubench {
 
 namespace {
-constexpr double kG = 9.80665;
-constexpr double kD = 3.14159265358979323846 / 180.0;
 constexpr long long kNever = std::numeric_limits<long long>::max();
 constexpr double kTempOdrHz = 52;
 
@@ -46,13 +46,13 @@ ChipParams ChipParams::datasheet() {
   // DocID026899 table 3 (typ.): noise density 7 mdps/sqrt(Hz) and 90 ug/sqrt(Hz) (high-performance); zero-rate level
   // +-10 dps, zero-g level +-40 mg; their temperature drift +-0.05 dps/degC, +-0.5 mg/degC; sensitivity change over
   // -40..+85 degC +-1.5 % (gyro) and +-1 % (accel), i.e. per degC over the 65 degC from 25 to the extremes.
-  p.gyro.noise_density = 7e-3 * kD;
-  p.gyro.bias_sigma = 10 * kD;
-  p.gyro.bias_tempco_sigma = 0.05 * kD;
+  p.gyro.noise_density = 7e-3 * kDeg;
+  p.gyro.bias_sigma = 10 * kDeg;
+  p.gyro.bias_tempco_sigma = 0.05 * kDeg;
   p.gyro.scale_tempco_sigma = 0.015 / 65;
-  p.accel.noise_density = 90e-6 * kG;
-  p.accel.bias_sigma = 40e-3 * kG;
-  p.accel.bias_tempco_sigma = 0.5e-3 * kG;
+  p.accel.noise_density = 90e-6 * kStandardGravity;
+  p.accel.bias_sigma = 40e-3 * kStandardGravity;
+  p.accel.bias_tempco_sigma = 0.5e-3 * kStandardGravity;
   p.accel.scale_tempco_sigma = 0.01 / 65;
   // Not in the datasheet, assumed (README): 1 % sensitivity tolerance and 0.5 % cross-axis terms (1 sigma); bias
   // instability and random walk off; temperature sensor offset +-15 degC read as 3 sigma.
@@ -141,14 +141,14 @@ void Lsm6ds3Chip::reconfigure(long long count, double a) {
                      cfg_.hp_xl != old.hp_xl))
     for (int i = 0; i < 3; ++i) {
       lpf2_xl_[i] = cfg_.lpf2_xl ? LowPass2(cfg_.lpf2_xl_hz, odr_xl) : LowPass2();
-      lpf2_xl_[i].reset(now_.f[i] / kG);
+      lpf2_xl_[i].reset(now_.f[i] / kStandardGravity);
       hp_xl_[i] = cfg_.hp_xl ? HighPass1(cfg_.hp_xl_hz, odr_xl) : HighPass1();
-      hp_xl_[i].reset(now_.f[i] / kG);
+      hp_xl_[i].reset(now_.f[i] / kStandardGravity);
     }
   if (odr_g > 0 && (odr_g != cfg_odr_g_ || cfg_.hp_g != old.hp_g || cfg_.hp_g_hz != old.hp_g_hz))
     for (int i = 0; i < 3; ++i) {
       hp_g_[i] = cfg_.hp_g ? HighPass1(cfg_.hp_g_hz, odr_g) : HighPass1();
-      hp_g_[i].reset(now_.omega[i] / kD);
+      hp_g_[i].reset(now_.omega[i] / kDeg);
     }
   cfg_odr_g_ = odr_g;
   cfg_odr_xl_ = odr_xl;
@@ -167,7 +167,7 @@ void Lsm6ds3Chip::sampleGyro(double a) {
   int16_t out[3];
   bool clipped = false;
   for (int i = 0; i < 3; ++i) {
-    const double dps = cfg_.orient_sign[i] * y[cfg_.orient_perm[i]] / kD;
+    const double dps = cfg_.orient_sign[i] * y[cfg_.orient_perm[i]] / kDeg;
     const double v = hp_g_[i].step(dps);
     bool c = false;
     out[i] = cfg_.g_axis[i] ? quantize(v, cfg_.sens_g_dps, &c) : 0;
@@ -187,7 +187,7 @@ void Lsm6ds3Chip::sampleAccel(double a) {
   int16_t out[3];
   bool clipped = false;
   for (int i = 0; i < 3; ++i) {
-    double g = (y[i] + noise_xl_[i].step(n[i])) / kG;
+    double g = (y[i] + noise_xl_[i].step(n[i])) / kStandardGravity;
     g = lpf2_xl_[i].step(g);
     g = hp_xl_[i].step(g);
     bool c = false;

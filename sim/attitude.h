@@ -8,6 +8,8 @@
 
 #include <Eigen/Geometry>
 
+#include "estimators/imu_math.h"
+
 namespace imubench {
 
 struct Euler {
@@ -31,6 +33,16 @@ double tiltError(const Eigen::Quaterniond& q_est, const Eigen::Quaterniond& q_tr
 // Geodesic angle [rad] of q_est * q_true^-1 (total attitude error).
 double totalError(const Eigen::Quaterniond& q_est, const Eigen::Quaterniond& q_true);
 
+// The firmware's quaternions (estimators/imu_math.h, float) on the host, and back.
+inline Eigen::Quaterniond toEigen(const ImuQuaternion& q) { return Eigen::Quaterniond(q.w, q.x, q.y, q.z); }
+inline ImuQuaternion toImu(const Eigen::Quaterniond& q) {
+  return ImuQuaternion{static_cast<float>(q.w()), static_cast<float>(q.x()), static_cast<float>(q.y()),
+                       static_cast<float>(q.z())};
+}
+// An estimate that can be scored: finite and not zero (a filter that diverged gives neither).
+inline bool scorable(const Eigen::Quaterniond& q) { return q.coeffs().allFinite() && q.norm() > 1e-9; }
+
+// One home for these (sim/, sensors/ and app/ use them).
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = kPi / 180.0;    // multiply degrees by this to get radians
 constexpr double kStandardGravity = 9.80665;  // m/s^2, 1 g

@@ -32,7 +32,7 @@ Outcome runScenarioFile(const std::string& name, const std::vector<std::string>&
   SimHooks h;
   h.estimate = [&](const EstimateRow& r) {
     acc.add(r.t, r.q, r.truth.q);
-    for (size_t k = 0; k < r.q.size(); ++k) o.final_q[names[k]] = Eigen::Quaterniond(r.q[k].w, r.q[k].x, r.q[k].y, r.q[k].z);
+    for (size_t k = 0; k < r.q.size(); ++k) o.final_q[names[k]] = toEigen(r.q[k]);
     o.final_truth = r.truth.q;
   };
   h.imu = [&](const ImuRow& r) {

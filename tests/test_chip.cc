@@ -9,13 +9,11 @@
 #include "sensors/allan.h"
 #include "sensors/lsm6ds3.h"
 #include "sensors/potentiometer.h"
+#include "sim/attitude.h"
 
 using namespace imubench;
 
 namespace {
-
-constexpr double kG = 9.80665;
-constexpr double kD = 3.14159265358979323846 / 180.0;
 
 struct Bench {
   Lsm6ds3Chip chip;
@@ -45,7 +43,7 @@ struct Bench {
   }
 };
 
-const Eigen::Vector3d kFlat(0, 0, kG);
+const Eigen::Vector3d kFlat(0, 0, kStandardGravity);
 
 }  // namespace
 
@@ -62,19 +60,19 @@ TEST(Chip, OneGQuantisesWithTheDatasheetSensitivity) {
   // 100 dps at +-2000 dps (70 mdps/LSB) and at +-245 dps (8.75 mdps/LSB).
   Bench g(ChipParams::ideal());
   g.config(0x64, 0x6C);
-  g.run(Eigen::Vector3d(100 * kD, -100 * kD, 0), kFlat, 0.2);
+  g.run(Eigen::Vector3d(100 * kDeg, -100 * kDeg, 0), kFlat, 0.2);
   EXPECT_EQ(g.chip.registers().output(1), 1429);  // 100 / 0.070 = 1428.6
   EXPECT_EQ(g.chip.registers().output(2), -1429);
   Bench g245(ChipParams::ideal());
   g245.config(0x64, 0x60);
-  g245.run(Eigen::Vector3d(100 * kD, 0, 0), kFlat, 0.2);
+  g245.run(Eigen::Vector3d(100 * kDeg, 0, 0), kFlat, 0.2);
   EXPECT_EQ(g245.chip.registers().output(1), 11429);  // 100 / 0.00875 = 11428.6
 }
 
 TEST(Chip, SaturatesAtInt16) {
   Bench b(ChipParams::ideal());
   b.config(0x64, 0x6C);
-  b.run(Eigen::Vector3d(3000 * kD, -3000 * kD, 0), Eigen::Vector3d(20 * kG, -20 * kG, kG), 0.2);
+  b.run(Eigen::Vector3d(3000 * kDeg, -3000 * kDeg, 0), Eigen::Vector3d(20 * kStandardGravity, -20 * kStandardGravity, kStandardGravity), 0.2);
   EXPECT_EQ(b.chip.registers().output(1), 32767);
   EXPECT_EQ(b.chip.registers().output(2), -32768);
   EXPECT_EQ(b.chip.registers().output(4), 32767);
@@ -112,14 +110,14 @@ TEST(Chip, OdrClockGivesTheSampleCount) {
 TEST(Chip, PowerDownFreezesOutputsAndRaisesNoDataReady) {
   Bench b(ChipParams::ideal());
   b.config(0x64, 0x6C);
-  b.run(Eigen::Vector3d(10 * kD, 0, 0), kFlat, 0.1);
+  b.run(Eigen::Vector3d(10 * kDeg, 0, 0), kFlat, 0.1);
   const int16_t before = b.chip.registers().output(1);
   b.config(0x00, 0x00);
   uint8_t buf[6];
   b.chip.registers().read(reg::OUTX_L_G, 6, buf);
   b.chip.registers().read(reg::OUTX_L_XL, 6, buf);
   const long long events = b.events;
-  b.run(Eigen::Vector3d(50 * kD, 0, 0), kFlat, 0.5);
+  b.run(Eigen::Vector3d(50 * kDeg, 0, 0), kFlat, 0.5);
   EXPECT_EQ(b.chip.registers().output(1), before);
   uint8_t st = 0;
   b.chip.registers().read(reg::STATUS_REG, 1, &st);
@@ -140,7 +138,7 @@ TEST(Chip, GyroLowPassAttenuatesA300HzVibrationAsConfigured) {
   for (long long i = 0; i < steps; ++i) {
     ChipInput in;
     in.t = i / fs;
-    in.omega = Eigen::Vector3d(A * kD * std::sin(2 * M_PI * f * in.t), 0, 0);
+    in.omega = Eigen::Vector3d(A * kDeg * std::sin(2 * M_PI * f * in.t), 0, 0);
     in.f = kFlat;
     b.chip.feed(in, [&](const ChipEvent& e) {
       if (!e.gyro || in.t < 0.5) return;  // past the start-up transient
@@ -158,8 +156,8 @@ TEST(Chip, WhiteNoiseAllanDeviationIsTheNoiseDensity) {
   // A static hour at the rig sketch's settings. White noise of density N has Allan deviation N / sqrt(tau); with 3600
   // one-second clusters the estimate's relative spread is about 1/sqrt(2 * 3600) ~ 1.2 %, so 5 % is a 4-sigma bound.
   ChipParams p = ChipParams::ideal();
-  p.gyro.noise_density = 7e-3 * kD;
-  p.accel.noise_density = 90e-6 * kG;
+  p.gyro.noise_density = 7e-3 * kDeg;
+  p.accel.noise_density = 90e-6 * kStandardGravity;
   Bench b(p);
   b.config(0x64, 0x6C);
   std::vector<double> g[3], a[3];
@@ -189,8 +187,8 @@ TEST(Chip, BiasInstabilityShowsAsTheFlatPart) {
   // Gauss-Markov bias of sigma 0.02 dps and 20 s correlation on top of 7 mdps/sqrt(Hz) white noise: around tau = T_c
   // the Allan deviation stops falling as 1/sqrt(tau) and lies well above the white-noise line.
   ChipParams p = ChipParams::ideal();
-  p.gyro.noise_density = 7e-3 * kD;
-  p.gyro.bias_instability = 0.02 * kD;
+  p.gyro.noise_density = 7e-3 * kDeg;
+  p.gyro.bias_instability = 0.02 * kDeg;
   p.gyro.bias_corr_s = 20;
   // 13 Hz (an hour of samples stays small), +-245 dps: 8.75 mdps/LSB, fine enough for ~0.03 dps of noise per sample.
   Bench f(p);
@@ -217,7 +215,7 @@ TEST(Chip, TurnOnBiasSpreadIsTheDatasheetSigma) {
   for (int d = 0; d < n; ++d) {
     Lsm6ds3Chip chip(p, 1000 + d, 1000);
     for (int k = 0; k < 3; ++k) {
-      const double bg = chip.gyroErrors().draw().bias[k] / kD, ba = chip.accelErrors().draw().bias[k] / kG;
+      const double bg = chip.gyroErrors().draw().bias[k] / kDeg, ba = chip.accelErrors().draw().bias[k] / kStandardGravity;
       sg += bg * bg;
       sa += ba * ba;
       mg += bg;
@@ -255,7 +253,7 @@ TEST(Chip, GaussMarkovHasItsStationarySigmaAndCorrelation) {
 
 TEST(Chip, TemperatureSensorScaleAndBiasDrift) {
   ChipParams p = ChipParams::ideal();
-  p.gyro.bias_tempco_sigma = 0.05 * kD;
+  p.gyro.bias_tempco_sigma = 0.05 * kDeg;
   Bench b(p);
   b.config(0x64, 0x6C);
   ChipInput in;
@@ -267,7 +265,7 @@ TEST(Chip, TemperatureSensorScaleAndBiasDrift) {
   }
   EXPECT_EQ(b.chip.registers().output(0), 320);  // (45 - 25) * 16
   // The gyro bias moved by its drawn coefficient times 20 degC.
-  const double expected = b.chip.gyroErrors().draw().bias_tempco[0] / kD * 20 / 0.070;
+  const double expected = b.chip.gyroErrors().draw().bias_tempco[0] / kDeg * 20 / 0.070;
   EXPECT_NEAR(b.chip.registers().output(1), expected, 0.51);
   ChipParams t = ChipParams::ideal();
   t.trc = true;
@@ -284,7 +282,7 @@ TEST(Chip, OrientCfgRemapsAndFlipsGyroAxes) {
   Bench b(ChipParams::ideal());
   b.config(0x64, 0x6C);
   b.chip.registers().write(reg::ORIENT_CFG_G, 0x20 | 0x02);  // SignX_G, Orient = YXZ
-  b.run(Eigen::Vector3d(70 * kD, 140 * kD, 210 * kD), kFlat, 0.2);
+  b.run(Eigen::Vector3d(70 * kDeg, 140 * kDeg, 210 * kDeg), kFlat, 0.2);
   EXPECT_EQ(b.chip.registers().output(1), -2000);  // -Y
   EXPECT_EQ(b.chip.registers().output(2), 1000);   // X
   EXPECT_EQ(b.chip.registers().output(3), 3000);   // Z

@@ -5,6 +5,7 @@
 
 #include "app/pipeline/virtual_bus.h"
 #include "estimators/lsm6ds3_driver.h"
+#include "sim/attitude.h"
 
 using namespace imubench;
 
@@ -104,7 +105,7 @@ TEST(Driver, ReadsTheVirtualChipInEitherByteOrder) {
       EXPECT_EQ(g[k], chip.registers().output(1 + k));
       EXPECT_EQ(a[k], chip.registers().output(4 + k));
     }
-    EXPECT_NEAR(lsm6ds3GyroDps(&dev, g[0]), 0.5 * 180 / M_PI, 0.07);
+    EXPECT_NEAR(lsm6ds3GyroDps(&dev, g[0]), 0.5 * 180 / kPi, 0.07);
     EXPECT_NEAR(lsm6ds3AccelG(&dev, a[2]), 1.0, 0.0005);
   }
 }

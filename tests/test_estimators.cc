@@ -29,7 +29,7 @@ ImuVector gravityAt(double roll_deg, double pitch_deg) {
 }
 
 double tiltErrorDeg(const ImuQuaternion& q, double roll_deg, double pitch_deg) {
-  return tiltError(Eigen::Quaterniond(q.w, q.x, q.y, q.z), quatFromEuler({roll_deg * kDeg, pitch_deg * kDeg, 0})) / kDeg;
+  return tiltError(toEigen(q), quatFromEuler({roll_deg * kDeg, pitch_deg * kDeg, 0})) / kDeg;
 }
 
 const ImuVector kZero = {0, 0, 0};
@@ -282,7 +282,7 @@ TEST(Quaternion, FloatEulerRoundTripAndHostAgreement) {
     ASSERT_NEAR(imuWrap180(b.yaw - e.yaw), 0, 2e-3);
     // The firmware's float quaternion is the host's double one.
     const Eigen::Quaterniond h = quatFromEuler({e.roll * kDeg, e.pitch * kDeg, e.yaw * kDeg});
-    ASSERT_LT(totalError(Eigen::Quaterniond(q.w, q.x, q.y, q.z), h), 1e-5);
+    ASSERT_LT(totalError(toEigen(q), h), 1e-5);
   }
 }
 
@@ -349,7 +349,7 @@ struct TrueMotion {
 
 double vqfTiltDeg(const Vqf& f, const Eigen::Quaterniond& truth) {
   const ImuQuaternion q = vqfQuaternion(&f);
-  return tiltError(Eigen::Quaterniond(q.w, q.x, q.y, q.z), truth) / kDeg;
+  return tiltError(toEigen(q), truth) / kDeg;
 }
 
 }  // namespace

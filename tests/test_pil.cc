@@ -184,7 +184,7 @@ TEST(Pil, ARigRunInLockstepGivesTheSketchsEstimatesAndItsLoopTiming) {
   for (size_t i = 1; i < rows.size(); ++i) EXPECT_GT(rows[i].t, rows[i - 1].t);
   // At rest on the level rig the complementary filter reads level to within the accelerometer's noise.
   const ImuQuaternion& q = rows.back().q[0];
-  EXPECT_LT(tiltError(Eigen::Quaterniond(q.w, q.x, q.y, q.z), rows.back().truth.q) / kDeg, 1.0);
+  EXPECT_LT(tiltError(toEigen(q), rows.back().truth.q) / kDeg, 1.0);
 }
 
 #include "app/pipeline/estimator_bank.h"

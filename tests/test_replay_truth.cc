@@ -20,10 +20,6 @@ Eigen::Quaterniond randomQuat(std::mt19937& rng) {
   return Eigen::Quaterniond(n(rng), n(rng), n(rng), n(rng)).normalized();
 }
 
-ImuQuaternion toImu(const Eigen::Quaterniond& q) {
-  return ImuQuaternion{static_cast<float>(q.w()), static_cast<float>(q.x()), static_cast<float>(q.y()), static_cast<float>(q.z())};
-}
-
 std::string quatText(const Eigen::Quaterniond& q) {
   char b[160];
   std::snprintf(b, sizeof(b), "%.9f,%.9f,%.9f,%.9f", q.w(), q.x(), q.y(), q.z());

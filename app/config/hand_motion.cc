@@ -6,12 +6,12 @@
 #include <vector>
 
 #include "sensors/random.h"
+#include "sim/attitude.h"
 
 namespace imubench {
 
 namespace {
 
-constexpr double kG = 9.80665;
 constexpr int kTones = 12;
 
 double smootherstep(double s) {
@@ -23,7 +23,7 @@ struct Tones {
   double f[3][kTones], phase[3][kTones], amp[3][kTones];
   double at(int a, double t) const {
     double x = 0;
-    for (int k = 0; k < kTones; ++k) x += amp[a][k] * std::sin(2 * M_PI * f[a][k] * t + phase[a][k]);
+    for (int k = 0; k < kTones; ++k) x += amp[a][k] * std::sin(2 * kPi * f[a][k] * t + phase[a][k]);
     return x;
   }
 };
@@ -35,8 +35,8 @@ Tones tones(RandomStream& rnd, double bandwidth, int order, double rms) {
   for (int a = 0; a < 3; ++a)
     for (int k = 0; k < kTones; ++k) {
       t.f[a][k] = bandwidth * (0.1 + 0.9 * rnd.uniform());
-      t.phase[a][k] = 2 * M_PI * rnd.uniform();
-      const double w = 2 * M_PI * t.f[a][k];
+      t.phase[a][k] = 2 * kPi * rnd.uniform();
+      const double w = 2 * kPi * t.f[a][k];
       t.amp[a][k] = 1 / std::pow(w, order);  // the same derivative amplitude at every frequency
       ms += 0.5 * std::pow(t.amp[a][k] * std::pow(w, order), 2);
     }
@@ -51,8 +51,8 @@ Tones tones(RandomStream& rnd, double bandwidth, int order, double rms) {
 class HandMotion : public PoseSource {
  public:
   explicit HandMotion(const HandMotionSpec& s)
-      : s_(s), rot_(make(s.motion_seed, "hand.rotation", s.bandwidth_hz, 1, s.rate_rms_dps * M_PI / 180)),
-        pos_(make(s.motion_seed, "hand.translation", s.bandwidth_hz, 2, s.acc_rms_g * kG)) {
+      : s_(s), rot_(make(s.motion_seed, "hand.rotation", s.bandwidth_hz, 1, s.rate_rms_dps * kPi / 180)),
+        pos_(make(s.motion_seed, "hand.translation", s.bandwidth_hz, 2, s.acc_rms_g * kStandardGravity)) {
     // Rests: 1 s at each end, and rest_s every rest_every_s.
     rests_ = {{-1, 1}, {s.duration_s - 1, s.duration_s + 1}};
     if (s.rest_every_s > 0)
@@ -66,8 +66,8 @@ class HandMotion : public PoseSource {
         if (envelope(t) > 0.99 && envelope(t + kTapS) > 0.99) taps_.push_back(t);
       }
     if (s.vibration_hz > 0) {
-      vib_w_ = 2 * M_PI * s.vibration_hz;
-      vib_amp_ = s.vibration_g * kG / (vib_w_ * vib_w_);
+      vib_w_ = 2 * kPi * s.vibration_hz;
+      vib_amp_ = s.vibration_g * kStandardGravity / (vib_w_ * vib_w_);
     }
   }
   double start() const override { return 0; }
@@ -85,14 +85,14 @@ class HandMotion : public PoseSource {
         angle > 0 ? Eigen::Quaterniond(Eigen::AngleAxisd(angle, r / angle)) : Eigen::Quaterniond::Identity();
     // A tap: a(tau) = A sin(2 pi tau / T) along the board's Z for one period T, so x(tau) = A T / 2pi (tau - T / 2pi
     // sin(2 pi tau / T)); each tap before moves the board by A T^2 / 2pi.
-    const double A = s_.tap_g * kG;
+    const double A = s_.tap_g * kStandardGravity;
     const size_t k = static_cast<size_t>(std::upper_bound(taps_.begin(), taps_.end(), t) - taps_.begin());
     double z = 0;
     if (k > 0) {
       const double tau = t - taps_[k - 1];
-      z = static_cast<double>(k - 1) * A * kTapS * kTapS / (2 * M_PI) +
-          (tau >= kTapS ? A * kTapS * kTapS / (2 * M_PI)
-                        : A * kTapS / (2 * M_PI) * (tau - kTapS / (2 * M_PI) * std::sin(2 * M_PI * tau / kTapS)));
+      z = static_cast<double>(k - 1) * A * kTapS * kTapS / (2 * kPi) +
+          (tau >= kTapS ? A * kTapS * kTapS / (2 * kPi)
+                        : A * kTapS / (2 * kPi) * (tau - kTapS / (2 * kPi) * std::sin(2 * kPi * tau / kTapS)));
     }
     Eigen::Vector3d body(0, 0, z);
     if (vib_amp_ > 0) body += e * vib_amp_ * Eigen::Vector3d(std::sin(vib_w_ * t), std::cos(vib_w_ * t) - 1, 0);

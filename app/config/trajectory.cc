@@ -10,6 +10,7 @@
 
 #include "app/util/text.h"
 #include "sensors/filters.h"
+#include "sim/attitude.h"
 
 namespace imubench {
 
@@ -129,7 +130,7 @@ std::shared_ptr<const PoseSource> loadTrajectory(const TrajectorySpec& spec, Tra
   }
   // The bench's frame: ENU (x east, y north) -> X north, Y west, Z up is a turn of -90 deg about Z.
   if (spec.frame == "enu") {
-    const Eigen::Quaterniond c(Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitZ()));
+    const Eigen::Quaterniond c(Eigen::AngleAxisd(-kPi / 2, Eigen::Vector3d::UnitZ()));
     for (size_t i = 0; i < n; ++i) p[i] = c * p[i], q[i] = c * q[i];
   }
   const Eigen::Vector3d lever(spec.lever_arm_m[0], spec.lever_arm_m[1], spec.lever_arm_m[2]);

@@ -12,12 +12,11 @@
 #include <sstream>
 #include <thread>
 
-#include <unistd.h>
-
 #include "app/outputs/csv.h"
 #include "app/outputs/metrics.h"
 #include "app/outputs/plots.h"
 #include "app/util/parallel.h"
+#include "app/util/progress.h"
 #include "app/util/run_dir.h"
 #include "app/outputs/run.h"
 #include "app/config/scenario.h"
@@ -109,16 +108,17 @@ int runSweep(const SweepOptions& o) {
   const size_t total = values.size() * static_cast<size_t>(o.seeds);
   std::vector<double> result(total);
   std::atomic<size_t> done{0};
+  const ProgressLine line(stderr);
   parallelFor(total, o.jobs, [&](size_t i) {
     if (stopRequested()) throw Interrupted("interrupted");
     const Scenario s = scenarioAt(i / static_cast<size_t>(o.seeds), static_cast<int>(i % static_cast<size_t>(o.seeds)) + 1);
     for (const auto& m : metricsOf(s))
       if (m.name == estimator) result[i] = metricValue(m, o.metric);
     const size_t d = ++done;
-    if (::isatty(STDERR_FILENO)) std::fprintf(stderr, "\rsweep: %zu/%zu runs", d, total);
+    line.show("sweep: %zu/%zu runs", d, total);
     if (stopRequested()) throw Interrupted("interrupted");
   });
-  if (::isatty(STDERR_FILENO)) std::fprintf(stderr, "\n");
+  line.done();
   CsvWriter csv(dir.file("sweep.csv"), {key, "seed", estimator + "_" + o.metric});
   CsvWriter stats(dir.file("sweep_stats.csv"), {key, "mean_" + o.metric, "min_" + o.metric, "max_" + o.metric});
   double best = 0, best_mean = INFINITY;
@@ -179,13 +179,14 @@ int runCatalogue(const CatalogueOptions& o) {
   for (const auto& f : files) scenarios.push_back(loadScenario(f.string(), {"outputs.video=false"}));
   std::vector<std::vector<EstimatorMetrics>> res(scenarios.size());
   std::atomic<size_t> done{0};
+  const ProgressLine line(stderr);
   parallelFor(scenarios.size(), o.jobs, [&](size_t i) {
     if (stopRequested()) throw Interrupted("interrupted");
     res[i] = metricsOf(scenarios[i]);
     const size_t d = ++done;
-    if (::isatty(STDERR_FILENO)) std::fprintf(stderr, "\rreport-all: %zu/%zu scenarios", d, scenarios.size());
+    line.show("report-all: %zu/%zu scenarios", d, scenarios.size());
   });
-  if (::isatty(STDERR_FILENO)) std::fprintf(stderr, "\n");
+  line.done();
   std::vector<std::string> names;
   for (const auto& e : estimatorCatalogue()) names.push_back(e.name);
   std::ostringstream md;

@@ -14,9 +14,9 @@ AttitudeError attitudeError(const Eigen::Quaterniond& est, const Eigen::Quaterni
 AttitudeError attitudeError(const Eigen::Quaterniond& est, const Eigen::Quaterniond& truth, const Euler& b) {
   AttitudeError e;
   e.tilt = tiltError(est, truth) / kDeg;
-  // d = q_est * q_true^-1 (w >= 0): its angle is the total error, its twist about world Z the heading error.
+  // d = q_est * q_true^-1 (w >= 0): its twist about world Z is the heading error.
   const Eigen::Quaterniond d = canonical(est.normalized() * truth.normalized().conjugate());
-  e.total = 2.0 * std::atan2(d.vec().norm(), d.w()) / kDeg;
+  e.total = totalError(est, truth) / kDeg;
   e.heading = std::remainder(2.0 * std::atan2(d.z(), d.w()), 2 * kPi) / kDeg;
   const Euler a = eulerFromQuat(est);
   e.roll = std::remainder(a.roll - b.roll, 2 * kPi) / kDeg;
@@ -35,8 +35,8 @@ void MetricsAccumulator::add(double t, const std::vector<ImuQuaternion>& est, co
     Sums& s = sums_[i];
     if (s.n == 0 && s.nan == 0) s.first_t = t;
     s.last_t = t;
-    const Eigen::Quaterniond q(est[i].w, est[i].x, est[i].y, est[i].z);
-    if (!q.coeffs().allFinite() || q.norm() < 1e-9) {
+    const Eigen::Quaterniond q = toEigen(est[i]);
+    if (!scorable(q)) {
       ++s.nan;
       s.last_bad_t = t;
       if (out) (*out)[i] = AttitudeError{NAN, NAN, NAN, NAN, NAN, NAN};

@@ -162,9 +162,8 @@ std::vector<TruthScore> scoreAgainstTruth(const std::vector<ReplaySample>& sampl
     throw std::logic_error("scoreAgainstTruth: " + std::to_string(truth.q.size()) + " truth rows for " +
                            std::to_string(rows) + " samples");
   auto estAt = [&](size_t r, size_t k, Eigen::Quaterniond* q) {
-    const ImuQuaternion& e = est[r * n + k];
-    *q = Eigen::Quaterniond(e.w, e.x, e.y, e.z);
-    return q->coeffs().allFinite() && q->norm() > 1e-9;
+    *q = toEigen(est[r * n + k]);
+    return scorable(*q);
   };
   auto truthAt = [&](size_t r) {
     const auto& q = truth.q[r];

@@ -79,7 +79,7 @@ std::vector<std::string> estimateColumns(const std::vector<EstimatorSpec>& estim
 void writeEstimateRow(CsvWriter& csv, const EstimateRow& row) {
   csv.field(row.t, 6);
   for (const auto& qf : row.q) {
-    const Eigen::Quaterniond q = canonical(Eigen::Quaterniond(qf.w, qf.x, qf.y, qf.z));
+    const Eigen::Quaterniond q = canonical(toEigen(qf));
     const Euler e = eulerFromQuat(q);
     csv.field(q.w(), 7);
     csv.field(q.x(), 7);
@@ -147,7 +147,7 @@ void CourseTable::addEstimate(const EstimateRow& r) {
   Window* w = windowAt(r.t);
   if (!w || accel_tilt_index_ >= r.q.size()) return;
   const ImuQuaternion& q = r.q[accel_tilt_index_];
-  const Euler ea = eulerFromQuat(Eigen::Quaterniond(q.w, q.x, q.y, q.z)), et = eulerFromQuat(r.truth.q);
+  const Euler ea = eulerFromQuat(toEigen(q)), et = eulerFromQuat(r.truth.q);
   w->sum[3] += ea.roll / kDeg;
   w->sum[4] += ea.pitch / kDeg;
   w->sum[5] += et.roll / kDeg;

@@ -1,7 +1,5 @@
 #include "app/outputs/video.h"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -15,8 +13,7 @@ namespace imubench {
 VideoRecorder::VideoRecorder(const Scenario& s, std::string path)
     : s_(s), path_(std::move(path)), ghost_(s.estimators.size()), at_index_(s.estimators.size()),
       ge_index_(s.estimators.size()),
-      total_frames_(static_cast<long long>(std::ceil(s.duration_s * s.video.fps - 1e-9))),
-      tty_(::isatty(STDOUT_FILENO)) {
+      total_frames_(static_cast<long long>(std::ceil(s.duration_s * s.video.fps - 1e-9))) {
   for (size_t k = 0; k < s.estimators.size(); ++k) {
     if (s.estimators[k].name == s.video.ghost) ghost_ = k;
     if (s.estimators[k].name == "accel_tilt") at_index_ = k;
@@ -59,7 +56,7 @@ std::string VideoRecorder::angles(size_t k) const {
     return out;
   }
   const ImuQuaternion& q = last_est_.q[k];
-  const Euler e = eulerFromQuat(Eigen::Quaterniond(q.w, q.x, q.y, q.z));
+  const Euler e = eulerFromQuat(toEigen(q));
   std::snprintf(out, sizeof(out), "%+6.1f  %+6.1f  %+7.1f", e.roll / kDeg, e.pitch / kDeg, e.yaw / kDeg);
   return out;
 }
@@ -87,11 +84,10 @@ void VideoRecorder::hud(const TruthSample& t, std::string& labels, std::string& 
 }
 
 void VideoRecorder::progress() const {
-  if (!tty_ || (encoder_->frames() % 10 != 0 && encoder_->frames() != total_frames_)) return;
+  if (!line_.active() || (encoder_->frames() % 10 != 0 && encoder_->frames() != total_frames_)) return;
   const double fps = encoder_->frames() / std::max(render_wall_, 1e-9);
-  std::printf("\rvideo: frame %lld/%lld  %.0f fps  ETA %.0f s   ", encoder_->frames(), total_frames_, fps,
-              (total_frames_ - encoder_->frames()) / std::max(fps, 1e-9));
-  std::fflush(stdout);
+  line_.show("video: frame %lld/%lld  %.0f fps  ETA %.0f s   ", encoder_->frames(), total_frames_, fps,
+             (total_frames_ - encoder_->frames()) / std::max(fps, 1e-9));
 }
 
 void VideoRecorder::frame(World& w, const TruthSample& t) {
@@ -120,7 +116,7 @@ void VideoRecorder::frame(World& w, const TruthSample& t) {
 void VideoRecorder::close() {
   if (!encoder_) return;
   encoder_->close();
-  if (tty_) std::printf("\n");
+  line_.done();
 }
 
 long long VideoRecorder::frames() const { return encoder_ ? encoder_->frames() : 0; }

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "app/pipeline/simulate.h"
+#include "app/util/progress.h"
 #include "sim/render.h"
 
 namespace imubench {
@@ -37,7 +38,7 @@ class VideoRecorder {
   std::unique_ptr<VideoEncoder> encoder_;
   size_t ghost_, at_index_, ge_index_;
   long long total_frames_;
-  bool tty_;
+  ProgressLine line_{stdout};
   double render_wall_ = 0;
   EstimateRow last_est_;
   bool have_est_ = false;
