@@ -30,8 +30,7 @@ void madgwickInit(MadgwickState *f, const MadgwickSettings *s) {
     f->started = false;
 }
 
-static void startFromAccel(MadgwickState *f, ImuVector a) {
-    /* The tilt-only quaternion that maps the measured up direction onto world Z (quaternion_filters.h). */
+void madgwickStartFromAccel(MadgwickState *f, ImuVector a) {
     const ImuQuaternion q = quatFromAccel(a);
     f->q0 = q.w;
     f->q1 = q.x;
@@ -45,7 +44,7 @@ void madgwickUpdateImuDt(MadgwickState *f, float gx, float gy, float gz, float a
     if (!imuVectorIsFinite(g) || !imuVectorIsFinite(a) || !imuIsFinite(dt)) return;
     const bool haveAccel = !imuVectorIsZero(a);
     if (f->settings.initFromAccel && !f->started) {
-        if (haveAccel) startFromAccel(f, a);
+        if (haveAccel) madgwickStartFromAccel(f, a);
         return;
     }
     gx *= 0.0174533f; /* deg/s to rad/s, with the Arduino library's constant */
