@@ -157,12 +157,17 @@ void Lsm6ds3Chip::reconfigure(long long count, double a) {
   if (temp_starts) sampleTemp(a);
 }
 
-void Lsm6ds3Chip::sampleGyro(double a) {
-  const double odr = cfg_odr_g_;
-  const Eigen::Vector3d x = prev_g_f_ + a * (now_g_f_ - prev_g_f_);
+Eigen::Vector3d Lsm6ds3Chip::withErrors(TriadErrors& err, const Eigen::Vector3d& prev, const Eigen::Vector3d& now,
+                                        double a, double odr, Eigen::Vector3d* white) {
+  const Eigen::Vector3d x = prev + a * (now - prev);
   const double temp = prev_.temp_c + a * (now_.temp_c - prev_.temp_c);
-  const Eigen::Vector3d n = gyro_err_.noise(odr);
-  Eigen::Vector3d y = gyro_err_.apply(x, temp, 1.0 / odr);
+  *white = err.noise(odr);
+  return err.apply(x, temp, 1.0 / odr);
+}
+
+void Lsm6ds3Chip::sampleGyro(double a) {
+  Eigen::Vector3d n;
+  Eigen::Vector3d y = withErrors(gyro_err_, prev_g_f_, now_g_f_, a, cfg_odr_g_, &n);
   for (int i = 0; i < 3; ++i) y[i] += noise_g_[i].step(n[i]);
   int16_t out[3];
   bool clipped = false;
@@ -179,11 +184,8 @@ void Lsm6ds3Chip::sampleGyro(double a) {
 }
 
 void Lsm6ds3Chip::sampleAccel(double a) {
-  const double odr = cfg_odr_xl_;
-  const Eigen::Vector3d x = prev_xl_f_ + a * (now_xl_f_ - prev_xl_f_);
-  const double temp = prev_.temp_c + a * (now_.temp_c - prev_.temp_c);
-  const Eigen::Vector3d n = accel_err_.noise(odr);
-  Eigen::Vector3d y = accel_err_.apply(x, temp, 1.0 / odr);
+  Eigen::Vector3d n;
+  const Eigen::Vector3d y = withErrors(accel_err_, prev_xl_f_, now_xl_f_, a, cfg_odr_xl_, &n);
   int16_t out[3];
   bool clipped = false;
   for (int i = 0; i < 3; ++i) {

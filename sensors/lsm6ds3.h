@@ -78,6 +78,10 @@ class Lsm6ds3Chip {
   void sampleGyro(double a);
   void sampleAccel(double a);
   void sampleTemp(double a);
+  // A sensor's (filtered) input at fraction a through its error model, everything but the white noise; *white: that
+  // noise for one sample at odr.
+  Eigen::Vector3d withErrors(TriadErrors& err, const Eigen::Vector3d& prev, const Eigen::Vector3d& now, double a,
+                             double odr, Eigen::Vector3d* white);
 
  public:
   // The chip's clock: counts of kClockHz (LCM of 13, 26, 52, ..., 6660 Hz) periods, scaled by clock_ppm.
