@@ -39,8 +39,8 @@ void madgwickInit(MadgwickState *filter, const MadgwickSettings *settings);
 void madgwickUpdateImu(MadgwickState *filter, float gx, float gy, float gz, float ax, float ay, float az);
 /* The same with an explicit step dt (seconds). */
 void madgwickUpdateImuDt(MadgwickState *filter, float gx, float gy, float gz, float ax, float ay, float az, float dt);
-/* Starts from the tilt of one accelerometer sample (quatFromAccel, quaternion_filters.h), as initFromAccel does with the
-   first non-zero one. A function of its own, not inlined into the update: on AVR that keeps the update's cost. */
+/* Starts from the tilt of one accelerometer sample (quatFromAccel, quaternion_filters.h), as initFromAccel does with
+   the first non-zero one. A function of its own, not inlined into the update: on AVR that keeps the update's cost. */
 void madgwickStartFromAccel(MadgwickState *filter, ImuVector accel);
 ImuQuaternion madgwickQuaternion(const MadgwickState *filter);
 /* The Arduino library's angles, degrees. */

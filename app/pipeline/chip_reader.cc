@@ -60,7 +60,8 @@ void burstWarning(const Lsm6ds3Chip& chip, const ImuRow& last, const Lsm6ds3* de
   }
   char temp_note[64] = "";
   if (chip.samplesGyro() + chip.samplesAccel() > 0)  // the data-ready reads happened: `last` is the last
-    std::snprintf(temp_note, sizeof(temp_note), " (the last temperature read %.0f degC)", static_cast<double>(last.temp_c));
+    std::snprintf(temp_note, sizeof(temp_note), " (the last temperature read %.0f degC)",
+                  static_cast<double>(last.temp_c));
   char msg[900];
   std::snprintf(msg, sizeof(msg),
                 "IF_INC is off (CTRL3_C 0x%02X): %lld multi-byte reads returned their first register repeated "
@@ -106,7 +107,8 @@ void summariseChip(const Lsm6ds3Chip& chip, const ImuRow& last, const Lsm6ds3* d
                              (c.g_sleep ? "SLEEP_G set in CTRL4_C" : "ODR_G 0000: power-down") +
                              "): its outputs read 0 all run");
   else if (stats.accel_samples == 0)
-    stats.warnings.push_back("the accelerometer produced no sample (ODR_XL 0000: power-down): its outputs read 0 all run");
+    stats.warnings.push_back(
+        "the accelerometer produced no sample (ODR_XL 0000: power-down): its outputs read 0 all run");
 }
 
 }  // namespace imubench

@@ -1,9 +1,9 @@
-// The firmware of a host-mode run, as the rig's sketch does it (estimators/arduino/examples/ImubenchRig), on the firmware
-// library compiled for the host: setup() at firmware.boot_s (lsm6ds3Begin with the scenario's registers; the chip is in
-// power-down until then), then loop(): `if (clock - t0 >= 1000 / f_ech)` on the scenario's LoopClock with dt from the
-// measured period (course §9.4.1, §10.3), busy for firmware.loop_cost_us after each pass, the gyro and accelerometer
-// bursts, the calibration at rest, then the estimator bank on the calibrated samples. In firmware.mode pil the sketch's
-// own ELF does all of this (app/pipeline/pil_run.h) and this loop never boots.
+// The firmware of a host-mode run, as the rig's sketch does it (estimators/arduino/examples/ImubenchRig), on the
+// firmware library compiled for the host: setup() at firmware.boot_s (lsm6ds3Begin with the scenario's registers; the
+// chip is in power-down until then), then loop(): `if (clock - t0 >= 1000 / f_ech)` on the scenario's LoopClock with dt
+// from the measured period (course §9.4.1, §10.3), busy for firmware.loop_cost_us after each pass, the gyro and
+// accelerometer bursts, the calibration at rest, then the estimator bank on the calibrated samples. In firmware.mode
+// pil the sketch's own ELF does all of this (app/pipeline/pil_run.h) and this loop never boots.
 #pragma once
 
 #include <functional>

@@ -75,7 +75,7 @@ SimStats simulate(const Scenario& s, const std::function<void(const TruthSample&
 
 namespace {
 
-// What the physics thread hands the sensing thread: a run of consecutive steps' truth, and the video's frames among them.
+// What the physics thread hands the sensing thread: consecutive steps' truth, and the video's frames among them.
 struct Batch {
   std::vector<TruthSample> truth;
   std::vector<size_t> frame_at;    // a frame after truth[frame_at[k]] ...
