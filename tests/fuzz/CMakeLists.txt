@@ -34,8 +34,10 @@ function(fuzz_target name)
   set_tests_properties(${name} PROPERTIES COST 1000)  # the longest tests: start them first
 endfunction()
 
-fuzz_target(fuzz_scenario ${PROJECT_SOURCE_DIR}/app/config/scenario.cc ${PROJECT_SOURCE_DIR}/app/config/estimators.cc ${PROJECT_SOURCE_DIR}/app/util/run_dir.cc ${PROJECT_SOURCE_DIR}/app/util/text.cc
-            ${PROJECT_SOURCE_DIR}/app/config/trajectory.cc ${PROJECT_SOURCE_DIR}/app/config/hand_motion.cc ${PROJECT_SOURCE_DIR}/sim/pose.cc
+# The scenario loader: every file of app/config/ (so a new one cannot be forgotten) and what it calls.
+file(GLOB CONFIG_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/app/config/*.cc)
+fuzz_target(fuzz_scenario ${CONFIG_SOURCES} ${PROJECT_SOURCE_DIR}/app/util/lang.cc ${PROJECT_SOURCE_DIR}/app/util/run_dir.cc
+            ${PROJECT_SOURCE_DIR}/app/util/text.cc ${PROJECT_SOURCE_DIR}/sim/pose.cc
             ${PROJECT_SOURCE_DIR}/sensors/random.cc ${PROJECT_SOURCE_DIR}/sensors/filters.cc
             ${PROJECT_SOURCE_DIR}/sensors/registers.cc ${FW_SOURCES})
 fuzz_target(fuzz_registers ${SENSOR_SOURCES})
