@@ -7,12 +7,11 @@
 #include <string>
 
 #include "sensors/chip_errors.h"
+#include "sim/attitude.h"
 
 namespace imubench {
 
 namespace {
-constexpr double kG = 9.80665;
-constexpr double kD = 3.14159265358979323846 / 180.0;
 constexpr long long kNever = std::numeric_limits<long long>::max();
 constexpr double kTempOdrHz = 52;
 
@@ -126,67 +125,67 @@ void Lsm6ds3Chip::reconfigure(long long count, double a) {
                      cfg_.hp_xl != old.hp_xl))
     for (int i = 0; i < 3; ++i) {
       lpf2_xl_[i] = cfg_.lpf2_xl ? LowPass2(cfg_.lpf2_xl_hz, odr_xl) : LowPass2();
-      lpf2_xl_[i].reset(now_.f[i] / kG);
+      lpf2_xl_[i].reset(now_.f[i] / kStandardGravity);
       hp_xl_[i] = cfg_.hp_xl ? HighPass1(cfg_.hp_xl_hz, odr_xl) : HighPass1();
-      hp_xl_[i].reset(now_.f[i] / kG);
+      hp_xl_[i].reset(now_.f[i] / kStandardGravity);
     }
   if (odr_g > 0 && (odr_g != cfg_odr_g_ || cfg_.hp_g != old.hp_g || cfg_.hp_g_hz != old.hp_g_hz))
     for (int i = 0; i < 3; ++i) {
       hp_g_[i] = cfg_.hp_g ? HighPass1(cfg_.hp_g_hz, odr_g) : HighPass1();
-      hp_g_[i].reset(now_.omega[i] / kD);
+      hp_g_[i].reset(now_.omega[i] / kDeg);
     }
   cfg_odr_g_ = odr_g;
   cfg_odr_xl_ = odr_xl;
   cfg_lpf_g_ = cfg_.lpf_g_hz;
   cfg_aa_ = cfg_.aa_xl_hz;
-  if (temp_starts) sampleTemp(clockTime(count), a);
+  if (temp_starts) sampleTemp(a);
 }
 
-void Lsm6ds3Chip::sampleGyro(double t, double a) {
-  const double odr = cfg_odr_g_;
-  const Eigen::Vector3d x = prev_g_f_ + a * (now_g_f_ - prev_g_f_);
+Eigen::Vector3d Lsm6ds3Chip::withErrors(TriadErrors& err, const Eigen::Vector3d& prev, const Eigen::Vector3d& now,
+                                        double a, double odr, Eigen::Vector3d* white) {
+  const Eigen::Vector3d x = prev + a * (now - prev);
   const double temp = prev_.temp_c + a * (now_.temp_c - prev_.temp_c);
-  const Eigen::Vector3d n = gyro_err_.noise(odr);
-  Eigen::Vector3d y = gyro_err_.apply(x, temp, 1.0 / odr);
+  *white = err.noise(odr);
+  return err.apply(x, temp, 1.0 / odr);
+}
+
+void Lsm6ds3Chip::sampleGyro(double a) {
+  Eigen::Vector3d n;
+  Eigen::Vector3d y = withErrors(gyro_err_, prev_g_f_, now_g_f_, a, cfg_odr_g_, &n);
   for (int i = 0; i < 3; ++i) y[i] += noise_g_[i].step(n[i]);
   int16_t out[3];
   bool clipped = false;
   for (int i = 0; i < 3; ++i) {
-    const double dps = cfg_.orient_sign[i] * y[cfg_.orient_perm[i]] / kD;
+    const double dps = cfg_.orient_sign[i] * y[cfg_.orient_perm[i]] / kDeg;
     const double v = hp_g_[i].step(dps);
     bool c = false;
     out[i] = cfg_.g_axis[i] ? quantize(v, cfg_.sens_g_dps, &c) : 0;
     clipped |= c;
   }
-  (void)t;
   regs_.publishGyro(out);
   ++n_g_;
   clipped_g_ += clipped;
 }
 
-void Lsm6ds3Chip::sampleAccel(double t, double a) {
-  const double odr = cfg_odr_xl_;
-  const Eigen::Vector3d x = prev_xl_f_ + a * (now_xl_f_ - prev_xl_f_);
-  const double temp = prev_.temp_c + a * (now_.temp_c - prev_.temp_c);
-  const Eigen::Vector3d n = accel_err_.noise(odr);
-  Eigen::Vector3d y = accel_err_.apply(x, temp, 1.0 / odr);
+void Lsm6ds3Chip::sampleAccel(double a) {
+  Eigen::Vector3d n;
+  const Eigen::Vector3d y = withErrors(accel_err_, prev_xl_f_, now_xl_f_, a, cfg_odr_xl_, &n);
   int16_t out[3];
   bool clipped = false;
   for (int i = 0; i < 3; ++i) {
-    double g = (y[i] + noise_xl_[i].step(n[i])) / kG;
+    double g = (y[i] + noise_xl_[i].step(n[i])) / kStandardGravity;
     g = lpf2_xl_[i].step(g);
     g = hp_xl_[i].step(g);
     bool c = false;
     out[i] = cfg_.xl_axis[i] ? quantize(g, cfg_.sens_xl_g, &c) : 0;
     clipped |= c;
   }
-  (void)t;
   regs_.publishAccel(out);
   ++n_xl_;
   clipped_xl_ += clipped;
 }
 
-void Lsm6ds3Chip::sampleTemp(double, double a) {
+void Lsm6ds3Chip::sampleTemp(double a) {
   const double temp = prev_.temp_c + a * (now_.temp_c - prev_.temp_c) + temp_offset_c_;
   regs_.publishTemperature(quantize(temp - 25.0, trc_ ? 1.0 / 256 : 1.0 / 16));
 }
@@ -221,17 +220,17 @@ void Lsm6ds3Chip::feed(const ChipInput& in, const std::function<void(const ChipE
     ChipEvent ev;
     ev.t = tn;
     if (next_g_ == next) {
-      sampleGyro(tn, a);
+      sampleGyro(a);
       next_g_ += period_g_;
       ev.gyro = true;
     }
     if (next_xl_ == next) {
-      sampleAccel(tn, a);
+      sampleAccel(a);
       next_xl_ += period_xl_;
       ev.accel = true;
     }
     if (next_t_ == next) {
-      sampleTemp(tn, a);
+      sampleTemp(a);
       next_t_ += period_t_;
       ev.temp = true;
     }

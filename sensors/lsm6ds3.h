@@ -74,9 +74,14 @@ class Lsm6ds3Chip {
 
  private:
   void reconfigure(long long count, double a);
-  void sampleGyro(double t, double a);
-  void sampleAccel(double t, double a);
-  void sampleTemp(double t, double a);
+  // One sample of each sensor, its input interpolated at fraction a of the physics step (0: its start, 1: its end).
+  void sampleGyro(double a);
+  void sampleAccel(double a);
+  void sampleTemp(double a);
+  // A sensor's (filtered) input at fraction a through its error model, everything but the white noise; *white: that
+  // noise for one sample at odr.
+  Eigen::Vector3d withErrors(TriadErrors& err, const Eigen::Vector3d& prev, const Eigen::Vector3d& now, double a,
+                             double odr, Eigen::Vector3d* white);
 
  public:
   // The chip's clock: counts of kClockHz (LCM of 13, 26, 52, ..., 6660 Hz) periods, scaled by clock_ppm.

@@ -43,11 +43,6 @@ const char* motionKindName(MotionKind kind) {
   return names[static_cast<int>(kind)];
 }
 
-const char* loopClockName(LoopClock clock) {
-  static const char* const names[] = {"millis", "micros", "exact"};
-  return names[static_cast<int>(clock)];
-}
-
 const std::vector<std::pair<std::string, std::vector<std::pair<std::string, int>>>>& registerPresets() {
   // The rig's sketch (course annex) is the firmware library's default settings: 416 Hz, +-16 g, +-2000 dps, IF_INC + BLE,
   // anti-alias from BW_XL (400 Hz). In the order begin() writes them (CTRL3_C first).

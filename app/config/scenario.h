@@ -11,6 +11,7 @@
 
 #include "app/config/estimators.h"
 #include "app/config/hand_motion.h"
+#include "app/config/loop_clock.h"
 #include "app/config/trajectory.h"
 #include "app/util/lang.h"
 #include "sensors/lsm6ds3.h"
@@ -71,10 +72,6 @@ struct MotionSpec {
 enum class JointControl { position, velocity };
 enum class VideoQuality { fast, high };
 enum class ChipVariant { lsm6ds3, lsm6ds3trc };
-// How the sketch's loop measures its period: millis() (1 ms steps, the course's sketch), micros() (4 us steps on a 16 MHz
-// AVR) or exact (the simulated time itself).
-enum class LoopClock { millis, micros, exact };
-const char* loopClockName(LoopClock clock);
 enum class FirmwareMode { host, pil };
 
 struct Scenario {

@@ -99,7 +99,7 @@ std::vector<std::string> estimateColumns(const std::vector<EstimatorSpec>& estim
 void writeEstimateRow(CsvWriter& csv, const EstimateRow& row) {
   csv.field(row.t, 6);
   for (const auto& qf : row.q) {
-    const Eigen::Quaterniond q = canonical(Eigen::Quaterniond(qf.w, qf.x, qf.y, qf.z));
+    const Eigen::Quaterniond q = canonical(toEigen(qf));
     const Euler e = eulerFromQuat(q);
     csv.field(q.w(), 7);
     csv.field(q.x(), 7);

@@ -1,7 +1,5 @@
 #include "app/outputs/video.h"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -76,8 +74,7 @@ bool Lcd::pass(double t_s, int pot_roll, int pot_pitch, float acc_roll, float ac
 VideoRecorder::VideoRecorder(const Scenario& s, std::string path)
     : s_(s), path_(std::move(path)), ghost_(s.estimators.size()), at_index_(s.estimators.size()),
       ge_index_(s.estimators.size()),
-      total_frames_(static_cast<long long>(std::ceil(s.duration_s * s.video.fps - 1e-9))),
-      tty_(::isatty(STDOUT_FILENO)) {
+      total_frames_(static_cast<long long>(std::ceil(s.duration_s * s.video.fps - 1e-9))) {
   for (size_t k = 0; k < s.estimators.size(); ++k) {
     if (s.estimators[k].name == s.video.ghost) ghost_ = k;
     if (s.estimators[k].name == "accel_tilt") at_index_ = k;
@@ -157,7 +154,7 @@ HudRow VideoRecorder::angles(const std::string& label, size_t k, bool heading) c
     return row;
   }
   const ImuQuaternion& q = last_est_.q[k];
-  const Euler e = eulerFromQuat(Eigen::Quaterniond(q.w, q.x, q.y, q.z));
+  const Euler e = eulerFromQuat(toEigen(q));
   row.cells[0] = signedAngle(s_.lang, e.roll / kDeg);
   row.cells[1] = signedAngle(s_.lang, e.pitch / kDeg);
   row.cells[2] = heading ? signedAngle(s_.lang, e.yaw / kDeg) : "-";
@@ -221,11 +218,10 @@ Overlay VideoRecorder::overlay(const TruthSample& t) const {
 }
 
 void VideoRecorder::progress() const {
-  if (!tty_ || (encoder_->frames() % 10 != 0 && encoder_->frames() != total_frames_)) return;
+  if (!line_.active() || (encoder_->frames() % 10 != 0 && encoder_->frames() != total_frames_)) return;
   const double fps = encoder_->frames() / std::max(render_wall_, 1e-9);
-  std::printf("\rvideo: frame %lld/%lld  %.0f fps  ETA %.0f s   ", encoder_->frames(), total_frames_, fps,
-              (total_frames_ - encoder_->frames()) / std::max(fps, 1e-9));
-  std::fflush(stdout);
+  line_.show("video: frame %lld/%lld  %.0f fps  ETA %.0f s   ", encoder_->frames(), total_frames_, fps,
+             (total_frames_ - encoder_->frames()) / std::max(fps, 1e-9));
 }
 
 void VideoRecorder::frame(World& w, const TruthSample& t) {
@@ -253,7 +249,7 @@ void VideoRecorder::frame(World& w, const TruthSample& t) {
 void VideoRecorder::close() {
   if (!encoder_) return;
   encoder_->close();
-  if (tty_) std::printf("\n");
+  line_.done();
 }
 
 long long VideoRecorder::frames() const { return encoder_ ? encoder_->frames() : 0; }

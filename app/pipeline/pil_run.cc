@@ -177,7 +177,7 @@ void PilFirmware::step(const TruthSample& sample) {
   }
 }
 
-void PilFirmware::imuRow(const ChipEvent& ev, const TruthSample& sample, ImuRow& row) const {
+void PilFirmware::imuRow(const ChipEvent& ev, ImuRow& row) const {
   const Lsm6ds3Registers& r = chip_.registers();
   row.t = ev.t;
   for (int k = 0; k < 3; ++k) {
@@ -189,7 +189,6 @@ void PilFirmware::imuRow(const ChipEvent& ev, const TruthSample& sample, ImuRow&
   row.raw_temp = r.output(0);
   row.temp_c = static_cast<float>(row.raw_temp / (s_.chip_variant == ChipVariant::lsm6ds3trc ? 256.0 : 16.0) + 25.0);
   row.has_pots = false;
-  (void)sample;
 }
 
 namespace {
