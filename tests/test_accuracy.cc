@@ -159,10 +159,17 @@ TEST(Accuracy, LoopJitterMakesAFixedStepFilterUnderReadTheTurn) {
 }
 
 TEST(Accuracy, HalfTurnWrapsTheGyroAngle) {
-  // 270 deg: gyro_euler wraps at +-180 (course §10.4), so its attitude stays right through the seam.
+  // 270 deg: gyro_euler wraps at +-180 (course §10.4), so its heading stays right through the seam. Its tilt is what
+  // this device's gyro makes of a turn about Z: the gain matrix's cross terms G_xz, G_yz (the draw: scale and
+  // cross-axis errors, 0.5 % each at 1 sigma) read that much of the 270 deg as a roll/pitch rate, so the tilt reaches
+  // |(G_xz, G_yz)| x 270 deg; 0.3 deg more for the calibration's residual bias over the 11 s after it.
+  const Scenario s = loadScenario(imubenchHome() + "/scenarios/half_turn.yaml");
+  const Lsm6ds3Chip chip(chipParams(s), s.seed, 1.0 / s.timestep_s);
+  const Eigen::Matrix3d& g = chip.gyroErrors().draw().gain;
+  const double coupling = std::hypot(g(0, 2), g(1, 2));
   const Outcome o = runScenarioFile("half_turn");
   EXPECT_LT(o.m.at("gyro_euler").heading_rms_deg, 2.0);
-  EXPECT_LT(o.m.at("gyro_euler").tilt_max_deg, 1.0);
+  EXPECT_LT(o.m.at("gyro_euler").tilt_max_deg, coupling * 270.0 + 0.3) << "|G_xz, G_yz| = " << coupling;
 }
 
 TEST(Accuracy, TemperatureRampDriftsTheGyroByItsDrawnCoefficient) {
@@ -179,13 +186,7 @@ TEST(Accuracy, TemperatureRampDriftsTheGyroByItsDrawnCoefficient) {
   EXPECT_NEAR(yaw_err, expected, 0.1 * std::fabs(expected) + 1.0) << "b_T = " << b_t << " dps/degC";
 }
 
-TEST(Accuracy, ModernFilterBeatsMadgwickOnTilt) {
-  // Where the accelerometer and the gyro both carry information - rest, turns, moves, shakes and translations - the
-  // adaptive filter's tilt RMS is below Madgwick's. (Where the chip itself limits both - a gyro saturated at 500 rpm,
-  // an accelerometer bias drifting with temperature - it is not claimed: README.)
-  for (const char* name : {"static_flat", "spin_36dps", "half_turn", "rig_sweep", "translation", "shake", "gimbal_lock",
-                           "loop_jitter", "verification_table", "wedge_45"}) {
-    const Outcome o = runScenarioFile(name);
-    EXPECT_LT(o.m.at("adaptive").tilt_rms_deg, o.m.at("madgwick").tilt_rms_deg) << name;
-  }
-}
+// No test ranks two filters on one simulated draw: which of adaptive and madgwick wins there changes with the seed
+// (adaptive ahead on loop_jitter for 2 to 4 of seeds 1-6, depending on the random numbers), and the one that won 13 of
+// 15 scenarios is worse than madgwick on real recordings (README "Real recordings"). Rankings are measured on real data
+// (`imubench score`) and across the catalogue (`imubench report-all`), not asserted here.

@@ -4,11 +4,13 @@
 
 #include <cmath>
 #include <cstdio>
+#include <random>
 #include <vector>
 
 #include "sensors/allan.h"
 #include "sensors/lsm6ds3.h"
 #include "sensors/potentiometer.h"
+#include "sensors/random.h"
 #include "sim/attitude.h"
 
 using namespace imubench;
@@ -367,4 +369,56 @@ TEST(Chip, TemperatureIsValidFromTheFirstSample) {
     });
   }
   EXPECT_EQ(first, 320);
+}
+
+// The C++ standard fixes std::mt19937_64's output ([rand.predef]): the 10000th value from the default seed.
+TEST(Random, Mt19937_64IsTheStandardsEngine) {
+  std::mt19937_64 e;
+  e.discard(9999);
+  EXPECT_EQ(e(), 9981545732273789042ull);
+}
+
+// sensors/random.h's draws follow the algorithm its comment documents, from the engine's raw words: written out again
+// here from that text, the first draws must be the same doubles.
+TEST(Random, DrawsAreTheDocumentedAlgorithm) {
+  RandomStream r(42, "doc");
+  std::mt19937_64 e(streamSeed(42, "doc"));
+  auto u = [&] { return static_cast<double>(e() >> 11) / 9007199254740992.0; };  // 2^53
+  for (int k = 0; k < 1000; ++k) {
+    double v1, v2, s;
+    do {
+      v1 = 2 * u() - 1;
+      v2 = 2 * u() - 1;
+      s = v1 * v1 + v2 * v2;
+    } while (s >= 1 || s == 0);
+    const double f = std::sqrt(-2 * std::log(s) / s);
+    ASSERT_EQ(r.normal(), v1 * f) << k;
+    ASSERT_EQ(r.normal(), v2 * f) << k;
+    ASSERT_EQ(r.uniform(), u()) << k;
+  }
+}
+
+// N(0, 1) over 10^6 draws: mean, variance and kurtosis within 5 standard errors of 0, 1 and 3 (their standard errors
+// for a normal sample: 1/sqrt(n), sqrt(2/n), sqrt(24/n)); the uniform's mean and variance likewise (1/2, 1/12).
+TEST(Random, NormalAndUniformHaveTheirMoments) {
+  const int n = 1000000;
+  RandomStream r(7, "moments");
+  double s1 = 0, s2 = 0, s4 = 0, u1 = 0, u2 = 0;
+  for (int i = 0; i < n; ++i) {
+    const double x = r.normal();
+    s1 += x;
+    s2 += x * x;
+    s4 += x * x * x * x;
+    const double u = r.uniform();
+    ASSERT_TRUE(u >= 0 && u < 1);
+    u1 += u;
+    u2 += u * u;
+  }
+  const double mean = s1 / n, var = s2 / n - mean * mean, kurt = (s4 / n) / (var * var);
+  EXPECT_NEAR(mean, 0, 5 / std::sqrt(n));
+  EXPECT_NEAR(var, 1, 5 * std::sqrt(2.0 / n));
+  EXPECT_NEAR(kurt, 3, 5 * std::sqrt(24.0 / n));
+  const double um = u1 / n, uv = u2 / n - um * um;
+  EXPECT_NEAR(um, 0.5, 5 * std::sqrt(1.0 / 12 / n));
+  EXPECT_NEAR(uv, 1.0 / 12, 5 * std::sqrt(1.0 / 180 / n));  // mu4 - sigma^4 = 1/80 - 1/144 = 1/180
 }
