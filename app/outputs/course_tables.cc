@@ -95,6 +95,20 @@ std::string choiceName(Lang l, int choice) {
   }
 }
 
+// The sensitivities the driver converts with (the written CTRL2_G / CTRL1_XL, or firmware.gyro_sensitivity_mdps_lsb).
+void driverSensitivities(const Scenario& s, float& gyro_sens, float& accel_sens, uint8_t& ctrl2, uint8_t& ctrl1) {
+  const Lsm6ds3Settings& d = lsm6ds3DefaultSettings;
+  ctrl2 = d.ctrl2_g;
+  ctrl1 = d.ctrl1_xl;
+  for (const auto& kv : s.registers) {
+    if (kv.first == "CTRL2_G") ctrl2 = static_cast<uint8_t>(kv.second);
+    if (kv.first == "CTRL1_XL") ctrl1 = static_cast<uint8_t>(kv.second);
+  }
+  gyro_sens = s.gyro_sensitivity_mdps_lsb > 0 ? static_cast<float>(s.gyro_sensitivity_mdps_lsb * 1e-3)
+                                              : lsm6ds3GyroSensitivity(ctrl2);
+  accel_sens = lsm6ds3AccelSensitivity(ctrl1);
+}
+
 // How an estimator's own angles are parameterised (the own-angles table).
 std::string ownParameterisation(Lang l, const EstimatorSpec& e) {
   const std::string& n = e.name;
@@ -243,15 +257,13 @@ void CourseTables::addEstimate(const EstimateRow& r) {
   }
 }
 
-std::vector<CourseTableData> CourseTables::tables(const SimStats& st, const std::vector<EstimatorMetrics>& m) const {
-  (void)m;
-  const Lang l = s_.lang;
-  const bool own = s_.own_angles;
-  const bool calibrated = s_.calibration_samples > 0;
-  std::vector<CourseTableData> out;
-  const char* view = own ? tr(l, "own angles", "angles propres") : tr(l, "course convention", "convention du cours");
-
-  // --- the verification table (§8.5.1) -----------------------------------------------------------------------------
+// the verification table (§8.5.1)
+void CourseTables::verificationTable(const SimStats& st, std::vector<CourseTableData>& out) const {
+  (void)st;
+  [[maybe_unused]] const Lang l = s_.lang;
+  [[maybe_unused]] const bool own = s_.own_angles;
+  [[maybe_unused]] const bool calibrated = s_.calibration_samples > 0;
+  [[maybe_unused]] const char* view = own ? tr(l, "own angles", "angles propres") : tr(l, "course convention", "convention du cours");
   {
     struct Hold {
       double acc[3], roll, pitch, true_roll, true_pitch, singular_share;
@@ -406,8 +418,15 @@ std::vector<CourseTableData> CourseTables::tables(const SimStats& st, const std:
       out.push_back(t);
     }
   }
+}
 
-  // --- per motion segment (§5.2, §6.4, §8) -------------------------------------------------------------------------
+// per motion segment (§5.2, §6.4, §8)
+void CourseTables::segmentsTable(const SimStats& st, std::vector<CourseTableData>& out) const {
+  (void)st;
+  [[maybe_unused]] const Lang l = s_.lang;
+  [[maybe_unused]] const bool own = s_.own_angles;
+  [[maybe_unused]] const bool calibrated = s_.calibration_samples > 0;
+  [[maybe_unused]] const char* view = own ? tr(l, "own angles", "angles propres") : tr(l, "course convention", "convention du cours");
   if (!segments_.empty()) {
     CourseTableData t;
     t.id = "segments";
@@ -467,22 +486,18 @@ std::vector<CourseTableData> CourseTables::tables(const SimStats& st, const std:
                                          " sur l'accéléromètre étalonné moyen du segment (statique seulement).");
     out.push_back(t);
   }
+}
 
-  // --- calibration (§6.4) --------------------------------------------------------------------------------------------
+// calibration (§6.4)
+void CourseTables::calibrationTable(const SimStats& st, std::vector<CourseTableData>& out) const {
+  (void)st;
+  [[maybe_unused]] const Lang l = s_.lang;
+  [[maybe_unused]] const bool own = s_.own_angles;
+  [[maybe_unused]] const bool calibrated = s_.calibration_samples > 0;
+  [[maybe_unused]] const char* view = own ? tr(l, "own angles", "angles propres") : tr(l, "course convention", "convention du cours");
   float gyro_sens = 0, accel_sens = 0;
   uint8_t ctrl2 = 0, ctrl1 = 0;
-  {
-    const Lsm6ds3Settings& d = lsm6ds3DefaultSettings;
-    ctrl2 = d.ctrl2_g;
-    ctrl1 = d.ctrl1_xl;
-    for (const auto& kv : s_.registers) {
-      if (kv.first == "CTRL2_G") ctrl2 = static_cast<uint8_t>(kv.second);
-      if (kv.first == "CTRL1_XL") ctrl1 = static_cast<uint8_t>(kv.second);
-    }
-    gyro_sens = s_.gyro_sensitivity_mdps_lsb > 0 ? static_cast<float>(s_.gyro_sensitivity_mdps_lsb * 1e-3)
-                                                 : lsm6ds3GyroSensitivity(ctrl2);
-    accel_sens = lsm6ds3AccelSensitivity(ctrl1);
-  }
+  driverSensitivities(s_, gyro_sens, accel_sens, ctrl2, ctrl1);
   if (calibrated && s_.firmware_mode != FirmwareMode::pil) {
     CourseTableData t;
     t.id = "calibration";
@@ -525,8 +540,17 @@ std::vector<CourseTableData> CourseTables::tables(const SimStats& st, const std:
                 ". Unités physiques : offset × la sensibilité du pilote. Valeur réelle = (brute − offset) × sensibilité.");
     out.push_back(t);
   }
+}
 
-  // --- the sensitivity lesson (§6.2.2) --------------------------------------------------------------------------------
+// the sensitivity lesson (§6.2.2)
+void CourseTables::sensitivityTable(const SimStats& st, std::vector<CourseTableData>& out) const {
+  float gyro_sens = 0, accel_sens = 0;
+  uint8_t ctrl2 = 0, ctrl1 = 0;
+  driverSensitivities(s_, gyro_sens, accel_sens, ctrl2, ctrl1);
+  [[maybe_unused]] const Lang l = s_.lang;
+  [[maybe_unused]] const bool own = s_.own_angles;
+  [[maybe_unused]] const bool calibrated = s_.calibration_samples > 0;
+  [[maybe_unused]] const char* view = own ? tr(l, "own angles", "angles propres") : tr(l, "course convention", "convention du cours");
   {
     CourseTableData t;
     t.id = "sensitivity";
@@ -564,8 +588,15 @@ std::vector<CourseTableData> CourseTables::tables(const SimStats& st, const std:
                 " × son angle vrai (essayer avec `firmware.gyro_sensitivity_mdps_lsb`).");
     out.push_back(t);
   }
+}
 
-  // --- the complementary filter's alpha (§11.3.1) and the loop rate (§9.4.1, §10.3) --------------------------------
+// the complementary filter's alpha (§11.3.1) and the loop rate (§9.4.1, §10.3)
+void CourseTables::loopRateTables(const SimStats& st, std::vector<CourseTableData>& out) const {
+  (void)st;
+  [[maybe_unused]] const Lang l = s_.lang;
+  [[maybe_unused]] const bool own = s_.own_angles;
+  [[maybe_unused]] const bool calibrated = s_.calibration_samples > 0;
+  [[maybe_unused]] const char* view = own ? tr(l, "own angles", "angles propres") : tr(l, "course convention", "convention du cours");
   const double mean_period = n_est_ > 1 ? (last_est_t_ - first_est_t_) / static_cast<double>(n_est_ - 1) : NAN;
   {
     CourseTableData t;
@@ -616,8 +647,15 @@ std::vector<CourseTableData> CourseTables::tables(const SimStats& st, const std:
                 "Le cours arrondit ses exemples à 0,94 et 0,987.");
     out.push_back(t);
   }
+}
 
-  // --- the potentiometers: the rig's "real angle" (§10.2) ----------------------------------------------------------
+// the potentiometers: the rig's "real angle" (§10.2)
+void CourseTables::potentiometerTable(const SimStats& st, std::vector<CourseTableData>& out) const {
+  (void)st;
+  [[maybe_unused]] const Lang l = s_.lang;
+  [[maybe_unused]] const bool own = s_.own_angles;
+  [[maybe_unused]] const bool calibrated = s_.calibration_samples > 0;
+  [[maybe_unused]] const char* view = own ? tr(l, "own angles", "angles propres") : tr(l, "course convention", "convention du cours");
   if (pot_n_ > 0) {
     CourseTableData t;
     t.id = "potentiometers";
@@ -640,8 +678,15 @@ std::vector<CourseTableData> CourseTables::tables(const SimStats& st, const std:
                 "« réel » a sa propre erreur.");
     out.push_back(t);
   }
+}
 
-  // --- every estimator's own angles at the end of the run --------------------------------------------------------
+// every estimator's own angles at the end of the run
+void CourseTables::ownAnglesTable(const SimStats& st, std::vector<CourseTableData>& out) const {
+  (void)st;
+  [[maybe_unused]] const Lang l = s_.lang;
+  [[maybe_unused]] const bool own = s_.own_angles;
+  [[maybe_unused]] const bool calibrated = s_.calibration_samples > 0;
+  [[maybe_unused]] const char* view = own ? tr(l, "own angles", "angles propres") : tr(l, "course convention", "convention du cours");
   if (n_est_ > 0 && !last_.own.empty()) {
     CourseTableData t;
     t.id = "own_angles";
@@ -676,6 +721,17 @@ std::vector<CourseTableData> CourseTables::tables(const SimStats& st, const std:
                 "pas de cap (accéléromètre seul).");
     out.push_back(t);
   }
+}
+
+std::vector<CourseTableData> CourseTables::tables(const SimStats& st, const std::vector<EstimatorMetrics>&) const {
+  std::vector<CourseTableData> out;
+  verificationTable(st, out);
+  segmentsTable(st, out);
+  calibrationTable(st, out);
+  sensitivityTable(st, out);
+  loopRateTables(st, out);
+  potentiometerTable(st, out);
+  ownAnglesTable(st, out);
   return out;
 }
 

@@ -59,6 +59,14 @@ class CourseTables {
   std::vector<CourseTableData> tables(const SimStats& st, const std::vector<EstimatorMetrics>& m) const;
 
  private:
+  // One table each (appended to `out` when it has something to show), in the report's order.
+  void verificationTable(const SimStats& st, std::vector<CourseTableData>& out) const;
+  void segmentsTable(const SimStats& st, std::vector<CourseTableData>& out) const;
+  void calibrationTable(const SimStats& st, std::vector<CourseTableData>& out) const;
+  void sensitivityTable(const SimStats& st, std::vector<CourseTableData>& out) const;
+  void loopRateTables(const SimStats& st, std::vector<CourseTableData>& out) const;
+  void potentiometerTable(const SimStats& st, std::vector<CourseTableData>& out) const;
+  void ownAnglesTable(const SimStats& st, std::vector<CourseTableData>& out) const;
   struct Window {  // a hold of at least 2 s: its last second
     double t0, t1;
     double acc[3] = {}, cal_acc[3] = {}, angles[4] = {};  // angles: measured roll, pitch; true roll, pitch
