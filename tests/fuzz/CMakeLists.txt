@@ -16,7 +16,7 @@ set(FUZZ_FLAGS -std=c++17 -g -O1 -fsanitize=fuzzer,address,undefined -fno-saniti
     -I${PROJECT_SOURCE_DIR} -isystem ${EIGEN_INC} -DIMUBENCH_HOME="${PROJECT_SOURCE_DIR}")
 file(GLOB FW_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/estimators/*.cpp)
 set(SENSOR_SOURCES sensors/random.cc sensors/filters.cc sensors/error_model.cc sensors/registers.cc sensors/config.cc
-    sensors/lsm6ds3.cc)
+    sensors/lsm6ds3.cc sensors/chip_errors.cc)
 list(TRANSFORM SENSOR_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/)
 
 function(fuzz_target name)
