@@ -97,6 +97,8 @@ check "report.html has report.md's metrics table" grep -q '<th>estimator</th><th
 check "metrics.json names every estimator" grep -q '"adaptive": {' "$tmp/vid/metrics.json"
 "$bin" run "$src/scenarios/rig_sweep.yaml" --out "$tmp/novid" --duration 1 --no-video >/dev/null 2>&1
 check "--no-video writes no MP4" test ! -e "$tmp/novid/video.mp4"
+check "the rig draws pots.png (potentiometers vs joints)" bash -c "ffprobe -v error -show_entries stream=codec_name -of csv=p=0 '$tmp/novid/pots.png' | grep -q png"
+check "a table run has no potentiometer plot" test ! -e "$tmp/spin/pots.png"
 "$bin" run "$src/scenarios/static_flat.yaml" --out "$tmp/allan" --duration 30 --set motion.0.hold_s=30 --no-video >/dev/null 2>&1
 check "static run draws allan.png" bash -c "ffprobe -v error -show_entries stream=codec_name -of csv=p=0 '$tmp/allan/allan.png' | grep -q png"
 

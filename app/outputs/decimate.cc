@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "sim/attitude.h"
+#include "estimators/rig_pots.h"
 
 namespace imubench {
 
@@ -160,6 +161,7 @@ PlotSeries::PlotSeries(const Scenario& s, int c)
   for (int a = 0; a < 3; ++a) truth_angle.emplace_back(d, cols, a == 2);
   for (int k = 0; k < 4; ++k) truth_q.emplace_back(d, cols);
   for (int k = 0; k < 3; ++k) truth_rate.emplace_back(d, cols);
+  for (int k = 0; k < 2; ++k) pot_angle.emplace_back(d, cols), joint_angle.emplace_back(d, cols), pot_error.emplace_back(d, cols);
   for (int k = 0; k < 6; ++k) {
     raw.emplace_back(d, cols);
     conv.emplace_back(d, cols);
@@ -197,10 +199,24 @@ void PlotSeries::addTruth(const TruthSample& t) {
   truth_q[2].add(t.t, t.q.y());
   truth_q[3].add(t.t, t.q.z());
   for (int k = 0; k < 3; ++k) truth_rate[static_cast<size_t>(k)].add(t.t, t.omega_body[k] / kDeg);
+  if (t.joints.size() >= 3) {  // the rig's yaw, roll, pitch
+    joint_deg_[0] = t.joints[1] / kDeg;
+    joint_deg_[1] = t.joints[2] / kDeg;
+    joint_angle[0].add(t.t, joint_deg_[0]);
+    joint_angle[1].add(t.t, joint_deg_[1]);
+  }
 }
 
 void PlotSeries::addImu(const ImuRow& r) {
   ++imu_rows;
+  if (r.has_pots) {
+    has_pots = true;
+    const double pot[2] = {rigPotRollDeg(r.pot_roll), rigPotPitchDeg(r.pot_pitch)};
+    for (size_t k = 0; k < 2; ++k) {
+      pot_angle[k].add(r.t, pot[k]);
+      pot_error[k].add(r.t, pot[k] - joint_deg_[k]);
+    }
+  }
   double v[6];
   for (int k = 0; k < 3; ++k) {
     raw[static_cast<size_t>(k)].add(r.t, r.raw_g[k]);

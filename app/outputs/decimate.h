@@ -122,6 +122,10 @@ class PlotSeries {
   std::vector<DecimatedSeries> raw;       // raw gx, gy, gz, ax, ay, az [LSB]
   std::vector<DecimatedSeries> conv;      // gx, gy, gz [dps], ax, ay, az [g] as the driver converted them
   std::vector<Estimator> estimators;
+  // The rig: the potentiometers' angle (the sketch's conversion, estimators/rig_pots.h) and the gimbals' true joint
+  // angles, roll and pitch (pots.png).
+  bool has_pots = false;
+  std::vector<DecimatedSeries> pot_angle, joint_angle, pot_error;  // pot_error: potentiometer - joint [deg]
   long long truth_rows = 0, imu_rows = 0, estimate_rows = 0;
   int16_t raw_min[6], raw_max[6];
   // Per motion segment: the sums of the converted gyro rate (the segment means, shown on the rate plot).
@@ -137,6 +141,7 @@ class PlotSeries {
 
  private:
   size_t segment_ = 0;
+  double joint_deg_[2] = {};  // the last truth's roll and pitch joints
 };
 
 // Whether an estimator has a heading of its own (accel_tilt and quat_acc only see gravity).

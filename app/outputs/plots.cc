@@ -448,6 +448,29 @@ PlotResult drawPlots(const std::string& dir, const Scenario& s, const PlotSeries
     g << "unset multiplot\n";
     plots.push_back({"quaternion.png", g.str(), scp});
   }
+  // pots.png (the rig): the potentiometers' "real angle" (the sketch's conversion) against the gimbals' true joints.
+  if (ps.has_pots) {
+    auto pp = std::make_shared<Script>(".plot-pots-", 1);
+    Script& sc = *pp;
+    std::ostringstream g;
+    g << terminal(1400, 1100, "pots.png") << "set multiplot layout 3,1 title "
+      << gnuplotQuoted(s.name + ": " + tr(L, "the potentiometers (the sketch's two-point conversion) against the true joints",
+                                         "les potentiomètres (conversion à deux points du programme) et les angles vrais"))
+      << "\n";
+    for (int k = 0; k < 2; ++k) {
+      std::vector<Curve> curves = {
+          {&ps.pot_angle[static_cast<size_t>(k)], tr(L, "potentiometer", "potentiomètre"), "lc rgb '#d62728' dt 1 lw 1.5"},
+          {&ps.joint_angle[static_cast<size_t>(k)], tr(L, "true joint", "articulation vraie"), kTruthStyle}};
+      panel(g, sc, curves, angle_name[k], std::string(angle_name[k]) + " [°]", {false, 2.0, {}, {}});
+    }
+    std::vector<Curve> err = {
+        {&ps.pot_error[0], angle_name[0], "lc rgb '#d62728' dt 1 lw 1.5"},
+        {&ps.pot_error[1], angle_name[1], "lc rgb '#1f77b4' dt (12,6) lw 1.5"}};
+    panel(g, sc, err, tr(L, "potentiometer - true joint", "potentiomètre - articulation vraie"),
+          tr(L, "error [°]", "erreur [°]"), {false, 0.5, {}, {}});
+    g << "unset multiplot\n";
+    plots.push_back({"pots.png", g.str(), pp});
+  }
   if (allan) {
     std::ostringstream g;
     const double ng = s.chipError("gyro_noise_dps_rthz"), na = s.chipError("accel_noise_g_rthz");
