@@ -122,6 +122,7 @@ add_library(imubench_app STATIC
   app/outputs/metrics.cc
   app/outputs/decimate.cc
   app/outputs/plots.cc
+  app/outputs/gnuplot.cc
   app/outputs/report.cc
   app/outputs/course_tables.cc
   app/outputs/report_html.cc

@@ -36,38 +36,6 @@ bool writeAllanCsv(const PlotSeries& series, double odr_hz, const std::string& o
   return true;
 }
 
-std::string gnuplotQuoted(const std::string& text) {
-  std::string out = "'";
-  for (char ch : text) {
-    if (ch == '\'') out += '\'';  // '' is a quote inside a single-quoted gnuplot string
-    if (ch != '\n' && ch != '\r') out += ch;
-  }
-  return out + "'";
-}
-
-bool runGnuplot(const std::string& dir, const std::string& script, std::string& error) {
-  ProcessOptions o;
-  o.cwd = dir;
-  o.input = script;
-  o.out = ProcessOptions::Out::Null;
-  o.err = ProcessOptions::Out::Capture;
-  ProcessResult r;
-  try {
-    r = runProcess({"gnuplot"}, o);
-  } catch (const SpawnError& e) {
-    error = std::string(e.what()) + " (install gnuplot-nox)";
-    return false;
-  }
-  if (r.ok()) return true;
-  // gnuplot's message: its last line with text ("line 25: x range is invalid").
-  std::istringstream lines(r.err);
-  std::string last;
-  for (std::string l; std::getline(lines, l);)
-    if (l.find_first_not_of(" \t^") != std::string::npos) last = l;
-  error = "gnuplot failed (" + r.describe() + ")" + (last.empty() ? "" : ": " + last);
-  return false;
-}
-
 int estimatorFamily(const std::string& name) {
   if (name == "accel_tilt" || name == "quat_acc") return 0;
   if (name == "gyro_naive" || name == "gyro_euler" || name == "quat_gyro") return 1;
@@ -86,204 +54,64 @@ std::string estimatorColour(const std::string& name) {
 
 namespace {
 
-// gnuplot dash types: solid, long dashes, dash-dot, short dashes, dash-dot-dot.
-const char* kDashes[] = {"1", "(12,6)", "(12,5,3,5)", "(5,4)", "(12,4,3,4,3,4)"};
-
-struct Curve {
-  const DecimatedSeries* s;
-  std::string title;
-  std::string style;  // "lc rgb '#..' dt .. lw .."
-};
-
-// One plot's data: a small binary file per series (float32 time, value; NaN where the curve breaks) in the run's
-// directory while its gnuplot runs, removed after: gnuplot reads them in microseconds, where the same points inline in
-// its script (datablocks) took it a second per plot. Never the run's CSVs.
-class Script {
- public:
-  // merge: columns drawn as one (a panel a third of the picture wide needs a third of the columns: same picture, less
-  // for gnuplot to draw); the group keeps its minimum and maximum in the order they came.
-  Script(std::string prefix, int merge) : prefix_(std::move(prefix)), merge_(std::max(1, merge)) {}
-  std::string put(const DecimatedSeries& s, double floor) {
-    const auto key = std::make_pair(&s, floor);
-    const auto it = index_.find(key);
-    if (it != index_.end()) return name(it->second);
-    std::vector<float> v;
-    v.reserve(4 * static_cast<size_t>(s.columns()));
-    bool broken = true;  // one NaN point per break
-    const double w = s.columnTime(1, 0) - s.columnTime(0, 0);  // a column's width
-    for (int c0 = 0; c0 < s.columns(); c0 += merge_) {
-      float lo = INFINITY, hi = -INFINITY;
-      int lo_at = 0, hi_at = 0, n = 0;
-      bool gap = false;
-      for (int c = c0; c < std::min(s.columns(), c0 + merge_); ++c) {
-        float a, b;
-        if (!s.points(c, a, b)) continue;
-        if (std::isnan(a)) {
-          gap = true;
-          break;
-        }
-        const float ab[2] = {a, b};
-        for (int k = 0; k < 2; ++k, ++n) {
-          if (ab[k] < lo) lo = ab[k], lo_at = n;
-          if (ab[k] > hi) hi = ab[k], hi_at = n;
-        }
-      }
-      const double t0 = w * (c0 + 0.25 * merge_), t1 = w * (c0 + 0.75 * merge_);
-      if (gap) {
-        if (!broken) {
-          v.push_back(static_cast<float>(t0));
-          v.push_back(NAN);
-        }
-        broken = true;
-        continue;
-      }
-      if (n == 0) continue;
-      const float first = lo_at <= hi_at ? lo : hi, second = lo_at <= hi_at ? hi : lo;
-      v.push_back(static_cast<float>(t0));
-      v.push_back(static_cast<float>(std::max<double>(first, floor)));
-      v.push_back(static_cast<float>(t1));
-      v.push_back(static_cast<float>(std::max<double>(second, floor)));
-      broken = false;
-    }
-    const int n = static_cast<int>(files_.size());
-    files_.push_back(std::move(v));
-    index_[key] = n;
-    return name(n);
-  }
-  // gnuplot's reference to series n: the file, read as pairs of float32.
-  std::string name(int n) const { return "'" + file(n) + "' binary format='%float32%float32'"; }
-  std::string file(int n) const { return prefix_ + std::to_string(n) + ".bin"; }
-  size_t size() const { return files_.size(); }
-  // Writes the files into dir (false if one cannot be written); remove() takes them away.
-  bool write(const std::string& dir) const {
-    for (size_t i = 0; i < files_.size(); ++i) {
-      std::ofstream f(dir + "/" + file(static_cast<int>(i)), std::ios::binary);
-      f.write(reinterpret_cast<const char*>(files_[i].data()), static_cast<std::streamsize>(files_[i].size() * sizeof(float)));
-      if (!f) return false;
-    }
-    return true;
-  }
-  void remove(const std::string& dir) const {
-    for (size_t i = 0; i < files_.size(); ++i) std::remove((dir + "/" + file(static_cast<int>(i))).c_str());
-  }
-
- private:
-  std::string prefix_;
-  int merge_;
-  std::vector<std::vector<float>> files_;
-  std::map<std::pair<const DecimatedSeries*, double>, int> index_;
-};
-
-struct PanelOptions {
-  bool log = false;
-  double min_span = 1;                       // the y range spans at least this (linear plots)
-  std::vector<std::pair<double, std::string>> hlines;  // horizontal lines: value, style and title
-  std::vector<std::string> extra;            // more plot elements (their data defined before the panel)
-};
-
-// One panel: its y range from its curves' data with a 6 % margin above and below (never a curve on the border).
-void panel(std::ostream& g, Script& sc, const std::vector<Curve>& curves, const std::string& title,
-           const std::string& ylabel, const PanelOptions& o = {}) {
-  const double floor = o.log ? 1e-4 : -INFINITY;
-  double lo = INFINITY, hi = -INFINITY;
-  for (const Curve& c : curves) {
-    double a, b;
-    if (!c.s->range(a, b)) continue;
-    lo = std::min(lo, std::max(a, floor));
-    hi = std::max(hi, std::max(b, floor));
-  }
-  for (const auto& h : o.hlines) {
-    lo = std::min(lo, h.first);
-    hi = std::max(hi, h.first);
-  }
-  g << "set title " << gnuplotQuoted(title) << "\nset ylabel " << gnuplotQuoted(ylabel) << "\n";
-  if (!(lo <= hi)) {  // nothing to draw: an empty frame with a word
-    g << "unset logscale y\nset yrange [-1:1]\nset label 1 'no data' at graph 0.5, 0.5 center\nplot NaN notitle\n"
-         "unset label 1\n";
-    return;
-  }
-  if (o.log) {
-    double l = std::log10(lo), h = std::log10(hi);
-    if (h - l < 1) l = h - 1;
-    const double m = 0.06 * (h - l);
-    g << "set logscale y\nset format y '%g'\nset yrange [" << std::pow(10, l - m) << ":" << std::pow(10, h + m) << "]\n";
-  } else {
-    if (hi - lo < o.min_span) {
-      const double mid = 0.5 * (lo + hi);
-      lo = mid - 0.5 * o.min_span;
-      hi = mid + 0.5 * o.min_span;
-    }
-    const double m = 0.06 * (hi - lo);
-    g << "unset logscale y\nset format y '%g'\nset yrange [" << lo - m << ":" << hi + m << "]\n";
-  }
-  g << "plot ";
-  bool first = true;
-  for (const Curve& c : curves) {
-    double a, b;
-    if (!c.s->range(a, b)) continue;
-    g << (first ? "" : ", ") << sc.put(*c.s, floor) << " using 1:2 with lines " << c.style << " title "
-      << gnuplotQuoted(c.title);
-    first = false;
-  }
-  for (const auto& h : o.hlines) {
-    g << (first ? "" : ", ") << h.first << " with lines " << h.second;
-    first = false;
-  }
-  for (const auto& x : o.extra) {
-    g << (first ? "" : ", ") << x;
-    first = false;
-  }
-  g << "\n";
-}
-
-std::string style(const std::string& colour, int dash, double width = 1.5) {
-  char b[96];
-  std::snprintf(b, sizeof(b), "lc rgb '%s' dt %s lw %.1f", colour.c_str(), kDashes[dash % 5], width);
-  return b;
-}
-
 const char* kTruthStyle = "lc rgb 'black' dt (6,4) lw 2.2";
 
-}  // namespace
-
-PlotResult drawPlots(const std::string& dir, const Scenario& s, const PlotSeries& ps, const SimStats& st, bool allan) {
-  PlotResult res;
-  const Lang L = s.lang;
-  if (ps.truth_rows < 2) {
-    res.warnings.push_back("no plots: the run has " + std::to_string(ps.truth_rows) +
-                           " truth row(s) and a plot needs two (duration_s shorter than two physics steps)");
-    return res;
+// What every PNG of a run shares: the plotted estimators by family (each with its dash within its family), the names.
+struct PlotContext {
+  PlotContext(const Scenario& s_, const PlotSeries& ps_, const SimStats& st_, bool allan_)
+      : s(s_), ps(ps_), st(st_), allan(allan_), has_estimates(ps_.estimate_rows >= 2), has_imu(ps_.imu_rows >= 2),
+        families(3) {
+    const Lang L = s.lang;
+    family_name[0] = tr(L, "accelerometer only", "accéléromètre seul");
+    family_name[1] = tr(L, "gyroscope only", "gyromètre seul");
+    family_name[2] = tr(L, "fusion", "fusion");
+    angle_name[0] = tr(L, "roll", "ROULIS");
+    angle_name[1] = tr(L, "pitch", "TANGAGE");
+    angle_name[2] = tr(L, "yaw", "LACET");
+    if (has_estimates)
+      for (const auto& e : ps.estimators) families[static_cast<size_t>(estimatorFamily(e.name))].push_back(&e);
+    for (int f = 0; f < 3; ++f)
+      if (!families[static_cast<size_t>(f)].empty()) shown.push_back(f);
+    ncol = std::max<int>(1, static_cast<int>(shown.size()));
   }
-  const bool has_estimates = ps.estimate_rows >= 2, has_imu = ps.imu_rows >= 2;
-  // The plotted estimators by family, each with its dash within its family.
-  const char* family_name[3] = {tr(L, "accelerometer only", "accéléromètre seul"),
-                                tr(L, "gyroscope only", "gyromètre seul"), tr(L, "fusion", "fusion")};
-  std::vector<std::vector<const PlotSeries::Estimator*>> families(3);
-  if (has_estimates)
-    for (const auto& e : ps.estimators) families[static_cast<size_t>(estimatorFamily(e.name))].push_back(&e);
-  std::vector<int> shown;  // the families with an estimator
-  for (int f = 0; f < 3; ++f)
-    if (!families[static_cast<size_t>(f)].empty()) shown.push_back(f);
-  auto estStyle = [&](const PlotSeries::Estimator* e) {
+  std::string estStyle(const PlotSeries::Estimator* e) const {
     const auto& fam = families[static_cast<size_t>(estimatorFamily(e->name))];
     const int dash = static_cast<int>(std::find(fam.begin(), fam.end(), e) - fam.begin());
     return style(estimatorColour(e->name), dash);
-  };
-  std::ostringstream pre;
-  pre << "set encoding utf8\nset grid\nset key outside right top\nset xlabel " << gnuplotQuoted(tr(L, "time [s]", "temps [s]"))
-      << "\nset xrange [0:" << s.duration_s << "]\nset lmargin 11\nset rmargin 22\n";
-  const std::string preamble = pre.str();
-  struct Plot {
-    std::string png, script;      // its script after the preamble
-    std::shared_ptr<Script> data;  // its curves' files (none: allan.png reads allan.csv)
-  };
-  std::vector<Plot> plots;
-  auto terminal = [](int w, int h, const std::string& file) {
-    return "set terminal pngcairo size " + std::to_string(w) + "," + std::to_string(h) +
-           " font 'DejaVu Sans,10' noenhanced\nset output '" + file + "'\n";
-  };
-  const char* angle_name[3] = {tr(L, "roll", "ROULIS"), tr(L, "pitch", "TANGAGE"), tr(L, "yaw", "LACET")};
-  const int ncol = std::max<int>(1, static_cast<int>(shown.size()));
+  }
+  const Scenario& s;
+  const PlotSeries& ps;
+  const SimStats& st;
+  const bool allan, has_estimates, has_imu;
+  std::vector<std::vector<const PlotSeries::Estimator*>> families;
+  std::vector<int> shown;  // the families with an estimator
+  int ncol = 1;
+  const char* family_name[3];
+  const char* angle_name[3];
+};
+
+struct Plot {
+  std::string png, script;      // its script after the preamble
+  std::shared_ptr<Script> data;  // its curves' files (none: allan.png reads allan.csv)
+};
+
+std::string terminal(int w, int h, const std::string& file) {
+  return "set terminal pngcairo size " + std::to_string(w) + "," + std::to_string(h) +
+         " font 'DejaVu Sans,10' noenhanced\nset output '" + file + "'\n";
+}
+
+void anglesPlot(const PlotContext& c, std::vector<Plot>& plots) {
+  [[maybe_unused]] const Scenario& s = c.s;
+  [[maybe_unused]] const PlotSeries& ps = c.ps;
+  [[maybe_unused]] const SimStats& st = c.st;
+  [[maybe_unused]] const Lang L = c.s.lang;
+  [[maybe_unused]] const auto& families = c.families;
+  [[maybe_unused]] const auto& shown = c.shown;
+  [[maybe_unused]] const int ncol = c.ncol;
+  [[maybe_unused]] const char* const* angle_name = c.angle_name;
+  [[maybe_unused]] const char* const* family_name = c.family_name;
+  [[maybe_unused]] const bool has_estimates = c.has_estimates, has_imu = c.has_imu, allan = c.allan;
+  [[maybe_unused]] auto estStyle = [&c](const PlotSeries::Estimator* e) { return c.estStyle(e); };
   // angles.png: a row per angle, a column per family.
   {
     auto scp = std::make_shared<Script>(".plot-angles-", ncol);
@@ -320,6 +148,20 @@ PlotResult drawPlots(const std::string& dir, const Scenario& s, const PlotSeries
     g << "unset multiplot\n";
     plots.push_back({"angles.png", g.str(), scp});
   }
+}
+
+void errorsPlot(const PlotContext& c, std::vector<Plot>& plots) {
+  [[maybe_unused]] const Scenario& s = c.s;
+  [[maybe_unused]] const PlotSeries& ps = c.ps;
+  [[maybe_unused]] const SimStats& st = c.st;
+  [[maybe_unused]] const Lang L = c.s.lang;
+  [[maybe_unused]] const auto& families = c.families;
+  [[maybe_unused]] const auto& shown = c.shown;
+  [[maybe_unused]] const int ncol = c.ncol;
+  [[maybe_unused]] const char* const* angle_name = c.angle_name;
+  [[maybe_unused]] const char* const* family_name = c.family_name;
+  [[maybe_unused]] const bool has_estimates = c.has_estimates, has_imu = c.has_imu, allan = c.allan;
+  [[maybe_unused]] auto estStyle = [&c](const PlotSeries::Estimator* e) { return c.estStyle(e); };
   // errors.png: tilt per family (log); heading (wrapped) per family with a heading.
   if (has_estimates) {
     auto scp = std::make_shared<Script>(".plot-errors-", ncol);
@@ -353,6 +195,22 @@ PlotResult drawPlots(const std::string& dir, const Scenario& s, const PlotSeries
     g << "unset multiplot\n";
     plots.push_back({"errors.png", g.str(), scp});
   }
+}
+
+const char* const kAxisColour[3] = {"#d62728", "#2ca02c", "#1f77b4"};  // x, y, z
+
+void rawPlot(const PlotContext& c, std::vector<Plot>& plots) {
+  [[maybe_unused]] const Scenario& s = c.s;
+  [[maybe_unused]] const PlotSeries& ps = c.ps;
+  [[maybe_unused]] const SimStats& st = c.st;
+  [[maybe_unused]] const Lang L = c.s.lang;
+  [[maybe_unused]] const auto& families = c.families;
+  [[maybe_unused]] const auto& shown = c.shown;
+  [[maybe_unused]] const int ncol = c.ncol;
+  [[maybe_unused]] const char* const* angle_name = c.angle_name;
+  [[maybe_unused]] const char* const* family_name = c.family_name;
+  [[maybe_unused]] const bool has_estimates = c.has_estimates, has_imu = c.has_imu, allan = c.allan;
+  [[maybe_unused]] auto estStyle = [&c](const PlotSeries::Estimator* e) { return c.estStyle(e); };
   if (has_imu) {
     // raw.png: scaled to the data; the int16 limits only when a value comes within a quarter of them.
     auto scp = std::make_shared<Script>(".plot-raw-", 1);
@@ -362,13 +220,12 @@ PlotResult drawPlots(const std::string& dir, const Scenario& s, const PlotSeries
       << gnuplotQuoted(s.name + ": " + tr(L, "raw register values (int16) as the firmware read them",
                                          "valeurs brutes des registres (int16) lues par le firmware"))
       << "\n";
-    const char* axis_colour[3] = {"#d62728", "#2ca02c", "#1f77b4"};
     for (int sensor = 0; sensor < 2; ++sensor) {
       std::vector<Curve> curves;
       int peak = 0;
       for (int k = 0; k < 3; ++k) {
         const size_t i = static_cast<size_t>(3 * sensor + k);
-        curves.push_back({&ps.raw[i], std::string("raw ") + (sensor ? "a" : "g") + "xyz"[k], style(axis_colour[k], 0, 1.2)});
+        curves.push_back({&ps.raw[i], std::string("raw ") + (sensor ? "a" : "g") + "xyz"[k], style(kAxisColour[k], 0, 1.2)});
         peak = std::max({peak, std::abs(static_cast<int>(ps.raw_min[i])), std::abs(static_cast<int>(ps.raw_max[i]))});
       }
       PanelOptions o{false, 20, {}, {}};
@@ -385,6 +242,22 @@ PlotResult drawPlots(const std::string& dir, const Scenario& s, const PlotSeries
     }
     g << "unset multiplot\n";
     plots.push_back({"raw.png", g.str(), scp});
+  }
+}
+
+void ratesPlot(const PlotContext& c, std::vector<Plot>& plots) {
+  [[maybe_unused]] const Scenario& s = c.s;
+  [[maybe_unused]] const PlotSeries& ps = c.ps;
+  [[maybe_unused]] const SimStats& st = c.st;
+  [[maybe_unused]] const Lang L = c.s.lang;
+  [[maybe_unused]] const auto& families = c.families;
+  [[maybe_unused]] const auto& shown = c.shown;
+  [[maybe_unused]] const int ncol = c.ncol;
+  [[maybe_unused]] const char* const* angle_name = c.angle_name;
+  [[maybe_unused]] const char* const* family_name = c.family_name;
+  [[maybe_unused]] const bool has_estimates = c.has_estimates, has_imu = c.has_imu, allan = c.allan;
+  [[maybe_unused]] auto estStyle = [&c](const PlotSeries::Estimator* e) { return c.estStyle(e); };
+  if (has_imu) {
     // rates.png: the gyro in °/s per axis, the true rate, the segment means after calibration.
     auto rsp = std::make_shared<Script>(".plot-rates-", 1);
     Script& rs = *rsp;
@@ -397,7 +270,7 @@ PlotResult drawPlots(const std::string& dir, const Scenario& s, const PlotSeries
     for (int k = 0; k < 3; ++k) {
       std::vector<Curve> curves = {
           {&ps.conv[static_cast<size_t>(k)], tr(L, "gyroscope (uncalibrated)", "gyromètre (non étalonné)"),
-           style(axis_colour[k], 0, 1.2)},
+           style(kAxisColour[k], 0, 1.2)},
           {&ps.truth_rate[static_cast<size_t>(k)], tr(L, "truth", "vérité"), kTruthStyle}};
       // The segment means: a short horizontal line over each segment of at least 1 s, after the firmware's offset.
       std::ostringstream means;
@@ -423,6 +296,20 @@ PlotResult drawPlots(const std::string& dir, const Scenario& s, const PlotSeries
     r << "unset multiplot\n";
     plots.push_back({"rates.png", r.str(), rsp});
   }
+}
+
+void quaternionPlot(const PlotContext& c, std::vector<Plot>& plots) {
+  [[maybe_unused]] const Scenario& s = c.s;
+  [[maybe_unused]] const PlotSeries& ps = c.ps;
+  [[maybe_unused]] const SimStats& st = c.st;
+  [[maybe_unused]] const Lang L = c.s.lang;
+  [[maybe_unused]] const auto& families = c.families;
+  [[maybe_unused]] const auto& shown = c.shown;
+  [[maybe_unused]] const int ncol = c.ncol;
+  [[maybe_unused]] const char* const* angle_name = c.angle_name;
+  [[maybe_unused]] const char* const* family_name = c.family_name;
+  [[maybe_unused]] const bool has_estimates = c.has_estimates, has_imu = c.has_imu, allan = c.allan;
+  [[maybe_unused]] auto estStyle = [&c](const PlotSeries::Estimator* e) { return c.estStyle(e); };
   // quaternion.png
   {
     auto scp = std::make_shared<Script>(".plot-quaternion-", ncol);
@@ -448,6 +335,20 @@ PlotResult drawPlots(const std::string& dir, const Scenario& s, const PlotSeries
     g << "unset multiplot\n";
     plots.push_back({"quaternion.png", g.str(), scp});
   }
+}
+
+void potsPlot(const PlotContext& c, std::vector<Plot>& plots) {
+  [[maybe_unused]] const Scenario& s = c.s;
+  [[maybe_unused]] const PlotSeries& ps = c.ps;
+  [[maybe_unused]] const SimStats& st = c.st;
+  [[maybe_unused]] const Lang L = c.s.lang;
+  [[maybe_unused]] const auto& families = c.families;
+  [[maybe_unused]] const auto& shown = c.shown;
+  [[maybe_unused]] const int ncol = c.ncol;
+  [[maybe_unused]] const char* const* angle_name = c.angle_name;
+  [[maybe_unused]] const char* const* family_name = c.family_name;
+  [[maybe_unused]] const bool has_estimates = c.has_estimates, has_imu = c.has_imu, allan = c.allan;
+  [[maybe_unused]] auto estStyle = [&c](const PlotSeries::Estimator* e) { return c.estStyle(e); };
   // pots.png (the rig): the potentiometers' "real angle" (the sketch's conversion) against the gimbals' true joints.
   if (ps.has_pots) {
     auto pp = std::make_shared<Script>(".plot-pots-", 1);
@@ -471,6 +372,20 @@ PlotResult drawPlots(const std::string& dir, const Scenario& s, const PlotSeries
     g << "unset multiplot\n";
     plots.push_back({"pots.png", g.str(), pp});
   }
+}
+
+void allanPlot(const PlotContext& c, std::vector<Plot>& plots) {
+  [[maybe_unused]] const Scenario& s = c.s;
+  [[maybe_unused]] const PlotSeries& ps = c.ps;
+  [[maybe_unused]] const SimStats& st = c.st;
+  [[maybe_unused]] const Lang L = c.s.lang;
+  [[maybe_unused]] const auto& families = c.families;
+  [[maybe_unused]] const auto& shown = c.shown;
+  [[maybe_unused]] const int ncol = c.ncol;
+  [[maybe_unused]] const char* const* angle_name = c.angle_name;
+  [[maybe_unused]] const char* const* family_name = c.family_name;
+  [[maybe_unused]] const bool has_estimates = c.has_estimates, has_imu = c.has_imu, allan = c.allan;
+  [[maybe_unused]] auto estStyle = [&c](const PlotSeries::Estimator* e) { return c.estStyle(e); };
   if (allan) {
     std::ostringstream g;
     const double ng = s.chipError("gyro_noise_dps_rthz"), na = s.chipError("accel_noise_g_rthz");
@@ -490,6 +405,25 @@ PlotResult drawPlots(const std::string& dir, const Scenario& s, const PlotSeries
       << "\nunset multiplot\n";
     plots.push_back({"allan.png", g.str(), nullptr});
   }
+}
+
+}  // namespace
+
+PlotResult drawPlots(const std::string& dir, const Scenario& s, const PlotSeries& ps, const SimStats& st, bool allan) {
+  PlotResult res;
+  if (ps.truth_rows < 2) {
+    res.warnings.push_back("no plots: the run has " + std::to_string(ps.truth_rows) +
+                           " truth row(s) and a plot needs two (duration_s shorter than two physics steps)");
+    return res;
+  }
+  const PlotContext c(s, ps, st, allan);
+  const Lang L = s.lang;
+  std::ostringstream pre;
+  pre << "set encoding utf8\nset grid\nset key outside right top\nset xlabel " << gnuplotQuoted(tr(L, "time [s]", "temps [s]"))
+      << "\nset xrange [0:" << s.duration_s << "]\nset lmargin 11\nset rmargin 22\n";
+  const std::string preamble = pre.str();
+  std::vector<Plot> plots;
+  for (auto* add : {anglesPlot, errorsPlot, rawPlot, ratesPlot, quaternionPlot, potsPlot, allanPlot}) add(c, plots);
   // One gnuplot per PNG, its script on stdin: a plot gnuplot cannot draw is a warning; the other plots and the run stay.
   // Two at a time (the run's threads are done: both cores are free), each its own files; the results in plot order.
   std::vector<std::string> errors(plots.size());

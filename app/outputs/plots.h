@@ -18,6 +18,7 @@
 
 #include "app/config/scenario.h"
 #include "app/outputs/decimate.h"
+#include "app/outputs/gnuplot.h"
 #include "app/pipeline/simulate.h"
 
 namespace imubench {
@@ -37,11 +38,6 @@ struct PlotResult {
 // (power-down) no raw.png or rates.png; fewer than two truth rows no plot. `allan`: allan.csv was written.
 PlotResult drawPlots(const std::string& dir, const Scenario& s, const PlotSeries& series, const SimStats& stats,
                      bool allan);
-
-// gnuplot in `dir` with `script` on stdin; false with `error` set if it cannot start or fails.
-bool runGnuplot(const std::string& dir, const std::string& script, std::string& error);
-// `text` as a single-quoted gnuplot string (quotes doubled, line breaks dropped).
-std::string gnuplotQuoted(const std::string& text);
 
 // The estimator families plots are split into: 0 accelerometer only, 1 gyroscope only, 2 fusion.
 int estimatorFamily(const std::string& name);
