@@ -127,6 +127,7 @@ add_library(imubench_app STATIC
   app/outputs/report_html.cc
   app/outputs/batch.cc
   app/outputs/simreal.cc
+  app/outputs/simreal_scoring.cc
   app/outputs/sinks.cc
   app/outputs/video.cc
   app/outputs/run.cc)
@@ -137,7 +138,10 @@ target_compile_definitions(imubench_app PUBLIC IMUBENCH_HOME="${IMUBENCH_HOME}")
 # Where a PIL run finds the sketch's ELF (tests/firmware builds it); IMUBENCH_BUILD_DIR overrides it at run time.
 set_source_files_properties(app/pipeline/pil_run.cc PROPERTIES COMPILE_DEFINITIONS IMUBENCH_PIL_BUILD_DIR="${CMAKE_BINARY_DIR}")
 
-add_executable(imubench app/cli/main.cc app/cli/bench.cc app/cli/pil_bench.cc)
+add_executable(imubench app/cli/main.cc
+  app/cli/verb_run.cc app/cli/verb_replay.cc app/cli/verb_score.cc app/cli/verb_simreal.cc app/cli/verb_bench.cc
+  app/cli/verb_sweep.cc app/cli/verb_report_all.cc app/cli/verb_resolve.cc app/cli/verb_schema.cc app/cli/verb_list.cc
+  app/cli/bench.cc app/cli/pil_bench.cc)
 find_package(benchmark REQUIRED)
 target_link_libraries(imubench PRIVATE imubench_app CLI11::CLI11 nlohmann_json::nlohmann_json benchmark::benchmark)
 # Where `imubench bench` finds the firmware the build made (tests/firmware).

@@ -121,6 +121,63 @@ CpuTicks cpuTicks() {
   return c;
 }
 
+// The fraction of the machine's CPU time the hypervisor stole between two readings.
+double stealFraction(const CpuTicks& before, const CpuTicks& after) {
+  return after.total > before.total
+             ? static_cast<double>(after.steal - before.steal) / static_cast<double>(after.total - before.total)
+             : 0.0;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+// Bare: the physics alone, MuJoCo moving the rig through s's motion for `steps` steps (mj_step as mj_step1 and mj_step2
+// with the motion driver's servo references between them, as in a run), no truth read, no chip, firmware or file; the
+// wall seconds it took (the model's loading outside the clock).
+double bareSeconds(const Scenario& s, long long steps) {
+  World w = scenarioWorld(s);
+  MotionDriver driver = scenarioDriver(w, s);
+  mjModel* m = w.m.get();
+  mjData* d = w.d.get();
+  const auto t0 = std::chrono::steady_clock::now();
+  for (long long i = 0; i < steps; ++i) {
+    mj_step1(m, d);
+    driver.apply(w, d->time);
+    mj_step2(m, d);
+  }
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// The peak resident set (MB) of a child run of argv writing into out (removed after); `what` names it in the error.
+double childPeakRssMb(const std::vector<std::string>& argv, const std::filesystem::path& out, const std::string& what) {
+  ProcessOptions po;
+  po.out = po.err = ProcessOptions::Out::Null;
+  const ProcessResult r = runProcess(argv, po);
+  std::filesystem::remove_all(out);
+  if (!r.ok()) throw std::runtime_error(what + " failed (" + r.describe() + ")");
+  return r.max_rss_kb / 1024.0;  // kB -> MB
+}
+
+// Flat memory: a long static run in a child process; its peak RSS against a one-minute run's, into p.
+void pipelineMemory(nlohmann::ordered_json& p, double long_s, const std::string& self_exe, const std::string& home) {
+  auto rss = [&](double seconds) {
+    const auto out = std::filesystem::temp_directory_path() / ("imubench-rss-" + std::to_string(::getpid()));
+    char sec[32];
+    std::snprintf(sec, sizeof(sec), "%.0f", seconds);
+    return childPeakRssMb({self_exe, "run", home + "/scenarios/static_flat.yaml", "--duration", sec, "--set",
+                           std::string("motion.0.hold_s=") + sec, "--set", "outputs.plots=false", "--set",
+                           "outputs.report=false", "--no-video", "--out", out.string(), "--force"},
+                          out, "the memory run of " + std::string(sec) + " s");
+  };
+  const double short_mb = rss(60), long_mb = rss(long_s);
+  p["peak_rss_mb_60s"] = std::round(short_mb * 10) / 10;
+  p["peak_rss_mb_1h"] = std::round(long_mb * 10) / 10;
+  p["long_run_s"] = long_s;
+  std::printf("  peak RSS: %.1f MB for 60 s, %.1f MB for %.0f s (streamed CSV: flat)\n", short_mb, long_mb, long_s);
+}
+
 nlohmann::ordered_json pipelineSection(double long_s, const std::string& self_exe) {
   nlohmann::ordered_json p;
   const std::string home = imubenchHome();
@@ -137,34 +194,15 @@ nlohmann::ordered_json pipelineSection(double long_s, const std::string& self_ex
   std::vector<double> bare, pipe, ratio;
   const CpuTicks before = cpuTicks();
   for (int run = 0; run < 15; ++run) {
-    // Bare: the physics alone, MuJoCo moving the rig through rig_sweep's motion (mj_step as mj_step1 and mj_step2 with
-    // the motion driver's servo references between them, as in a run), no truth read, no chip, firmware or file.
-    World w = scenarioWorld(s);
-    MotionDriver driver = scenarioDriver(w, s);
-    mjModel* m = w.m.get();
-    mjData* d = w.d.get();
-    const auto t0 = std::chrono::steady_clock::now();
-    for (long long i = 0; i < steps; ++i) {
-      mj_step1(m, d);
-      driver.apply(w, d->time);
-      mj_step2(m, d);
-    }
-    bare.push_back(steps / std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    bare.push_back(steps / bareSeconds(s, steps));
     // Pipeline: the same model in rig_sweep with every estimator, the chip, the firmware loop and every CSV (no video,
     // plots or report: they are measured apart), from its first physics step until its CSVs are written and closed.
     const RunResult r = runScenario(s, o);
     pipe.push_back(r.stats.steps / r.stepping_wall_s);
     ratio.push_back(pipe.back() / bare.back());
   }
-  const CpuTicks after = cpuTicks();
-  const double steal = after.total > before.total
-                           ? static_cast<double>(after.steal - before.steal) / static_cast<double>(after.total - before.total)
-                           : 0.0;
+  const double steal = stealFraction(before, cpuTicks());
   std::filesystem::remove_all(dir);
-  auto median = [](std::vector<double> v) {
-    std::sort(v.begin(), v.end());
-    return v[v.size() / 2];
-  };
   const double ratio_min = *std::min_element(ratio.begin(), ratio.end());
   const double ratio_max = *std::max_element(ratio.begin(), ratio.end());
   p["bare_steps_per_s"] = std::round(median(bare));
@@ -183,28 +221,7 @@ nlohmann::ordered_json pipelineSection(double long_s, const std::string& self_ex
   if (steal > 0.10)
     std::printf("  more than 10 %% of the CPU time was stolen: these figures are low (the pipeline needs both cores); run "
                 "the bench again when the machine is quieter\n");
-  if (long_s > 0) {
-    // Flat memory: a long static run in a child process; its peak RSS against a one-minute run's.
-    auto rss = [&](double seconds) {
-      const auto out = std::filesystem::temp_directory_path() / ("imubench-rss-" + std::to_string(::getpid()));
-      char sec[32];
-      std::snprintf(sec, sizeof(sec), "%.0f", seconds);
-      ProcessOptions po;
-      po.out = po.err = ProcessOptions::Out::Null;
-      const ProcessResult r = runProcess({self_exe, "run", home + "/scenarios/static_flat.yaml", "--duration", sec, "--set",
-                                          std::string("motion.0.hold_s=") + sec, "--set", "outputs.plots=false", "--set",
-                                          "outputs.report=false", "--no-video", "--out", out.string(), "--force"},
-                                         po);
-      if (!r.ok()) throw std::runtime_error("the memory run of " + std::string(sec) + " s failed (" + r.describe() + ")");
-      std::filesystem::remove_all(out);
-      return r.max_rss_kb / 1024.0;  // kB -> MB
-    };
-    const double short_mb = rss(60), long_mb = rss(long_s);
-    p["peak_rss_mb_60s"] = std::round(short_mb * 10) / 10;
-    p["peak_rss_mb_1h"] = std::round(long_mb * 10) / 10;
-    p["long_run_s"] = long_s;
-    std::printf("  peak RSS: %.1f MB for 60 s, %.1f MB for %.0f s (streamed CSV: flat)\n", short_mb, long_mb, long_s);
-  }
+  if (long_s > 0) pipelineMemory(p, long_s, self_exe, home);
   return p;
 }
 
@@ -229,18 +246,8 @@ nlohmann::ordered_json endToEndSection(const std::string& self_exe) {
   long long html_bytes = 0;
   const CpuTicks before = cpuTicks();
   for (int pair = 0; pair < 3; ++pair) {
-    World w = scenarioWorld(rig);
-    MotionDriver driver = scenarioDriver(w, rig);
-    mjModel* m = w.m.get();
-    mjData* d = w.d.get();
-    auto t0 = std::chrono::steady_clock::now();
-    for (long long i = 0; i < steps; ++i) {
-      mj_step1(m, d);
-      driver.apply(w, d->time);
-      mj_step2(m, d);
-    }
-    bare.push_back(seconds(t0));
-    t0 = std::chrono::steady_clock::now();
+    bare.push_back(bareSeconds(rig, steps));
+    const auto t0 = std::chrono::steady_clock::now();
     runScenario(rig, o);
     full.push_back(seconds(t0));
     ratio.push_back(bare.back() / full.back());  // end-to-end speed over bare speed
@@ -254,36 +261,25 @@ nlohmann::ordered_json endToEndSection(const std::string& self_exe) {
     runScenario(flat, o);
     flat_s.push_back(seconds(t0));
   }
-  const CpuTicks after = cpuTicks();
+  const double steal = stealFraction(before, cpuTicks());
   std::filesystem::remove_all(dir);
-  const double steal = after.total > before.total
-                           ? static_cast<double>(after.steal - before.steal) / static_cast<double>(after.total - before.total)
-                           : 0.0;
-  auto median = [](std::vector<double> v) {
-    std::sort(v.begin(), v.end());
-    return v[v.size() / 2];
-  };
   // Peak memory against duration: the same run of 60 s and of 600 s, every output but the video, in a child process.
   auto rss = [&](int seconds_run) {
     const auto out = std::filesystem::temp_directory_path() / ("imubench-e2e-rss-" + std::to_string(::getpid()));
-    ProcessOptions po;
-    po.out = po.err = ProcessOptions::Out::Null;
-    const ProcessResult r = runProcess({self_exe, "run", home + "/scenarios/rig_sweep.yaml", "--duration",
-                                        std::to_string(seconds_run), "--set",
-                                        "motion.11.hold_s=" + std::to_string(seconds_run - 27), "--no-video", "--out",
-                                        out.string(), "--force"},
-                                       po);
-    std::filesystem::remove_all(out);
-    if (!r.ok()) throw std::runtime_error("the end-to-end memory run of " + std::to_string(seconds_run) + " s failed (" + r.describe() + ")");
-    return r.max_rss_kb / 1024.0;
+    return childPeakRssMb({self_exe, "run", home + "/scenarios/rig_sweep.yaml", "--duration", std::to_string(seconds_run),
+                           "--set", "motion.11.hold_s=" + std::to_string(seconds_run - 27), "--no-video", "--out",
+                           out.string(), "--force"},
+                          out, "the end-to-end memory run of " + std::to_string(seconds_run) + " s");
   };
   const double rss60 = rss(60), rss600 = rss(600);
+  const double ratio_min = *std::min_element(ratio.begin(), ratio.end());
+  const double ratio_max = *std::max_element(ratio.begin(), ratio.end());
   auto r3 = [](double v) { return std::round(v * 1000) / 1000; };
   e["scenario"] = "rig_sweep, 600 s (28 s of motion, then still), no video";
   e["bare_s"] = r3(median(bare));
   e["end_to_end_s"] = r3(median(full));
   e["ratio"] = r3(median(ratio));
-  e["ratio_range"] = {r3(*std::min_element(ratio.begin(), ratio.end())), r3(*std::max_element(ratio.begin(), ratio.end()))};
+  e["ratio_range"] = {r3(ratio_min), r3(ratio_max)};
   e["report_html_bytes"] = html_bytes;
   e["static_flat_600s_s"] = r3(median(flat_s));
   e["peak_rss_mb_60s"] = std::round(rss60 * 10) / 10;
@@ -295,8 +291,8 @@ nlohmann::ordered_json endToEndSection(const std::string& self_exe) {
               "  report.html of the 600 s rig_sweep: %.2f MB (target < 5 MB)\n"
               "  peak RSS, rig_sweep with every output but the video: %.1f MB for 60 s, %.1f MB for 600 s\n"
               "  CPU time stolen by the hypervisor meanwhile: %.0f %%\n",
-              median(bare), median(full), median(ratio), *std::min_element(ratio.begin(), ratio.end()),
-              *std::max_element(ratio.begin(), ratio.end()), median(flat_s), html_bytes / 1e6, rss60, rss600, 100 * steal);
+              median(bare), median(full), median(ratio), ratio_min, ratio_max, median(flat_s), html_bytes / 1e6, rss60,
+              rss600, 100 * steal);
   return e;
 }
 

@@ -61,7 +61,18 @@ std::string stamp() {
 
 }  // namespace
 
-int runSweep(const SweepOptions& o) {
+namespace {
+
+// --param key.path=lo:hi:n and --seeds, checked: the grid of values, the metric's estimator and the runs' selection.
+struct SweepGrid {
+  std::string key;
+  long long n = 0;
+  std::vector<double> values;
+  std::string estimator;  // whose metric (may be empty until the scenario is read: every estimator's first)
+  std::string select;     // the only estimator run ("" = all)
+};
+
+SweepGrid parseSweepGrid(const SweepOptions& o) {
   const auto eq = o.param.find('=');
   std::vector<std::string> range;
   if (eq != std::string::npos) {
@@ -70,9 +81,10 @@ int runSweep(const SweepOptions& o) {
   }
   if (eq == std::string::npos || range.size() != 3)
     throw ScenarioError("--param " + o.param + ": expected key.path=lo:hi:n (e.g. estimators.complementary.alpha=0.9:0.999:20)");
-  const std::string key = o.param.substr(0, eq);
+  SweepGrid g;
+  g.key = o.param.substr(0, eq);
   double lo = 0, hi = 0;
-  long long n = 0;
+  long long& n = g.n;
   if (parseNumber(range[0], lo) != NumberParse::Ok || parseNumber(range[1], hi) != NumberParse::Ok ||
       parseInteger(range[2], n) != NumberParse::Ok)
     throw ScenarioError("--param " + o.param + ": lo and hi must be numbers and n an integer (e.g. 0.9:0.999:20)");
@@ -82,34 +94,123 @@ int runSweep(const SweepOptions& o) {
     throw ScenarioError("--param " + o.param + " --seeds " + std::to_string(o.seeds) + ": " + std::to_string(n * o.seeds) +
                         " runs; a sweep is at most 1,000,000 runs");
   // The metric belongs to the estimator the parameter tunes (estimators.NAME.KEY), else to every estimator's first.
-  std::string estimator;
-  if (key.rfind("estimators.", 0) == 0) estimator = key.substr(11, key.find('.', 11) - 11);
+  if (g.key.rfind("estimators.", 0) == 0) g.estimator = g.key.substr(11, g.key.find('.', 11) - 11);
   // Only the tuned estimator runs (with the file's parameters), when the parameter is a known estimator's.
-  const std::string select = findEstimator(estimator) ? estimator : "";
+  g.select = findEstimator(g.estimator) ? g.estimator : "";
   metricValue(EstimatorMetrics{}, o.metric);  // a bad --metric is refused before any work
-  std::vector<double> values(static_cast<size_t>(n));
-  for (long long i = 0; i < n; ++i) values[i] = n == 1 ? lo : lo + (hi - lo) * i / (n - 1);
+  g.values.resize(static_cast<size_t>(n));
+  for (long long i = 0; i < n; ++i) g.values[i] = n == 1 ? lo : lo + (hi - lo) * i / (n - 1);
+  return g;
+}
+
+// The mean, min and max of value i's runs over the seeds.
+struct SeedStats {
+  double mean, min, max;
+};
+
+SeedStats seedStats(const std::vector<double>& result, long long i, int seeds) {
+  double sum = 0, mn = INFINITY, mx = -INFINITY;
+  for (int s = 0; s < seeds; ++s) {
+    const double r = result[i * seeds + s];
+    sum += r;
+    mn = std::min(mn, r);
+    mx = std::max(mx, r);
+  }
+  return {sum / seeds, mn, mx};
+}
+
+// sweep.csv (every run) and sweep_stats.csv (per value); returns the best value (lowest finite mean) and its mean.
+std::pair<double, double> writeSweepCsvs(RunDir& dir, const SweepGrid& g, const SweepOptions& o,
+                                         const std::vector<double>& result) {
+  CsvWriter csv(dir.file("sweep.csv"), {g.key, "seed", g.estimator + "_" + o.metric});
+  CsvWriter stats(dir.file("sweep_stats.csv"), {g.key, "mean_" + o.metric, "min_" + o.metric, "max_" + o.metric});
+  double best = 0, best_mean = INFINITY;
+  for (long long i = 0; i < g.n; ++i) {
+    for (int s = 0; s < o.seeds; ++s) {
+      csv.field(g.values[i], 8);
+      csv.field(static_cast<long long>(s + 1));
+      csv.field(result[i * o.seeds + s], 6);
+      csv.endRow();
+    }
+    const SeedStats st = seedStats(result, i, o.seeds);
+    stats.field(g.values[i], 8);
+    stats.field(st.mean, 6);
+    stats.field(st.min, 6);
+    stats.field(st.max, 6);
+    stats.endRow();
+    if (std::isfinite(st.mean) && st.mean < best_mean) {  // a value with a run of no estimate (NaN) is never best
+      best_mean = st.mean;
+      best = g.values[i];
+    }
+  }
+  csv.close();
+  stats.close();
+  return {best, best_mean};
+}
+
+// sweep.png from sweep_stats.csv; false (and error) when gnuplot could not draw it.
+bool plotSweep(RunDir& dir, const SweepGrid& g, const SweepOptions& o, const std::string& name, std::string& error) {
+  std::ostringstream p;
+  p << "set datafile separator ','\nset terminal pngcairo size 1000,600 font 'DejaVu Sans,10' noenhanced\n"
+    << "set output 'sweep.png'\nset grid\nset xlabel " << gnuplotQuoted(g.key) << "\nset ylabel "
+    << gnuplotQuoted(g.estimator + " " + o.metric) << "\nset title " << gnuplotQuoted(name + ": " + std::to_string(o.seeds) +
+    " seed(s) per value, mean and min..max") << "\nplot 'sweep_stats.csv' using 1:2:3:4 with yerrorlines lw 2 title 'mean (min..max)'\n";
+  const bool drawn = runGnuplot(dir.file(""), p.str(), error);
+  if (!drawn) std::remove(dir.file("sweep.png").c_str());
+  return drawn;
+}
+
+// index.html: the summary table (mean, min, max per value) and the files; a sweep's runs keep no directory.
+void writeSweepIndex(RunDir& dir, const SweepGrid& g, const SweepOptions& o, const std::vector<double>& result, Lang lang,
+                     const std::string& name, double best, bool drawn) {
+  std::ostringstream t;
+  t << "| " << g.key << " | mean " << o.metric << " | min | max | |\n|---|---|---|---|---|\n";
+  for (long long i = 0; i < g.n; ++i) {
+    const SeedStats st = seedStats(result, i, o.seeds);
+    char b[160];
+    std::snprintf(b, sizeof(b), "| %.8g | %s | %s | %s | %s |\n", g.values[i], number(lang, st.mean, 4).c_str(),
+                  number(lang, st.min, 4).c_str(), number(lang, st.max, 4).c_str(),
+                  g.values[i] == best ? tr(lang, "**best**", "**meilleure**") : "");
+    t << b;
+  }
+  char intro[512];
+  std::snprintf(intro, sizeof(intro), "%s `%s`, %s `%s`: %lld %s x %d %s. %s `%s` = %.6g.", tr(lang, "Scenario", "Scénario"),
+                name.c_str(), tr(lang, "parameter", "paramètre"), g.key.c_str(), g.n, tr(lang, "values", "valeurs"), o.seeds,
+                tr(lang, "seed(s)", "graine(s)"), tr(lang, "Best", "Meilleure valeur :"), g.key.c_str(), best);
+  std::vector<std::pair<std::string, std::string>> links = {{"sweep.csv", "sweep.csv"}, {"sweep_stats.csv", "sweep_stats.csv"}};
+  if (drawn) links.emplace_back("sweep.png", "sweep.png");
+  writeFile(dir.file("index.html"),
+            indexHtml(lang, "imubench sweep: " + name, std::string(intro) + "\n\n" +
+                      tr(lang, "The runs of a sweep keep only their metrics (no run directory).",
+                         "Les exécutions d'un balayage ne gardent que leurs métriques (pas de répertoire)."),
+                      t.str(), links));
+}
+
+}  // namespace
+
+int runSweep(const SweepOptions& o) {
+  SweepGrid g = parseSweepGrid(o);
   // The grid is streamed: the file is read once, every value is validated up front (a bad value is an error before any
   // work, and a stop request is honoured meanwhile), and each run's scenario is made when a thread takes it.
   const std::string text = readScenarioFile(o.scenario);
   auto scenarioAt = [&](size_t v, int seed) {
     char sv[64];
-    std::snprintf(sv, sizeof(sv), "%.10g", values[v]);
-    std::vector<std::string> sets{key + "=" + sv, "seed=" + std::to_string(seed), "outputs.video=false"};
+    std::snprintf(sv, sizeof(sv), "%.10g", g.values[v]);
+    std::vector<std::string> sets{g.key + "=" + sv, "seed=" + std::to_string(seed), "outputs.video=false"};
     if (!o.lang.empty()) sets.push_back("outputs.lang=" + o.lang);  // --lang (issue 15)
-    return parseScenario(text, o.scenario, sets, select);
+    return parseScenario(text, o.scenario, sets, g.select);
   };
   std::string name;
-  for (size_t v = 0; v < values.size(); ++v) {
+  for (size_t v = 0; v < g.values.size(); ++v) {
     if (stopRequested()) throw Interrupted("interrupted");
     const Scenario s = scenarioAt(v, 1);
     if (v == 0) {
       name = s.name;
-      if (estimator.empty()) estimator = s.estimators.front().name;
+      if (g.estimator.empty()) g.estimator = s.estimators.front().name;
     }
   }
   RunDir dir(o.out.empty() ? "runs/sweep-" + name + "-" + stamp() : o.out, o.force);
-  const size_t total = values.size() * static_cast<size_t>(o.seeds);
+  const size_t total = g.values.size() * static_cast<size_t>(o.seeds);
   std::vector<double> result(total);
   std::atomic<size_t> done{0};
   const ProgressLine line(stderr);
@@ -117,85 +218,23 @@ int runSweep(const SweepOptions& o) {
     if (stopRequested()) throw Interrupted("interrupted");
     const Scenario s = scenarioAt(i / static_cast<size_t>(o.seeds), static_cast<int>(i % static_cast<size_t>(o.seeds)) + 1);
     for (const auto& m : metricsOf(s))
-      if (m.name == estimator) result[i] = metricValue(m, o.metric);
+      if (m.name == g.estimator) result[i] = metricValue(m, o.metric);
     const size_t d = ++done;
     line.show("sweep: %zu/%zu runs", d, total);
     if (stopRequested()) throw Interrupted("interrupted");
   });
   line.done();
-  CsvWriter csv(dir.file("sweep.csv"), {key, "seed", estimator + "_" + o.metric});
-  CsvWriter stats(dir.file("sweep_stats.csv"), {key, "mean_" + o.metric, "min_" + o.metric, "max_" + o.metric});
-  double best = 0, best_mean = INFINITY;
-  for (long long i = 0; i < n; ++i) {
-    double sum = 0, mn = INFINITY, mx = -INFINITY;
-    for (int s = 0; s < o.seeds; ++s) {
-      const double r = result[i * o.seeds + s];
-      csv.field(values[i], 8);
-      csv.field(static_cast<long long>(s + 1));
-      csv.field(r, 6);
-      csv.endRow();
-      sum += r;
-      mn = std::min(mn, r);
-      mx = std::max(mx, r);
-    }
-    const double mean = sum / o.seeds;
-    stats.field(values[i], 8);
-    stats.field(mean, 6);
-    stats.field(mn, 6);
-    stats.field(mx, 6);
-    stats.endRow();
-    if (std::isfinite(mean) && mean < best_mean) {  // a value with a run of no estimate (NaN) is never best
-      best_mean = mean;
-      best = values[i];
-    }
-  }
-  csv.close();
-  stats.close();
+  const auto [best, best_mean] = writeSweepCsvs(dir, g, o, result);
   if (!std::isfinite(best_mean))  // every value has a run without a score: none is best (and nothing to plot)
-    throw ScenarioError("--param " + o.param + ": no value gave " + estimator + " a score on every seed (no estimate " +
+    throw ScenarioError("--param " + o.param + ": no value gave " + g.estimator + " a score on every seed (no estimate " +
                         "after calibration, or a bus that returned garbage): no best value");
-  std::ostringstream g;
-  g << "set datafile separator ','\nset terminal pngcairo size 1000,600 font 'DejaVu Sans,10' noenhanced\n"
-    << "set output 'sweep.png'\nset grid\nset xlabel " << gnuplotQuoted(key) << "\nset ylabel "
-    << gnuplotQuoted(estimator + " " + o.metric) << "\nset title " << gnuplotQuoted(name + ": " + std::to_string(o.seeds) +
-    " seed(s) per value, mean and min..max") << "\nplot 'sweep_stats.csv' using 1:2:3:4 with yerrorlines lw 2 title 'mean (min..max)'\n";
   std::string error;
-  const bool drawn = runGnuplot(dir.file(""), g.str(), error);
-  if (!drawn) std::remove(dir.file("sweep.png").c_str());
-  {  // index.html: the summary table (mean, min, max per value) and the files; a sweep's runs keep no directory.
-    const Lang lang = scenarioAt(0, 1).lang;
-    std::ostringstream t;
-    t << "| " << key << " | mean " << o.metric << " | min | max | |\n|---|---|---|---|---|\n";
-    for (long long i = 0; i < n; ++i) {
-      double sum = 0, mn = INFINITY, mx = -INFINITY;
-      for (int sd = 0; sd < o.seeds; ++sd) {
-        const double r = result[i * o.seeds + sd];
-        sum += r;
-        mn = std::min(mn, r);
-        mx = std::max(mx, r);
-      }
-      char b[160];
-      std::snprintf(b, sizeof(b), "| %.8g | %s | %s | %s | %s |\n", values[i], number(lang, sum / o.seeds, 4).c_str(),
-                    number(lang, mn, 4).c_str(), number(lang, mx, 4).c_str(),
-                    values[i] == best ? tr(lang, "**best**", "**meilleure**") : "");
-      t << b;
-    }
-    char intro[512];
-    std::snprintf(intro, sizeof(intro), "%s `%s`, %s `%s`: %lld %s x %d %s. %s `%s` = %.6g.", tr(lang, "Scenario", "Scénario"),
-                  name.c_str(), tr(lang, "parameter", "paramètre"), key.c_str(), n, tr(lang, "values", "valeurs"), o.seeds,
-                  tr(lang, "seed(s)", "graine(s)"), tr(lang, "Best", "Meilleure valeur :"), key.c_str(), best);
-    std::vector<std::pair<std::string, std::string>> links = {{"sweep.csv", "sweep.csv"}, {"sweep_stats.csv", "sweep_stats.csv"}};
-    if (drawn) links.emplace_back("sweep.png", "sweep.png");
-    writeFile(dir.file("index.html"),
-              indexHtml(lang, "imubench sweep: " + name, std::string(intro) + "\n\n" +
-                        tr(lang, "The runs of a sweep keep only their metrics (no run directory).",
-                           "Les exécutions d'un balayage ne gardent que leurs métriques (pas de répertoire)."),
-                        t.str(), links));
-  }
+  const bool drawn = plotSweep(dir, g, o, name, error);
+  writeSweepIndex(dir, g, o, result, scenarioAt(0, 1).lang, name, best, drawn);
   dir.commit();
   if (!drawn) std::fprintf(stderr, "imubench: warning: sweep.png not drawn: %s\n", error.c_str());
   std::printf("best %s = %.6g: mean %s %s = %.4f over %d seed(s)\nsweep directory: %s (sweep.csv, sweep_stats.csv%s)\n",
-              key.c_str(), best, estimator.c_str(), o.metric.c_str(), best_mean, o.seeds, dir.finalPath().c_str(),
+              g.key.c_str(), best, g.estimator.c_str(), o.metric.c_str(), best_mean, o.seeds, dir.finalPath().c_str(),
               drawn ? ", sweep.png, index.html" : ", index.html");
   return 0;
 }

@@ -32,86 +32,106 @@ std::vector<ReplaySample> readReplaySamples(const std::string& path) {
   return parseReplayCsv(in, path);
 }
 
-ReplayTruth parseReplayTruth(std::istream& in, const std::string& path, const std::string& mask) {
-  static const char* kQ[4] = {"true_q_w", "true_q_x", "true_q_y", "true_q_z"};
-  ReplayTruth t;
-  std::string line;
-  if (!std::getline(in, line)) return t;
-  if (line.compare(0, 3, "\xEF\xBB\xBF") == 0) line.erase(0, 3);  // a UTF-8 byte-order mark
-  const std::vector<std::string> header = splitCsvLine(line);
+namespace {
+
+const char* const kTruthQ[4] = {"true_q_w", "true_q_x", "true_q_y", "true_q_z"};
+
+// The truth's columns in a header: the four true_q_* (-1 where absent) and the mask's (-1: none).
+struct TruthColumns {
+  int q[4];
+  int found = 0;  // how many of the four are there
+  int mask = -1;
+};
+
+TruthColumns findTruthColumns(const std::vector<std::string>& header, const std::string& path, const std::string& mask,
+                              ReplayTruth& t) {
   auto find = [&](const std::string& name) {
     for (size_t i = 0; i < header.size(); ++i)
       if (trimSpaces(header[i]) == name) return static_cast<int>(i);
     return -1;
   };
-  int qc[4];
-  int found = 0;
-  for (int k = 0; k < 4; ++k) found += (qc[k] = find(kQ[k])) >= 0;
-  int mc = -1;
+  TruthColumns c;
+  for (int k = 0; k < 4; ++k) c.found += (c.q[k] = find(kTruthQ[k])) >= 0;
   if (mask == "none") {
   } else if (!mask.empty()) {
-    mc = find(mask);
-    if (mc < 0) throw ReplayError(path + ":1: missing mask column '" + mask + "' in the header (--mask)");
+    c.mask = find(mask);
+    if (c.mask < 0) throw ReplayError(path + ":1: missing mask column '" + mask + "' in the header (--mask)");
     t.mask_column = mask;
-  } else if ((mc = find("movement")) >= 0) {
+  } else if ((c.mask = find("movement")) >= 0) {
     t.mask_column = "movement";
   }
-  if (found == 0) {
+  return c;
+}
+
+// One data row (fields f, line lineno): its truth quaternion (normalised, or NaNs) and whether it is scored, into t.
+void addTruthRow(const std::vector<std::string>& f, const std::string& path, long long lineno, const TruthColumns& c,
+                 ReplayTruth& t) {
+  auto where = [&](int col, const std::string& name) {
+    return path + ":" + std::to_string(lineno) + ":" + std::to_string(col + 1) + " (" + name + ")";
+  };
+  // A number, NaN (or an empty field: no value), never text or an infinity.
+  auto number = [&](int col, const std::string& name) {
+    if (static_cast<size_t>(col) >= f.size())
+      throw ReplayError(where(col, name) + ": the row has " + std::to_string(f.size()) + " fields");
+    const std::string text = trimSpaces(f[col]);
+    if (text.empty()) return std::nan("");
+    char* end = nullptr;
+    errno = 0;
+    const double v = std::strtod(text.c_str(), &end);
+    if (*end != '\0' || (errno == ERANGE && std::fabs(v) > 1.0))
+      throw ReplayError(where(col, name) + ": expected a number or nan, got '" + text + "'");
+    if (std::isinf(v)) throw ReplayError(where(col, name) + ": " + text + " is not a finite number");
+    return v;
+  };
+  std::array<double, 4> q;
+  bool finite = true;
+  for (int k = 0; k < 4; ++k) {
+    q[k] = number(c.q[k], kTruthQ[k]);
+    finite &= std::isfinite(q[k]);
+  }
+  bool on = true;
+  if (c.mask >= 0) {
+    const double m = number(c.mask, t.mask_column);
+    if (!(m == 0.0 || m == 1.0))
+      throw ReplayError(where(c.mask, t.mask_column) + ": a mask is 0 or 1, got '" + trimSpaces(f[c.mask]) + "'");
+    on = m == 1.0;
+  }
+  if (finite) {
+    const double n = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+    if (std::fabs(n - 1.0) > 0.01)
+      throw ReplayError(where(c.q[0], "true_q_w..true_q_z") + ": the truth quaternion has norm " + std::to_string(n) +
+                        " (a rotation has 1)");
+    for (double& x : q) x /= n;
+  } else {
+    q = {NAN, NAN, NAN, NAN};
+  }
+  if (!finite) ++t.nan_rows;
+  else if (!on) ++t.masked_rows;
+  else ++t.scored_rows;
+  t.q.push_back(q);
+  t.scored.push_back(finite && on ? 1 : 0);
+}
+
+}  // namespace
+
+ReplayTruth parseReplayTruth(std::istream& in, const std::string& path, const std::string& mask) {
+  ReplayTruth t;
+  std::string line;
+  if (!std::getline(in, line)) return t;
+  if (line.compare(0, 3, "\xEF\xBB\xBF") == 0) line.erase(0, 3);  // a UTF-8 byte-order mark
+  const TruthColumns c = findTruthColumns(splitCsvLine(line), path, mask, t);
+  if (c.found == 0) {
     if (!mask.empty() && mask != "none") throw ReplayError(path + ":1: --mask " + mask + " given but the file has no true_q_* columns");
     return t;
   }
   for (int k = 0; k < 4; ++k)
-    if (qc[k] < 0) throw ReplayError(path + ":1: missing column '" + kQ[k] + "' in the header (the truth needs all four)");
+    if (c.q[k] < 0) throw ReplayError(path + ":1: missing column '" + kTruthQ[k] + "' in the header (the truth needs all four)");
   t.present = true;
   long long lineno = 1;
   while (std::getline(in, line)) {
     ++lineno;
     if (trimSpaces(line).empty()) continue;
-    const std::vector<std::string> f = splitCsvLine(line);
-    auto where = [&](int col, const std::string& name) {
-      return path + ":" + std::to_string(lineno) + ":" + std::to_string(col + 1) + " (" + name + ")";
-    };
-    // A number, NaN (or an empty field: no value), never text or an infinity.
-    auto number = [&](int col, const std::string& name) {
-      if (static_cast<size_t>(col) >= f.size())
-        throw ReplayError(where(col, name) + ": the row has " + std::to_string(f.size()) + " fields");
-      const std::string text = trimSpaces(f[col]);
-      if (text.empty()) return std::nan("");
-      char* end = nullptr;
-      errno = 0;
-      const double v = std::strtod(text.c_str(), &end);
-      if (*end != '\0' || (errno == ERANGE && std::fabs(v) > 1.0))
-        throw ReplayError(where(col, name) + ": expected a number or nan, got '" + text + "'");
-      if (std::isinf(v)) throw ReplayError(where(col, name) + ": " + text + " is not a finite number");
-      return v;
-    };
-    std::array<double, 4> q;
-    bool finite = true;
-    for (int k = 0; k < 4; ++k) {
-      q[k] = number(qc[k], kQ[k]);
-      finite &= std::isfinite(q[k]);
-    }
-    bool on = true;
-    if (mc >= 0) {
-      const double m = number(mc, t.mask_column);
-      if (!(m == 0.0 || m == 1.0))
-        throw ReplayError(where(mc, t.mask_column) + ": a mask is 0 or 1, got '" + trimSpaces(f[mc]) + "'");
-      on = m == 1.0;
-    }
-    if (finite) {
-      const double n = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
-      if (std::fabs(n - 1.0) > 0.01)
-        throw ReplayError(where(qc[0], "true_q_w..true_q_z") + ": the truth quaternion has norm " + std::to_string(n) +
-                          " (a rotation has 1)");
-      for (double& c : q) c /= n;
-    } else {
-      q = {NAN, NAN, NAN, NAN};
-    }
-    if (!finite) ++t.nan_rows;
-    else if (!on) ++t.masked_rows;
-    else ++t.scored_rows;
-    t.q.push_back(q);
-    t.scored.push_back(finite && on ? 1 : 0);
+    addTruthRow(splitCsvLine(line), path, lineno, c, t);
   }
   if (in.bad()) throw ReplayError(path + ": read error");
   return t;

@@ -113,6 +113,82 @@ ProcessResult reap(pid_t pid) {
   return r;
 }
 
+// The child's standard streams: a pipe for each one fed or captured (nullptr otherwise).
+struct ChildPipes {
+  std::unique_ptr<Pipe> in, out, err;
+};
+
+// Sets up fa so the child reads o.input (or /dev/null) and writes stdout/stderr as o asks.
+ChildPipes routeStreams(const ProcessOptions& o, posix_spawn_file_actions_t* fa) {
+  ChildPipes p;
+  if (!o.input.empty()) {
+    p.in = std::make_unique<Pipe>();
+    posix_spawn_file_actions_adddup2(fa, p.in->r, 0);
+  } else {
+    posix_spawn_file_actions_addopen(fa, 0, "/dev/null", O_RDONLY, 0);
+  }
+  auto route = [&](ProcessOptions::Out how, int fd, std::unique_ptr<Pipe>& pipe) {
+    if (how == ProcessOptions::Out::Capture) {
+      pipe = std::make_unique<Pipe>();
+      posix_spawn_file_actions_adddup2(fa, pipe->w, fd);
+    } else if (how == ProcessOptions::Out::Null) {
+      posix_spawn_file_actions_addopen(fa, fd, "/dev/null", O_WRONLY, 0);
+    }
+  };
+  route(o.out, 1, p.out);
+  if (o.err_to_out)
+    posix_spawn_file_actions_adddup2(fa, 1, 2);
+  else
+    route(o.err, 2, p.err);
+  if (!o.cwd.empty()) posix_spawn_file_actions_addchdir_np(fa, o.cwd.c_str());
+  return p;
+}
+
+// Feeds stdin and drains stdout/stderr together (either side may fill its pipe first) into r.out/r.err until every
+// pipe is closed; true if it stopped early on a stop request.
+bool pump(ChildPipes& p, const std::string& input, ProcessResult& r) {
+  size_t written = 0;
+  for (;;) {
+    struct pollfd fds[3];
+    int n = 0, iin = -1, iout = -1, ierr = -1;
+    if (p.in && p.in->w >= 0) {
+      if (written == input.size()) {
+        p.in->closeW();
+      } else {
+        iin = n;
+        fds[n++] = {p.in->w, POLLOUT, 0};
+      }
+    }
+    if (p.out && p.out->r >= 0) {
+      iout = n;
+      fds[n++] = {p.out->r, POLLIN, 0};
+    }
+    if (p.err && p.err->r >= 0) {
+      ierr = n;
+      fds[n++] = {p.err->r, POLLIN, 0};
+    }
+    if (n == 0) return false;
+    if (stopRequested()) return true;
+    const int rc = ::poll(fds, static_cast<nfds_t>(n), 100);
+    if (rc < 0 && errno != EINTR) throw std::runtime_error(std::string("poll: ") + std::strerror(errno));
+    if (rc <= 0) continue;
+    if (iin >= 0 && fds[iin].revents) {
+      const ssize_t w = ::write(p.in->w, input.data() + written, input.size() - written);
+      if (w > 0) written += static_cast<size_t>(w);
+      else if (w < 0 && errno != EINTR && errno != EAGAIN) p.in->closeW();  // EPIPE: it stopped reading
+    }
+    auto drain = [&](int idx, std::unique_ptr<Pipe>& pipe, std::string& to) {
+      if (idx < 0 || !fds[idx].revents) return;
+      char buf[8192];
+      const ssize_t got = ::read(pipe->r, buf, sizeof(buf));
+      if (got > 0) to.append(buf, static_cast<size_t>(got));
+      else if (got == 0 || (errno != EINTR && errno != EAGAIN)) pipe->closeR();
+    };
+    drain(iout, p.out, r.out);
+    drain(ierr, p.err, r.err);
+  }
+}
+
 }  // namespace
 
 bool ProcessResult::ok() const { return WIFEXITED(status) && WEXITSTATUS(status) == 0; }
@@ -131,81 +207,17 @@ ProcessResult runProcess(const std::vector<std::string>& argv, const ProcessOpti
     posix_spawn_file_actions_t* fa;
     ~Guard() { posix_spawn_file_actions_destroy(fa); }
   } guard{&fa};
-  std::unique_ptr<Pipe> in, out, err;
-  if (!o.input.empty()) {
-    in = std::make_unique<Pipe>();
-    posix_spawn_file_actions_adddup2(&fa, in->r, 0);
-  } else {
-    posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
-  }
-  auto route = [&](ProcessOptions::Out how, int fd, std::unique_ptr<Pipe>& p) {
-    if (how == ProcessOptions::Out::Capture) {
-      p = std::make_unique<Pipe>();
-      posix_spawn_file_actions_adddup2(&fa, p->w, fd);
-    } else if (how == ProcessOptions::Out::Null) {
-      posix_spawn_file_actions_addopen(&fa, fd, "/dev/null", O_WRONLY, 0);
-    }
-  };
-  route(o.out, 1, out);
-  if (o.err_to_out)
-    posix_spawn_file_actions_adddup2(&fa, 1, 2);
-  else
-    route(o.err, 2, err);
-  if (!o.cwd.empty()) posix_spawn_file_actions_addchdir_np(&fa, o.cwd.c_str());
+  ChildPipes p = routeStreams(o, &fa);
   const pid_t pid = spawn(argv, &fa);
-  if (in) in->closeR();
-  if (out) out->closeW();
-  if (err) err->closeW();
-  // Feed stdin and drain stdout/stderr together (either side may fill its pipe first).
+  if (p.in) p.in->closeR();
+  if (p.out) p.out->closeW();
+  if (p.err) p.err->closeW();
   ProcessResult r;
-  size_t written = 0;
-  bool interrupted = false;
-  for (;;) {
-    struct pollfd fds[3];
-    int n = 0, iin = -1, iout = -1, ierr = -1;
-    if (in && in->w >= 0) {
-      if (written == o.input.size()) {
-        in->closeW();
-      } else {
-        iin = n;
-        fds[n++] = {in->w, POLLOUT, 0};
-      }
-    }
-    if (out && out->r >= 0) {
-      iout = n;
-      fds[n++] = {out->r, POLLIN, 0};
-    }
-    if (err && err->r >= 0) {
-      ierr = n;
-      fds[n++] = {err->r, POLLIN, 0};
-    }
-    if (n == 0) break;
-    if (stopRequested()) {
-      interrupted = true;
-      break;
-    }
-    const int rc = ::poll(fds, static_cast<nfds_t>(n), 100);
-    if (rc < 0 && errno != EINTR) throw std::runtime_error(std::string("poll: ") + std::strerror(errno));
-    if (rc <= 0) continue;
-    if (iin >= 0 && fds[iin].revents) {
-      const ssize_t w = ::write(in->w, o.input.data() + written, o.input.size() - written);
-      if (w > 0) written += static_cast<size_t>(w);
-      else if (w < 0 && errno != EINTR && errno != EAGAIN) in->closeW();  // EPIPE: it stopped reading
-    }
-    auto drain = [&](int idx, std::unique_ptr<Pipe>& p, std::string& to) {
-      if (idx < 0 || !fds[idx].revents) return;
-      char buf[8192];
-      const ssize_t got = ::read(p->r, buf, sizeof(buf));
-      if (got > 0) to.append(buf, static_cast<size_t>(got));
-      else if (got == 0 || (errno != EINTR && errno != EAGAIN)) p->closeR();
-    };
-    drain(iout, out, r.out);
-    drain(ierr, err, r.err);
-  }
+  const bool interrupted = pump(p, o.input, r);
   // Closing our ends first: a child still writing gets EPIPE rather than blocking forever.
-  in.reset();
-  out.reset();
-  err.reset();
+  p.in.reset();
+  p.out.reset();
+  p.err.reset();
   if (interrupted) ::kill(pid, SIGTERM);
   ProcessResult w = reap(pid);  // throws Interrupted on a stop request
   w.out = std::move(r.out);

@@ -1,0 +1,43 @@
+// imubench bench: the registration of the verb; the figures themselves are in bench.cc and pil_bench.cc.
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "app/cli/bench.h"
+#include "app/cli/verbs.h"
+#include "app/config/scenario.h"
+
+namespace imubench {
+
+CLI::Validator finiteNumber() {
+  return CLI::Validator(
+      [](std::string& v) {
+        double x = 0;
+        return parseNumber(v, x) == NumberParse::Ok ? std::string() : "expected a finite number, got '" + v + "'";
+      },
+      "NUMBER");
+}
+
+namespace {
+
+struct BenchArgs {
+  std::string json;
+  double long_s = 3600;
+  std::string only;  // issue 16
+};
+
+}  // namespace
+
+Verb addBenchVerb(CLI::App& app) {
+  auto a = std::make_shared<BenchArgs>();
+  CLI::App* bench = app.add_subcommand("bench", "Performance: AVR cycles (simavr), host ns/update, pipeline, memory, render");
+  bench->add_option("--json", a->json, "Also write the figures as JSON");
+  bench->add_option("--long-s", a->long_s, "Duration of the flat-memory run (0: skip it)")->check(CLI::Range(0.0, 86400.0));
+  bench->add_option("--only", a->only, "Only this section: end_to_end")->check(CLI::IsMember({"end_to_end"}));
+  bench->get_option("--long-s")->check(finiteNumber());
+  return {bench, [a] {
+            return runBench(a->json, a->long_s, std::filesystem::read_symlink("/proc/self/exe").string(), a->only);
+          }};
+}
+
+}  // namespace imubench

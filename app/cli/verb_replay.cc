@@ -1,0 +1,76 @@
+// imubench replay: logged samples (CSV) through the firmware estimators, scored when the log has a truth.
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "app/cli/verbs.h"
+#include "app/config/scenario.h"
+#include "app/outputs/replay.h"
+
+namespace imubench {
+
+namespace {
+
+struct ReplayArgs {
+  std::string in, out, estimators;
+  double rate = 0;
+  std::vector<std::string> sets;
+  bool force = false;
+  std::string align = "none";
+  ReplayOptions opt;
+};
+
+int cmdReplay(const std::string& input, double rate, const std::string& estimators, const std::vector<std::string>& sets_in,
+              const std::string& out, bool force, const ReplayOptions& ro) {
+  // The estimators' settings use the scenario schema: a minimal scenario carries them through the same validation.
+  if (!std::isfinite(rate) || rate < 0.1 || rate > 100000)
+    throw ScenarioError("--rate " + std::to_string(rate) + ": expected a sample rate from 0.1 to 100000 Hz");
+  std::vector<std::string> sets;
+  for (const auto& s : sets_in) {
+    if (s.rfind("estimators", 0) != 0)
+      throw ScenarioError("--set " + s + ": replay takes only estimators.* keys (e.g. estimators.madgwick.beta=0.05)");
+    sets.push_back(s);
+  }
+  const Scenario sc = parseScenario("name: replay\ndescription: replay\nduration_s: 1\nsetup: table\nmotion: []\n",
+                                    "replay", sets, estimators);
+  std::string yaml = "input: " + input + "\nrate_hz: " + std::to_string(rate) + "\n";
+  const std::string full = toYaml(sc);
+  const auto at = full.find("estimators:");
+  yaml += full.substr(at, full.find("\noutputs:") - at + 1);
+  const ReplayResult r = runReplay(input, rate, sc.estimators, yaml, out, force, ro);
+  std::printf("replay: %zu samples at %.3f Hz through %zu estimators\nrun directory: %s\n  estimates.csv\n  replay.yaml\n", r.rows,
+              rate, sc.estimators.size(), r.dir.c_str());
+  if (r.scored) {
+    std::printf("  errors.csv, metrics.json: %lld rows scored against the truth (%lld without a truth, %lld outside the mask%s%s)\n",
+                r.truth.scored_rows, r.truth.nan_rows, r.truth.masked_rows, r.truth.mask_column.empty() ? "" : " ",
+                r.truth.mask_column.c_str());
+    std::printf("%-14s %10s %10s\n", "estimator", "tilt RMS", "tilt max");
+    for (const auto& e : r.scores) std::printf("%-14s %9.3f° %9.3f°\n", e.name.c_str(), e.tilt_rms_deg, e.tilt_max_deg);
+  }
+  return 0;
+}
+
+}  // namespace
+
+Verb addReplayVerb(CLI::App& app) {
+  auto a = std::make_shared<ReplayArgs>();
+  CLI::App* replay = app.add_subcommand("replay", "Run logged samples (CSV) through the firmware estimators");
+  replay->add_option("--input", a->in, "CSV with t_s, gyro_x_dps, gyro_y_dps, gyro_z_dps, acc_x_g, acc_y_g, acc_z_g")
+      ->required();
+  replay->add_option("--rate", a->rate, "Sample rate of the log [Hz] (dt = 1 / rate)")->required()->check(CLI::Range(0.1, 100000.0));
+  replay->add_option("--estimators", a->estimators, "Comma-separated estimators (default: all)");
+  replay->add_option("--set", a->sets, "An estimator parameter: estimators.NAME.KEY=value");
+  replay->add_option("--out", a->out, "Output directory")->required();
+  replay->add_flag("--force", a->force, "Replace an existing non-empty output directory");
+  replay->add_option("--mask", a->opt.mask, "Truth rows scored where this 0/1 column is 1 (default: movement if present; none)");
+  replay->add_option("--heading-align", a->align, "Score heading/total too, after aligning it: none (default), first, mean");
+  replay->get_option("--rate")->check(finiteNumber());
+  return {replay, [a] {
+            a->opt.align = parseHeadingAlign(a->align);
+            return cmdReplay(a->in, a->rate, a->estimators, a->sets, a->out, a->force, a->opt);
+          }};
+}
+
+}  // namespace imubench

@@ -1,0 +1,100 @@
+// imubench run: a scenario through the whole pipeline into its run directory, and the summary printed.
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "app/cli/verbs.h"
+#include "app/config/scenario.h"
+#include "app/outputs/run.h"
+#include "app/util/lang.h"
+
+namespace imubench {
+
+namespace {
+
+struct RunArgs {
+  std::string file, out, seed, duration, estimators, lang;
+  std::vector<std::string> sets;
+  bool force = false, no_video = false;
+};
+
+int cmdRun(const std::string& file, const std::string& out, bool force, bool no_video, const std::vector<std::string>& sets_in,
+           const std::string& seed, const std::string& duration, const std::string& estimators) {
+  // --estimators selects (keeping the file's parameters), then --set tunes, then --seed and --duration.
+  std::vector<std::string> sets = sets_in;
+  if (!seed.empty()) sets.push_back("seed=" + seed);
+  if (!duration.empty()) sets.push_back("duration_s=" + duration);
+  const Scenario s = loadScenario(file, sets, estimators);
+  RunOptions o;
+  o.out = out;
+  o.force = force;
+  o.video = !no_video;
+  const RunResult r = runScenario(s, o);
+  // The summary in the run's language (outputs.lang, --lang); numbers with the decimal comma under fr.
+  const Lang L = s.lang;
+  auto num = [L](double v, int d) { return number(L, v, d); };
+  for (const auto& w : r.stats.warnings) std::fprintf(stderr, "imubench: warning: %s\n", w.c_str());
+  std::printf(tr(L, "%s: %s s simulated, %lld physics steps in %s s wall (%s steps/s)\n",
+                 "%s : %s s simulées, %lld pas de physique en %s s de temps réel (%s pas/s)\n"),
+              s.name.c_str(), num(s.duration_s, 3).c_str(), r.stats.steps, num(r.stats.wall_s, 2).c_str(),
+              num(r.stats.wall_s > 0 ? r.stats.steps / r.stats.wall_s : 0.0, 0).c_str());
+  std::printf(tr(L, "run directory: %s\n", "dossier de la simulation : %s\n"), r.dir.c_str());
+  std::printf(tr(L, "  scenario.yaml  the scenario as resolved (seed %llu)\n",
+                 "  scenario.yaml  le scénario tel qu'il a été résolu (graine %llu)\n"),
+              static_cast<unsigned long long>(s.seed));
+  std::printf(tr(L, "  truth.csv      %zu rows\n", "  truth.csv      %zu lignes\n"), r.truth_rows);
+  std::printf(tr(L, "  imu.csv        %zu rows (%lld gyro, %lld accel samples read from the registers)\n",
+                 "  imu.csv        %zu lignes (%lld échantillons du gyromètre, %lld de l'accéléromètre lus dans les "
+                 "registres)\n"),
+              r.imu_rows, r.stats.gyro_samples, r.stats.accel_samples);
+  std::printf(tr(L, "  estimates.csv  %zu rows (%zu estimators; firmware loop %s Hz on %s, calibration done at %s s)\n",
+                 "  estimates.csv  %zu lignes (%zu estimateurs ; boucle du firmware à %s Hz sur %s, étalonnage "
+                 "terminé à %s s)\n"),
+              r.estimate_rows, s.estimators.size(), num(s.loop_hz, 0).c_str(), loopClockName(s.clock),
+              num(r.stats.calibration_end_s, 3).c_str());
+  std::printf("  metrics.json, errors.csv%s%s\n", s.plots ? tr(L, ", plots (PNG)", ", graphiques (PNG)") : "",
+              s.report ? ", report.md" : "");
+  if (r.video_frames)
+    std::printf(tr(L, "  video.mp4      %lld frames %dx%d at %d fps (rendered at %s fps)\n",
+                   "  video.mp4      %lld images %dx%d à %d images/s (rendu à %s images/s)\n"),
+                r.video_frames, s.video.width, s.video.height, s.video.fps, num(r.render_fps, 0).c_str());
+  if (L == Lang::fr)
+    std::printf("inclinaison : l'erreur de ROULIS et de TANGAGE ensemble (angle entre les verticales vraie et estimée) ; "
+                "cap : l'erreur de LACET\n");
+  std::printf("%-14s %10s %10s %12s\n", tr(L, "estimator", "estimateur"), tr(L, "tilt RMS", "incl. RMS"),
+              tr(L, "tilt max", "incl. max"), tr(L, "heading RMS", "cap RMS"));
+  for (const auto& e : r.metrics)
+    if (!e.scored())
+      std::printf(tr(L, "%-14s not scored: %s\n", "%-14s non évalué : %s\n"), e.name.c_str(), e.unscored.c_str());
+    else
+      std::printf("%-14s %9s° %9s° %11s°\n", e.name.c_str(), num(e.tilt_rms_deg, 3).c_str(),
+                  num(e.tilt_max_deg, 3).c_str(), num(e.heading_rms_deg, 3).c_str());
+  std::printf(tr(L, "chip configuration (decoded from the registers the firmware wrote):\n%s",
+                 "configuration de la puce (décodée des registres écrits par le firmware) :\n%s"),
+              r.stats.chip_config.c_str());
+  return 0;
+}
+
+}  // namespace
+
+Verb addRunVerb(CLI::App& app) {
+  auto a = std::make_shared<RunArgs>();
+  CLI::App* run = app.add_subcommand("run", "Run a scenario and write its run directory");
+  run->add_option("scenario", a->file, "Scenario file (scenarios/*.yaml)")->required();
+  run->add_option("--out", a->out, "Run directory (default runs/<name>-<UTC timestamp>)");
+  run->add_option("--seed", a->seed, "Override the scenario's seed (same as --set seed=N)");
+  run->add_option("--duration", a->duration, "Override duration_s (same as --set duration_s=S)");
+  run->add_option("--set", a->sets, "Override a scenario key: key.path=value (list items by index: motion.1.for_s=3)");
+  run->add_option("--estimators", a->estimators, "Comma-separated estimators to run (default: the scenario's)");
+  run->add_flag("--force", a->force, "Replace an existing non-empty run directory");
+  run->add_flag("--no-video", a->no_video, "Skip the video (no GL context is made)");
+  run->add_option("--lang", a->lang, "en or fr: the report, HUD, plots and summary (same as --set outputs.lang=...; default "
+                                     "the scenario's, else LC_ALL/LC_MESSAGES/LANG)");
+  return {run, [a] {
+            if (!a->lang.empty()) a->sets.push_back("outputs.lang=" + a->lang);
+            return cmdRun(a->file, a->out, a->force, a->no_video, a->sets, a->seed, a->duration, a->estimators);
+          }};
+}
+
+}  // namespace imubench
