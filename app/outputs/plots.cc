@@ -56,12 +56,16 @@ namespace {
 
 const char* kTruthStyle = "lc rgb 'black' dt (6,4) lw 2.2";
 
+struct Plot {
+  std::string png, script;      // its script after the preamble
+  std::shared_ptr<Script> data;  // its curves' files (none: allan.png reads allan.csv)
+};
+
 // What every PNG of a run shares: the plotted estimators by family (each with its dash within its family), the names.
 struct PlotContext {
   PlotContext(const Scenario& s_, const PlotSeries& ps_, const SimStats& st_, bool allan_)
-      : s(s_), ps(ps_), st(st_), allan(allan_), has_estimates(ps_.estimate_rows >= 2), has_imu(ps_.imu_rows >= 2),
+      : s(s_), ps(ps_), st(st_), L(s_.lang), allan(allan_), has_estimates(ps_.estimate_rows >= 2), has_imu(ps_.imu_rows >= 2),
         families(3) {
-    const Lang L = s.lang;
     family_name[0] = tr(L, "accelerometer only", "accéléromètre seul");
     family_name[1] = tr(L, "gyroscope only", "gyromètre seul");
     family_name[2] = tr(L, "fusion", "fusion");
@@ -79,9 +83,18 @@ struct PlotContext {
     const int dash = static_cast<int>(std::find(fam.begin(), fam.end(), e) - fam.begin());
     return style(estimatorColour(e->name), dash);
   }
+  // One PNG each (appended to `plots` when it has something to show).
+  void anglesPlot(std::vector<Plot>& plots) const;
+  void errorsPlot(std::vector<Plot>& plots) const;
+  void rawPlot(std::vector<Plot>& plots) const;
+  void ratesPlot(std::vector<Plot>& plots) const;
+  void quaternionPlot(std::vector<Plot>& plots) const;
+  void potsPlot(std::vector<Plot>& plots) const;
+  void allanPlot(std::vector<Plot>& plots) const;
   const Scenario& s;
   const PlotSeries& ps;
   const SimStats& st;
+  const Lang L;
   const bool allan, has_estimates, has_imu;
   std::vector<std::vector<const PlotSeries::Estimator*>> families;
   std::vector<int> shown;  // the families with an estimator
@@ -90,28 +103,12 @@ struct PlotContext {
   const char* angle_name[3];
 };
 
-struct Plot {
-  std::string png, script;      // its script after the preamble
-  std::shared_ptr<Script> data;  // its curves' files (none: allan.png reads allan.csv)
-};
-
 std::string terminal(int w, int h, const std::string& file) {
   return "set terminal pngcairo size " + std::to_string(w) + "," + std::to_string(h) +
          " font 'DejaVu Sans,10' noenhanced\nset output '" + file + "'\n";
 }
 
-void anglesPlot(const PlotContext& c, std::vector<Plot>& plots) {
-  [[maybe_unused]] const Scenario& s = c.s;
-  [[maybe_unused]] const PlotSeries& ps = c.ps;
-  [[maybe_unused]] const SimStats& st = c.st;
-  [[maybe_unused]] const Lang L = c.s.lang;
-  [[maybe_unused]] const auto& families = c.families;
-  [[maybe_unused]] const auto& shown = c.shown;
-  [[maybe_unused]] const int ncol = c.ncol;
-  [[maybe_unused]] const char* const* angle_name = c.angle_name;
-  [[maybe_unused]] const char* const* family_name = c.family_name;
-  [[maybe_unused]] const bool has_estimates = c.has_estimates, has_imu = c.has_imu, allan = c.allan;
-  [[maybe_unused]] auto estStyle = [&c](const PlotSeries::Estimator* e) { return c.estStyle(e); };
+void PlotContext::anglesPlot(std::vector<Plot>& plots) const {
   // angles.png: a row per angle, a column per family.
   {
     auto scp = std::make_shared<Script>(".plot-angles-", ncol);
@@ -150,18 +147,7 @@ void anglesPlot(const PlotContext& c, std::vector<Plot>& plots) {
   }
 }
 
-void errorsPlot(const PlotContext& c, std::vector<Plot>& plots) {
-  [[maybe_unused]] const Scenario& s = c.s;
-  [[maybe_unused]] const PlotSeries& ps = c.ps;
-  [[maybe_unused]] const SimStats& st = c.st;
-  [[maybe_unused]] const Lang L = c.s.lang;
-  [[maybe_unused]] const auto& families = c.families;
-  [[maybe_unused]] const auto& shown = c.shown;
-  [[maybe_unused]] const int ncol = c.ncol;
-  [[maybe_unused]] const char* const* angle_name = c.angle_name;
-  [[maybe_unused]] const char* const* family_name = c.family_name;
-  [[maybe_unused]] const bool has_estimates = c.has_estimates, has_imu = c.has_imu, allan = c.allan;
-  [[maybe_unused]] auto estStyle = [&c](const PlotSeries::Estimator* e) { return c.estStyle(e); };
+void PlotContext::errorsPlot(std::vector<Plot>& plots) const {
   // errors.png: tilt per family (log); heading (wrapped) per family with a heading.
   if (has_estimates) {
     auto scp = std::make_shared<Script>(".plot-errors-", ncol);
@@ -199,18 +185,7 @@ void errorsPlot(const PlotContext& c, std::vector<Plot>& plots) {
 
 const char* const kAxisColour[3] = {"#d62728", "#2ca02c", "#1f77b4"};  // x, y, z
 
-void rawPlot(const PlotContext& c, std::vector<Plot>& plots) {
-  [[maybe_unused]] const Scenario& s = c.s;
-  [[maybe_unused]] const PlotSeries& ps = c.ps;
-  [[maybe_unused]] const SimStats& st = c.st;
-  [[maybe_unused]] const Lang L = c.s.lang;
-  [[maybe_unused]] const auto& families = c.families;
-  [[maybe_unused]] const auto& shown = c.shown;
-  [[maybe_unused]] const int ncol = c.ncol;
-  [[maybe_unused]] const char* const* angle_name = c.angle_name;
-  [[maybe_unused]] const char* const* family_name = c.family_name;
-  [[maybe_unused]] const bool has_estimates = c.has_estimates, has_imu = c.has_imu, allan = c.allan;
-  [[maybe_unused]] auto estStyle = [&c](const PlotSeries::Estimator* e) { return c.estStyle(e); };
+void PlotContext::rawPlot(std::vector<Plot>& plots) const {
   if (has_imu) {
     // raw.png: scaled to the data; the int16 limits only when a value comes within a quarter of them.
     auto scp = std::make_shared<Script>(".plot-raw-", 1);
@@ -245,18 +220,7 @@ void rawPlot(const PlotContext& c, std::vector<Plot>& plots) {
   }
 }
 
-void ratesPlot(const PlotContext& c, std::vector<Plot>& plots) {
-  [[maybe_unused]] const Scenario& s = c.s;
-  [[maybe_unused]] const PlotSeries& ps = c.ps;
-  [[maybe_unused]] const SimStats& st = c.st;
-  [[maybe_unused]] const Lang L = c.s.lang;
-  [[maybe_unused]] const auto& families = c.families;
-  [[maybe_unused]] const auto& shown = c.shown;
-  [[maybe_unused]] const int ncol = c.ncol;
-  [[maybe_unused]] const char* const* angle_name = c.angle_name;
-  [[maybe_unused]] const char* const* family_name = c.family_name;
-  [[maybe_unused]] const bool has_estimates = c.has_estimates, has_imu = c.has_imu, allan = c.allan;
-  [[maybe_unused]] auto estStyle = [&c](const PlotSeries::Estimator* e) { return c.estStyle(e); };
+void PlotContext::ratesPlot(std::vector<Plot>& plots) const {
   if (has_imu) {
     // rates.png: the gyro in °/s per axis, the true rate, the segment means after calibration.
     auto rsp = std::make_shared<Script>(".plot-rates-", 1);
@@ -298,18 +262,7 @@ void ratesPlot(const PlotContext& c, std::vector<Plot>& plots) {
   }
 }
 
-void quaternionPlot(const PlotContext& c, std::vector<Plot>& plots) {
-  [[maybe_unused]] const Scenario& s = c.s;
-  [[maybe_unused]] const PlotSeries& ps = c.ps;
-  [[maybe_unused]] const SimStats& st = c.st;
-  [[maybe_unused]] const Lang L = c.s.lang;
-  [[maybe_unused]] const auto& families = c.families;
-  [[maybe_unused]] const auto& shown = c.shown;
-  [[maybe_unused]] const int ncol = c.ncol;
-  [[maybe_unused]] const char* const* angle_name = c.angle_name;
-  [[maybe_unused]] const char* const* family_name = c.family_name;
-  [[maybe_unused]] const bool has_estimates = c.has_estimates, has_imu = c.has_imu, allan = c.allan;
-  [[maybe_unused]] auto estStyle = [&c](const PlotSeries::Estimator* e) { return c.estStyle(e); };
+void PlotContext::quaternionPlot(std::vector<Plot>& plots) const {
   // quaternion.png
   {
     auto scp = std::make_shared<Script>(".plot-quaternion-", ncol);
@@ -337,18 +290,7 @@ void quaternionPlot(const PlotContext& c, std::vector<Plot>& plots) {
   }
 }
 
-void potsPlot(const PlotContext& c, std::vector<Plot>& plots) {
-  [[maybe_unused]] const Scenario& s = c.s;
-  [[maybe_unused]] const PlotSeries& ps = c.ps;
-  [[maybe_unused]] const SimStats& st = c.st;
-  [[maybe_unused]] const Lang L = c.s.lang;
-  [[maybe_unused]] const auto& families = c.families;
-  [[maybe_unused]] const auto& shown = c.shown;
-  [[maybe_unused]] const int ncol = c.ncol;
-  [[maybe_unused]] const char* const* angle_name = c.angle_name;
-  [[maybe_unused]] const char* const* family_name = c.family_name;
-  [[maybe_unused]] const bool has_estimates = c.has_estimates, has_imu = c.has_imu, allan = c.allan;
-  [[maybe_unused]] auto estStyle = [&c](const PlotSeries::Estimator* e) { return c.estStyle(e); };
+void PlotContext::potsPlot(std::vector<Plot>& plots) const {
   // pots.png (the rig): the potentiometers' "real angle" (the sketch's conversion) against the gimbals' true joints.
   if (ps.has_pots) {
     auto pp = std::make_shared<Script>(".plot-pots-", 1);
@@ -374,18 +316,7 @@ void potsPlot(const PlotContext& c, std::vector<Plot>& plots) {
   }
 }
 
-void allanPlot(const PlotContext& c, std::vector<Plot>& plots) {
-  [[maybe_unused]] const Scenario& s = c.s;
-  [[maybe_unused]] const PlotSeries& ps = c.ps;
-  [[maybe_unused]] const SimStats& st = c.st;
-  [[maybe_unused]] const Lang L = c.s.lang;
-  [[maybe_unused]] const auto& families = c.families;
-  [[maybe_unused]] const auto& shown = c.shown;
-  [[maybe_unused]] const int ncol = c.ncol;
-  [[maybe_unused]] const char* const* angle_name = c.angle_name;
-  [[maybe_unused]] const char* const* family_name = c.family_name;
-  [[maybe_unused]] const bool has_estimates = c.has_estimates, has_imu = c.has_imu, allan = c.allan;
-  [[maybe_unused]] auto estStyle = [&c](const PlotSeries::Estimator* e) { return c.estStyle(e); };
+void PlotContext::allanPlot(std::vector<Plot>& plots) const {
   if (allan) {
     std::ostringstream g;
     const double ng = s.chipError("gyro_noise_dps_rthz"), na = s.chipError("accel_noise_g_rthz");
@@ -423,7 +354,9 @@ PlotResult drawPlots(const std::string& dir, const Scenario& s, const PlotSeries
       << "\nset xrange [0:" << s.duration_s << "]\nset lmargin 11\nset rmargin 22\n";
   const std::string preamble = pre.str();
   std::vector<Plot> plots;
-  for (auto* add : {anglesPlot, errorsPlot, rawPlot, ratesPlot, quaternionPlot, potsPlot, allanPlot}) add(c, plots);
+  for (auto add : {&PlotContext::anglesPlot, &PlotContext::errorsPlot, &PlotContext::rawPlot, &PlotContext::ratesPlot,
+                   &PlotContext::quaternionPlot, &PlotContext::potsPlot, &PlotContext::allanPlot})
+    (c.*add)(plots);
   // One gnuplot per PNG, its script on stdin: a plot gnuplot cannot draw is a warning; the other plots and the run stay.
   // Two at a time (the run's threads are done: both cores are free), each its own files; the results in plot order.
   std::vector<std::string> errors(plots.size());
