@@ -260,10 +260,7 @@ void CourseTables::addEstimate(const EstimateRow& r) {
 // the verification table (§8.5.1)
 void CourseTables::verificationTable(const SimStats& st, std::vector<CourseTableData>& out) const {
   (void)st;
-  [[maybe_unused]] const Lang l = s_.lang;
-  [[maybe_unused]] const bool own = s_.own_angles;
-  [[maybe_unused]] const bool calibrated = s_.calibration_samples > 0;
-  [[maybe_unused]] const char* view = own ? tr(l, "own angles", "angles propres") : tr(l, "course convention", "convention du cours");
+  [[maybe_unused]] const auto [l, own, calibrated, view] = viewOf();
   {
     struct Hold {
       double acc[3], roll, pitch, true_roll, true_pitch, singular_share;
@@ -423,10 +420,7 @@ void CourseTables::verificationTable(const SimStats& st, std::vector<CourseTable
 // per motion segment (§5.2, §6.4, §8)
 void CourseTables::segmentsTable(const SimStats& st, std::vector<CourseTableData>& out) const {
   (void)st;
-  [[maybe_unused]] const Lang l = s_.lang;
-  [[maybe_unused]] const bool own = s_.own_angles;
-  [[maybe_unused]] const bool calibrated = s_.calibration_samples > 0;
-  [[maybe_unused]] const char* view = own ? tr(l, "own angles", "angles propres") : tr(l, "course convention", "convention du cours");
+  [[maybe_unused]] const auto [l, own, calibrated, view] = viewOf();
   if (!segments_.empty()) {
     CourseTableData t;
     t.id = "segments";
@@ -491,10 +485,7 @@ void CourseTables::segmentsTable(const SimStats& st, std::vector<CourseTableData
 // calibration (§6.4)
 void CourseTables::calibrationTable(const SimStats& st, std::vector<CourseTableData>& out) const {
   (void)st;
-  [[maybe_unused]] const Lang l = s_.lang;
-  [[maybe_unused]] const bool own = s_.own_angles;
-  [[maybe_unused]] const bool calibrated = s_.calibration_samples > 0;
-  [[maybe_unused]] const char* view = own ? tr(l, "own angles", "angles propres") : tr(l, "course convention", "convention du cours");
+  [[maybe_unused]] const auto [l, own, calibrated, view] = viewOf();
   float gyro_sens = 0, accel_sens = 0;
   uint8_t ctrl2 = 0, ctrl1 = 0;
   driverSensitivities(s_, gyro_sens, accel_sens, ctrl2, ctrl1);
@@ -547,10 +538,7 @@ void CourseTables::sensitivityTable(const SimStats& st, std::vector<CourseTableD
   float gyro_sens = 0, accel_sens = 0;
   uint8_t ctrl2 = 0, ctrl1 = 0;
   driverSensitivities(s_, gyro_sens, accel_sens, ctrl2, ctrl1);
-  [[maybe_unused]] const Lang l = s_.lang;
-  [[maybe_unused]] const bool own = s_.own_angles;
-  [[maybe_unused]] const bool calibrated = s_.calibration_samples > 0;
-  [[maybe_unused]] const char* view = own ? tr(l, "own angles", "angles propres") : tr(l, "course convention", "convention du cours");
+  [[maybe_unused]] const auto [l, own, calibrated, view] = viewOf();
   {
     CourseTableData t;
     t.id = "sensitivity";
@@ -593,10 +581,7 @@ void CourseTables::sensitivityTable(const SimStats& st, std::vector<CourseTableD
 // the complementary filter's alpha (§11.3.1) and the loop rate (§9.4.1, §10.3)
 void CourseTables::loopRateTables(const SimStats& st, std::vector<CourseTableData>& out) const {
   (void)st;
-  [[maybe_unused]] const Lang l = s_.lang;
-  [[maybe_unused]] const bool own = s_.own_angles;
-  [[maybe_unused]] const bool calibrated = s_.calibration_samples > 0;
-  [[maybe_unused]] const char* view = own ? tr(l, "own angles", "angles propres") : tr(l, "course convention", "convention du cours");
+  [[maybe_unused]] const auto [l, own, calibrated, view] = viewOf();
   const double mean_period = n_est_ > 1 ? (last_est_t_ - first_est_t_) / static_cast<double>(n_est_ - 1) : NAN;
   {
     CourseTableData t;
@@ -652,10 +637,7 @@ void CourseTables::loopRateTables(const SimStats& st, std::vector<CourseTableDat
 // the potentiometers: the rig's "real angle" (§10.2)
 void CourseTables::potentiometerTable(const SimStats& st, std::vector<CourseTableData>& out) const {
   (void)st;
-  [[maybe_unused]] const Lang l = s_.lang;
-  [[maybe_unused]] const bool own = s_.own_angles;
-  [[maybe_unused]] const bool calibrated = s_.calibration_samples > 0;
-  [[maybe_unused]] const char* view = own ? tr(l, "own angles", "angles propres") : tr(l, "course convention", "convention du cours");
+  [[maybe_unused]] const auto [l, own, calibrated, view] = viewOf();
   if (pot_n_ > 0) {
     CourseTableData t;
     t.id = "potentiometers";
@@ -683,10 +665,7 @@ void CourseTables::potentiometerTable(const SimStats& st, std::vector<CourseTabl
 // every estimator's own angles at the end of the run
 void CourseTables::ownAnglesTable(const SimStats& st, std::vector<CourseTableData>& out) const {
   (void)st;
-  [[maybe_unused]] const Lang l = s_.lang;
-  [[maybe_unused]] const bool own = s_.own_angles;
-  [[maybe_unused]] const bool calibrated = s_.calibration_samples > 0;
-  [[maybe_unused]] const char* view = own ? tr(l, "own angles", "angles propres") : tr(l, "course convention", "convention du cours");
+  [[maybe_unused]] const auto [l, own, calibrated, view] = viewOf();
   if (n_est_ > 0 && !last_.own.empty()) {
     CourseTableData t;
     t.id = "own_angles";
@@ -721,6 +700,12 @@ void CourseTables::ownAnglesTable(const SimStats& st, std::vector<CourseTableDat
                 "pas de cap (accéléromètre seul).");
     out.push_back(t);
   }
+}
+
+CourseTables::View CourseTables::viewOf() const {
+  const Lang l = s_.lang;
+  return {l, s_.own_angles, s_.calibration_samples > 0,
+          s_.own_angles ? tr(l, "own angles", "angles propres") : tr(l, "course convention", "convention du cours")};
 }
 
 std::vector<CourseTableData> CourseTables::tables(const SimStats& st, const std::vector<EstimatorMetrics>&) const {

@@ -59,6 +59,13 @@ class CourseTables {
   std::vector<CourseTableData> tables(const SimStats& st, const std::vector<EstimatorMetrics>& m) const;
 
  private:
+  // What every table says the same way: the language, the angle view (and its name), whether the firmware calibrates.
+  struct View {
+    Lang l;
+    bool own, calibrated;
+    const char* view;
+  };
+  View viewOf() const;
   // One table each (appended to `out` when it has something to show), in the report's order.
   void verificationTable(const SimStats& st, std::vector<CourseTableData>& out) const;
   void segmentsTable(const SimStats& st, std::vector<CourseTableData>& out) const;

@@ -155,7 +155,7 @@ int columnsFor(const Scenario& s, int cols) {
 }  // namespace
 
 PlotSeries::PlotSeries(const Scenario& s, int c)
-    : duration_s(s.duration_s), columns(columnsFor(s, c)), own_view(s.own_angles) {
+    : duration_s(s.duration_s), columns(columnsFor(s, c)), own_view(s.own_angles), rig_(s.setup == SetupKind::rig) {
   const double d = s.duration_s;
   const int cols = columns;
   for (int a = 0; a < 3; ++a) truth_angle.emplace_back(d, cols, a == 2);
@@ -199,7 +199,7 @@ void PlotSeries::addTruth(const TruthSample& t) {
   truth_q[2].add(t.t, t.q.y());
   truth_q[3].add(t.t, t.q.z());
   for (int k = 0; k < 3; ++k) truth_rate[static_cast<size_t>(k)].add(t.t, t.omega_body[k] / kDeg);
-  if (t.joints.size() >= 3) {  // the rig's yaw, roll, pitch
+  if (rig_) {  // the rig's joints: yaw, roll, pitch (pots.png)
     joint_deg_[0] = t.joints[1] / kDeg;
     joint_deg_[1] = t.joints[2] / kDeg;
     joint_angle[0].add(t.t, joint_deg_[0]);

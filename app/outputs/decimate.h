@@ -141,6 +141,7 @@ class PlotSeries {
 
  private:
   size_t segment_ = 0;
+  bool rig_;                  // only the rig has potentiometers (and joints worth plotting against them)
   double joint_deg_[2] = {};  // the last truth's roll and pitch joints
 };
 
