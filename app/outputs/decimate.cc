@@ -227,7 +227,7 @@ void PlotSeries::addImu(const ImuRow& r) {
     raw_max[k] = std::max(raw_max[k], r.raw_g[k]);
     raw_min[3 + k] = std::min(raw_min[3 + k], r.raw_a[k]);
     raw_max[3 + k] = std::max(raw_max[3 + k], r.raw_a[k]);
-    if (gyro_dps_per_lsb == 0 && std::abs(r.raw_g[k]) >= 1000) gyro_dps_per_lsb = r.g_dps[k] / r.raw_g[k];
+    if (gyro_dps_per_lsb == 0 && r.raw_g[k] != 0) gyro_dps_per_lsb = r.g_dps[k] / r.raw_g[k];  // g = raw x sensitivity
     v[k] = r.g_dps[k];
     v[3 + k] = r.a_g[k];
   }
