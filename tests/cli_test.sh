@@ -121,6 +121,17 @@ check "existing --out refused with 2" test $? -eq 2
 check "refusal says --force" grep -q -- '--force' "$tmp/err"
 "$bin" run "$src/scenarios/spin_36dps.yaml" --out "$tmp/spin" --duration 0.1 --force >/dev/null 2>&1
 check "--force replaces" test "$(($(wc -l <"$tmp/spin/truth.csv") - 1))" -eq 100
+check "a run directory holds the marker --force looks for" test -f "$tmp/spin/.imubench-output"
+# --force replaces only what imubench wrote: a folder of the user's, or one holding the current directory, is kept.
+mkdir -p "$tmp/mine/sub"; echo thesis >"$tmp/mine/thesis.txt"; cp "$src/scenarios/spin_36dps.yaml" "$tmp/mine/"
+"$bin" run "$tmp/mine/spin_36dps.yaml" --out "$tmp/mine" --duration 0.1 --force >/dev/null 2>"$tmp/err"
+check "--force on a folder imubench did not write: exit 2" test $? -eq 2
+check "... saying why" grep -q "is not a directory imubench wrote" "$tmp/err"
+check "... and every file of it kept" bash -c "[ -s '$tmp/mine/thesis.txt' ] && [ -d '$tmp/mine/sub' ] && [ -s '$tmp/mine/spin_36dps.yaml' ] && [ ! -e '$tmp/mine/truth.csv' ]"
+(cd "$tmp/spin" && "$bin" run "$src/scenarios/spin_36dps.yaml" --out . --duration 0.1 --force >/dev/null 2>"$tmp/err")
+check "--force --out . from inside a run directory: exit 2" test $? -eq 2
+check "... saying why" grep -q "holds the current directory" "$tmp/err"
+check "... and the run kept" test -s "$tmp/spin/truth.csv"
 
 # Bad scenario: exit 2, file:line and key in one message, no run directory.
 printf 'name: bad\ndescription: d\nduration_s: 2\nsetup: rig\nmotion:\n  - { hold_s: 1, colour: red }\n' >"$tmp/bad.yaml"
@@ -240,7 +251,7 @@ wait $p1; r1=$?; wait $p2; r2=$?
 check "two runs to one --out: one exits 0, the other 2" bash -c "[ '$r1 $r2' = '0 2' ] || [ '$r1 $r2' = '2 0' ]"
 check "... the other names the path" bash -c "cat '$tmp/e1' '$tmp/e2' | grep -q '$tmp/Y: appeared or changed'"
 check "... one complete run is there" test -s "$tmp/Y/metrics.json"
-mkdir -p "$tmp/F"; echo old >"$tmp/F/a"
+"$bin" run "$tmp/tiny.yaml" --out "$tmp/F" --no-video >/dev/null 2>&1; echo old >"$tmp/F/a"
 "$bin" run "$tmp/slow.yaml" --out "$tmp/F" --force --no-video >/dev/null 2>"$tmp/err" &
 pid=$!
 for _ in $(seq 600); do ls -A "$tmp" | grep -q '^\.F\.partial-' && break; sleep 0.05; done

@@ -414,6 +414,9 @@ TEST(RunDir, ForceRemovesOnlyTheDirectoryAcceptedAtStart) {
   const std::string out = scratch("forced");
   std::filesystem::create_directory(out);
   std::ofstream(out + "/old.txt") << "old";
+  EXPECT_THROW(RunDir(out, true), OutputError);  // not imubench's: no marker
+  EXPECT_TRUE(std::filesystem::exists(out + "/old.txt"));
+  std::ofstream(out + "/" + kOutputMarker) << "";
   {
     RunDir dir(out, true);
     std::ofstream(dir.file("new.txt")) << "new";

@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <csignal>
@@ -17,6 +18,9 @@
 namespace fs = std::filesystem;
 
 namespace imubench {
+
+const char kOutputMarker[] = ".imubench-output";
+
 namespace {
 
 volatile std::sig_atomic_t g_signal = 0;
@@ -38,6 +42,15 @@ void removePending() {
 void onSignal(int sig) { g_signal = sig; }
 
 const char kPartial[] = ".partial-";
+
+// Whether `dir` holds the current directory (then replacing it would pull the ground from under the user's shell).
+bool holdsCurrentDirectory(const fs::path& dir) {
+  std::error_code ec;
+  const fs::path here = fs::canonical(fs::current_path(ec), ec), d = fs::canonical(dir, ec);
+  if (ec) return false;
+  const auto mismatch = std::mismatch(d.begin(), d.end(), here.begin(), here.end());
+  return mismatch.first == d.end();
+}
 
 // Removes ".<name>.partial-<pid>[-<n>]" directories in `dir` whose process no longer exists.
 void removeStale(const fs::path& dir) {
@@ -103,6 +116,12 @@ RunDir::RunDir(const std::string& final_path, bool force) {
     if (empty) {
       target_ = Target::Empty;
     } else if (force) {
+      if (!fs::exists(p / kOutputMarker, ec))
+        throw OutputError(final_ + ": exists, is not empty and is not a directory imubench wrote (it has no " +
+                          kOutputMarker + "): --force replaces only imubench's own output; choose another --out or " +
+                          "empty it yourself");
+      if (holdsCurrentDirectory(p))
+        throw OutputError(final_ + ": holds the current directory; --force will not replace it (run from elsewhere)");
       target_ = Target::Replace;
       dev_ = st.st_dev;
       ino_ = st.st_ino;
@@ -125,8 +144,15 @@ RunDir::RunDir(const std::string& final_path, bool force) {
   fs::remove_all(tmp_, ec);
   if (!fs::create_directory(tmp_, ec) || ec)
     throw OutputError(tmp_ + ": cannot create directory: " + (ec ? ec.message() : std::string("already exists")));
-  std::lock_guard<std::mutex> lock(g_mutex);
-  pending().insert(tmp_);
+  {
+    std::lock_guard<std::mutex> lock(g_mutex);
+    pending().insert(tmp_);
+  }
+  try {
+    writeFile(file(kOutputMarker), "imubench output: `--force` may replace this directory as a whole.\n");
+  } catch (const std::exception& e) {
+    throw OutputError(e.what());  // the destructor does not run: the temporary directory goes at exit
+  }
 }
 
 RunDir::~RunDir() {

@@ -4,11 +4,13 @@
 //   - the target did not exist at start: rename with RENAME_NOREPLACE, so a directory that appeared meanwhile (a second
 //     run to the same --out, a user's mkdir) is left untouched and the commit fails with OutputError naming it;
 //   - it was an empty directory at start: a plain rename, which replaces a directory only while it is empty;
-//   - it was non-empty and --force: exchanged atomically (RENAME_EXCHANGE), and the old one removed only if it is the
+//   - it was non-empty and --force: only a directory imubench wrote (it holds the marker file kOutputMarker, which every
+//     RunDir writes) and that does not hold the current directory; exchanged atomically (RENAME_EXCHANGE), and the old one removed only if it is the
 //     very directory (device and inode) accepted at start; otherwise it is swapped back and the commit fails.
 //   Where the file system lacks these flags (EINVAL: NFS), plain renames, which never replace a non-empty directory.
-// Refused at start (OutputError, exit 2): a target that is not a directory, a non-empty one without --force, a symbolic
-// link to nothing. Until commit, leaving by an exception, exit() or a stop signal removes the temporary directory; the
+// Refused at start (OutputError, exit 2): a target that is not a directory, a non-empty one without --force or (with
+// --force) without the marker — a folder of the user's is never replaced, whatever --out names — a symbolic link to
+// nothing. Until commit, leaving by an exception, exit() or a stop signal removes the temporary directory; the
 // temporary directories of processes that no longer exist (killed with SIGKILL) are removed when a run starts beside them.
 #pragma once
 
@@ -23,6 +25,9 @@ namespace imubench {
 struct OutputError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
+
+// The file every output directory holds, so that --force can tell a directory imubench wrote from any other.
+extern const char kOutputMarker[];
 
 class RunDir {
  public:
