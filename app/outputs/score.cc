@@ -8,6 +8,7 @@
 #include <exception>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <sstream>
 #include <thread>
 
@@ -93,6 +94,8 @@ std::vector<ScoreRow> scoreFolder(const ScoreOptions& o, std::vector<EstimatorSp
 int runScore(const ScoreOptions& o) {
   std::vector<EstimatorSpec> specs;
   std::string yaml;
+  std::unique_ptr<RunDir> out;  // refused before the work if it exists and is not empty
+  if (!o.out.empty()) out = std::make_unique<RunDir>(o.out, o.force);
   const std::vector<ScoreRow> rows = scoreFolder(o, &specs, &yaml);
   const size_t n = specs.size();
   const bool heading = parseHeadingAlign(o.heading_align) != HeadingAlign::kNone;
@@ -127,8 +130,8 @@ int runScore(const ScoreOptions& o) {
     md << "\n";
   }
   std::fputs(md.str().c_str(), stdout);
-  if (o.out.empty()) return 0;
-  RunDir dir(o.out, o.force);
+  if (!out) return 0;
+  RunDir& dir = *out;
   {
     std::vector<std::string> cols = {"file", "scored_rows", "truth_nan_rows"};
     for (const auto& s : specs) {
