@@ -1,6 +1,8 @@
 // imubench run: a scenario through the whole pipeline into its run directory, and the summary printed.
 #include <cstdio>
+#include <filesystem>
 #include <memory>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -48,13 +50,24 @@ int cmdRun(const std::string& file, const std::string& out, bool force, bool no_
                  "  imu.csv        %zu lignes (%lld échantillons du gyromètre, %lld de l'accéléromètre lus dans les "
                  "registres)\n"),
               r.imu_rows, r.stats.gyro_samples, r.stats.accel_samples);
-  std::printf(tr(L, "  estimates.csv  %zu rows (%zu estimators; firmware loop %s Hz on %s, calibration done at %s s)\n",
-                 "  estimates.csv  %zu lignes (%zu estimateurs ; boucle du firmware à %s Hz sur %s, étalonnage "
-                 "terminé à %s s)\n"),
-              r.estimate_rows, s.estimators.size(), num(s.loop_hz, 0).c_str(), loopClockName(s.clock),
-              num(r.stats.calibration_end_s, 3).c_str());
-  std::printf("  metrics.json, errors.csv%s%s\n", s.plots ? tr(L, ", plots (PNG)", ", graphiques (PNG)") : "",
-              s.report ? ", report.md" : "");
+  const std::string cal =
+      r.stats.calibration_end_s >= 0
+          ? tr(L, "calibration done at ", "étalonnage terminé à ") + num(r.stats.calibration_end_s, 3) + " s"
+          : tr(L, "calibration not finished: the run ended first", "étalonnage non terminé : la simulation a fini avant");
+  std::printf(tr(L, "  estimates.csv  %zu rows (%zu estimators; firmware loop %s Hz on %s, %s)\n",
+                 "  estimates.csv  %zu lignes (%zu estimateurs ; boucle du firmware à %s Hz sur %s, %s)\n"),
+              r.estimate_rows, s.estimators.size(), num(s.loop_hz, 0).c_str(), loopClockName(s.clock), cal.c_str());
+  // The other files as the directory has them (a plot gnuplot could not draw is not there).
+  std::set<std::string> others;
+  for (const auto& e : std::filesystem::directory_iterator(r.dir)) {
+    const std::string n = e.path().filename().string();
+    if (n[0] != '.' && n != "scenario.yaml" && n != "truth.csv" && n != "imu.csv" && n != "estimates.csv" &&
+        n != "video.mp4")
+      others.insert(n);
+  }
+  std::string list;
+  for (const auto& n : others) list += (list.empty() ? "" : ", ") + n;
+  std::printf("  %s\n", list.c_str());
   if (r.video_frames)
     std::printf(tr(L, "  video.mp4      %lld frames %dx%d at %d fps (rendered at %s fps)\n",
                    "  video.mp4      %lld images %dx%d à %d images/s (rendu à %s images/s)\n"),
@@ -86,7 +99,7 @@ Verb addRunVerb(CLI::App& app) {
   run->add_option("--seed", a->seed, "Override the scenario's seed (same as --set seed=N)");
   run->add_option("--duration", a->duration, "Override duration_s (same as --set duration_s=S)");
   run->add_option("--set", a->sets, "Override a scenario key: key.path=value (list items by index: motion.1.for_s=3)");
-  run->add_option("--estimators", a->estimators, "Comma-separated estimators to run (default: the scenario's)");
+  run->add_option("--estimators", a->estimators, "Comma-separated estimators to run (default: the scenario's)")->check(estimatorList());
   run->add_flag("--force", a->force, "Replace an existing non-empty run directory");
   run->add_flag("--no-video", a->no_video, "Skip the video (no GL context is made)");
   run->add_option("--lang", a->lang, "en or fr: the report, HUD, plots and summary (same as --set outputs.lang=...; default "
