@@ -147,5 +147,13 @@ scenario "$good"; case_ "--seed not an integer" "--set seed=1.5: key 'seed': exp
 scenario "$good"; case_ "number with trailing text" "--set duration_s=1s: key 'duration_s': expected a number, got '1s'" -- run --duration 1s
 scenario "$good"; case_ "number beyond the double range" "--set duration_s=1e999: key 'duration_s': value 1e999 is out of range" -- run --duration 1e999
 
+scenario "$good"; case_ "a key given twice on the command line" "--set seed=3: key 'seed' is also given by --set seed=4" -- run --set seed=4 --seed 3
+scenario "$good"; case_ "--duration and --set duration_s" "key 'duration_s' is also given by --set duration_s=3" -- run --set duration_s=3 --duration 2
+scenario "$good"; case_ "--set of an estimator --estimators leaves out" "--set estimators.kalman.q_angle=0.01: estimator 'kalman' is not among --estimators madgwick" -- run --estimators madgwick --set estimators.kalman.q_angle=0.01
+scenario "$good"; case_ "an empty --estimators" "--estimators: an empty list of estimators" -- run --estimators ''
+scenario "$good"; case_ "sweep over the seed" "--param seed=1:3:3: the seeds are --seeds N" -- "$bin" sweep "$tmp/s.yaml" --param seed=1:3:3 --out "$tmp/out"
+scenario "$good"; case_ "a sweep's typo blames the parameter's key" "key 'estimators.complementary.cutof_hz': unknown key; did you mean 'cutoff_hz'?" -- "$bin" sweep "$tmp/s.yaml" --param estimators.complementary.cutof_hz=0.1:1:2 --out "$tmp/out"
+scenario "$good"; case_ "an unknown key without a suggestion" "key 'outputs.zzzz': unknown key (expected one of:" -- run --set outputs.zzzz=3
+
 echo "bad input: $passes passed, $fails failed"
 test $fails -eq 0

@@ -18,6 +18,16 @@ CLI::Validator finiteNumber() {
       "NUMBER");
 }
 
+CLI::Validator estimatorList() {
+  return CLI::Validator(
+      [](std::string& v) {
+        return v.find_first_not_of(" \t,") == std::string::npos
+                   ? std::string("an empty list of estimators (expected names separated by commas; ./imubench list)")
+                   : std::string();
+      },
+      "LIST");
+}
+
 namespace {
 
 struct BenchArgs {

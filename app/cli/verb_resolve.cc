@@ -24,7 +24,7 @@ Verb addResolveVerb(CLI::App& app) {
   CLI::App* resolve = app.add_subcommand("resolve", "Check a scenario and print it resolved (every default filled in), as a run's scenario.yaml");
   resolve->add_option("scenario", a->file, "Scenario file")->required();
   resolve->add_option("--set", a->sets, "As run's --set");
-  resolve->add_option("--estimators", a->estimators, "As run's --estimators");
+  resolve->add_option("--estimators", a->estimators, "As run's --estimators")->check(estimatorList());
   return {resolve, [a] {
             std::fputs(toYaml(loadScenario(a->file, a->sets, a->estimators)).c_str(), stdout);
             return 0;

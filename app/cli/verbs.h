@@ -28,5 +28,7 @@ Verb addListVerb(CLI::App& app);
 
 // An option's check: a finite number (parseNumber's rules), named NUMBER in --help.
 CLI::Validator finiteNumber();
+// --estimators' check: at least one name (an empty list is an error, not "every estimator").
+CLI::Validator estimatorList();
 
 }  // namespace imubench

@@ -1,5 +1,6 @@
 // --set and --estimators: edits of a scenario's YAML tree before it is checked, so that their values go through the same
 // tables and messages as the file's (a message names the --set that gave the value).
+#include <algorithm>
 #include <set>
 
 #include "app/config/scenario_parse.h"
@@ -59,6 +60,33 @@ void applySet(YAML::Node root, const std::string& arg, Ctx& c) {
   c.sets.push_back({path, "--set " + arg, true});
 }
 
+// The command line gives each key once (--seed N and --duration S are --set seed=N, --set duration_s=S), and a --set of
+// an estimator's parameter names one that --estimators keeps: otherwise one value would be dropped without a word.
+void checkCommandLine(const Ctx& c) {
+  std::vector<const Ctx::Override*> seen;
+  const Ctx::Override* selection = nullptr;
+  for (const auto& s : c.sets) {
+    if (!s.own_values) {
+      selection = &s;
+      continue;
+    }
+    for (const Ctx::Override* o : seen)
+      if (o->path == s.path)
+        throw ScenarioError(s.label + ": key '" + s.path + "' is also given by " + o->label +
+                            " (--seed and --duration are --set seed=, --set duration_s=): give it once");
+    seen.push_back(&s);
+    const std::string prefix = "estimators.";
+    if (selection && s.path.rfind(prefix, 0) == 0) {
+      const std::string name = s.path.substr(prefix.size(), s.path.find('.', prefix.size()) - prefix.size());
+      std::string list = "," + selection->label.substr(selection->label.find(' ') + 1) + ",";
+      list.erase(std::remove_if(list.begin(), list.end(), [](char ch) { return ch == ' ' || ch == '\t'; }), list.end());
+      if (list.find("," + name + ",") == std::string::npos)
+        throw ScenarioError(s.label + ": estimator '" + name + "' is not among " + selection->label +
+                            " (add it there, or leave this --set out)");
+    }
+  }
+}
+
 // "estimators: [a, b]" is short for "estimators: { a: {}, b: {} }", and no estimators key for every estimator of the
 // catalogue: a --set of one parameter or an --estimators selection needs the long form, which keeps the others.
 void estimatorsAsMap(YAML::Node root) {
@@ -87,7 +115,7 @@ void selectEstimators(YAML::Node root, const std::string& list, Ctx& c) {
     std::string name = list.substr(from, comma == std::string::npos ? std::string::npos : comma - from);
     const auto a = name.find_first_not_of(" \t"), b = name.find_last_not_of(" \t");
     name = a == std::string::npos ? "" : name.substr(a, b - a + 1);
-    if (name.empty()) throw ScenarioError(label + ": an empty estimator name (expected names separated by commas)");
+    if (name.empty() || list.find_first_not_of(" \t,") == std::string::npos) throw ScenarioError(label + ": an empty estimator name (expected names separated by commas)");
     if (!seen.insert(name).second) throw ScenarioError(label + ": estimator '" + name + "' listed twice");
     YAML::Node params;
     if (old.IsMap())

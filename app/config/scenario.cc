@@ -129,6 +129,7 @@ Scenario parse(const std::string& text, const std::string& source, const std::ve
     if (arg.rfind("estimators.", 0) == 0) estimatorsAsMap(root);
     applySet(root, arg, c);
   }
+  checkCommandLine(c);
   Scenario s;
   s.source = source;
   parseRoot(c, root, s);

@@ -27,5 +27,7 @@ const std::vector<Field<HandMotionSpec>>& handRows();
 void applySet(YAML::Node root, const std::string& arg, Ctx& c);
 void estimatorsAsMap(YAML::Node root);
 void selectEstimators(YAML::Node root, const std::string& list, Ctx& c);
+// Refuses a key given twice on the command line, and a --set of an estimator --estimators leaves out.
+void checkCommandLine(const Ctx& c);
 
 }  // namespace imubench

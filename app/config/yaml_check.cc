@@ -20,11 +20,15 @@ std::string joinPath(const std::string& parent, const std::string& key) {
 
 [[noreturn]] void fail(const Ctx& c, const YAML::Node& at, const std::string& path, const std::string& msg) {
   // The value a --set gave, or a key on its way there that the --set created (a node not from the file has no mark).
+  // The most specific one blames: --set estimators.a.b=... before the --estimators that made estimators.a.
   const bool created = at.Mark().line < 0;
+  const Ctx::Override* blame = nullptr;
   for (const auto& s : c.sets)
-    if (((path == s.path || path.rfind(s.path + ".", 0) == 0) && (s.own_values || created)) ||
-        (s.path.rfind(path + ".", 0) == 0 && created))
-      throw ScenarioError(s.label + ": key '" + path + "': " + msg);
+    if ((((path == s.path || path.rfind(s.path + ".", 0) == 0) && (s.own_values || created)) ||
+         (s.path.rfind(path + ".", 0) == 0 && created)) &&
+        (!blame || s.path.size() > blame->path.size()))
+      blame = &s;
+  if (blame) throw ScenarioError(blame->label + ": key '" + path + "': " + msg);
   std::ostringstream os;
   os << c.file;
   const YAML::Mark mark = at.Mark();
@@ -81,8 +85,10 @@ void checkKeys(const Ctx& c, const YAML::Node& map, const std::string& path, con
   for (auto it = map.begin(); it != map.end(); ++it) {
     const std::string key = it->first.Scalar();
     const std::string kp = joinPath(path, key);
-    if (std::find(allowed.begin(), allowed.end(), key) == allowed.end())
-      fail(c, it->first, kp, "unknown key; " + suggestion(key, allowed) + "(expected one of: " + joinNames(allowed) + ")");
+    if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
+      const std::string hint = suggestion(key, allowed);
+      fail(c, it->first, kp, "unknown key" + (hint.empty() ? " " : "; " + hint) + "(expected one of: " + joinNames(allowed) + ")");
+    }
     if (!seen.insert(key).second) fail(c, it->first, kp, "duplicate key");
   }
 }

@@ -93,6 +93,11 @@ SweepGrid parseSweepGrid(const SweepOptions& o) {
   if (n * o.seeds > 1000000)
     throw ScenarioError("--param " + o.param + " --seeds " + std::to_string(o.seeds) + ": " + std::to_string(n * o.seeds) +
                         " runs; a sweep is at most 1,000,000 runs");
+  if (g.key == "seed")
+    throw ScenarioError("--param " + o.param + ": the seeds are --seeds N (every value runs on seeds 1..N); a --param " +
+                        "sweeps another key");
+  if (g.key == "outputs.video" || g.key.rfind("outputs.video.", 0) == 0)
+    throw ScenarioError("--param " + o.param + ": a sweep's runs make no video");
   // The metric belongs to the estimator the parameter tunes (estimators.NAME.KEY), else to every estimator's first.
   if (g.key.rfind("estimators.", 0) == 0) g.estimator = g.key.substr(11, g.key.find('.', 11) - 11);
   // Only the tuned estimator runs (with the file's parameters), when the parameter is a known estimator's.
