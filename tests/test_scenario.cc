@@ -273,6 +273,28 @@ TEST(Csv, FixedPointFieldsAreWithinHalfALastDigitOfTheValue) {
   std::filesystem::remove(path);
 }
 
+TEST(Csv, AnglesAreWrittenInTheConventionsHalfOpenRange) {
+  // README "Conventions": yaw and pitch in (-180, 180]. atan2 gives -pi for a yaw of exactly a half turn (spin_36dps
+  // ends there), and a value a hair above -180 rounds to -180 at the column's precision: both are +180.
+  const std::string path = (std::filesystem::temp_directory_path() / "imubench-csv-angle.csv").string();
+  {
+    CsvWriter w(path, {"a_deg"});
+    for (const auto& [v, d] : std::vector<std::pair<double, int>>{
+             {-180.0, 6}, {-179.9999997, 6}, {-179.9994, 3}, {-179.99949, 4}, {180.0, 4}, {179.99996, 4}, {-90.0, 2}}) {
+      w.angle(v, d);
+      w.endRow();
+    }
+    w.close();
+  }
+  std::ifstream in(path);
+  std::string line;
+  std::vector<std::string> got;
+  while (std::getline(in, line)) got.push_back(line);
+  EXPECT_EQ(got, (std::vector<std::string>{"a_deg", "180.000000", "180.000000", "-179.999", "-179.9995", "180.0000",
+                                           "180.0000", "-90.00"}));
+  std::filesystem::remove(path);
+}
+
 TEST(Scenario, AMoveOrSineFasterThanTheServosFollowIsRefusedAtItsKey) {
   // Minimum jerk peaks at 15/8 of the mean speed: 3600 deg in 0.1 s is 67500 deg/s, above the 10000 deg/s rate limit.
   const std::string head = "name: t\ndescription: d\nduration_s: 3\nsetup: rig\nmotion:\n  - { hold_s: 1 }\n";

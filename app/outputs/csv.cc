@@ -125,6 +125,12 @@ void CsvWriter::append(const char* s, size_t n) {
   len_ += n;
 }
 
+void CsvWriter::angle(double deg, int decimals) {
+  const double scale = std::pow(10.0, decimals);
+  if (std::isfinite(deg) && std::nearbyint(deg * scale) <= -180.0 * scale) deg += 360.0;
+  field(deg, decimals);
+}
+
 void CsvWriter::field(long long v) {
   sep();
   char tmp[24];

@@ -22,6 +22,9 @@ class CsvWriter {
   // Appends one field to the current row; `decimals` digits after the point.
   void field(double v, int decimals);
   void field(long long v);
+  // An angle of the convention's (-180, 180] [deg]: a value that would print as -180 (-179.9999997 at 6 decimals, an
+  // atan2 of -pi) is written as +180.
+  void angle(double deg, int decimals);
   void empty();   // an empty field (a value the setup does not have)
   void endRow();  // checks that the row has one field per column
   void close();   // flushes; throws on any write error

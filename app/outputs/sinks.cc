@@ -26,8 +26,8 @@ void TruthCsv::add(const TruthSample& t) {
   csv_.field(t.q.y(), 9);
   csv_.field(t.q.z(), 9);
   csv_.field(e.roll * r2d, 6);
-  csv_.field(e.pitch * r2d, 6);
-  csv_.field(e.yaw * r2d, 6);
+  csv_.angle(e.pitch * r2d, 6);
+  csv_.angle(e.yaw * r2d, 6);
   for (int k = 0; k < 3; ++k) csv_.field(t.omega_body[k] * r2d, 6);
   for (int k = 0; k < 3; ++k) csv_.field(t.f_body[k] / g, 7);
   for (int k = 0; k < 3; ++k) csv_.field(t.pos[k], 7);
@@ -106,8 +106,8 @@ void writeEstimateRow(CsvWriter& csv, const EstimateRow& row) {
     csv.field(q.y(), 7);
     csv.field(q.z(), 7);
     csv.field(e.roll / kDeg, 4);
-    csv.field(e.pitch / kDeg, 4);
-    csv.field(e.yaw / kDeg, 4);
+    csv.angle(e.pitch / kDeg, 4);
+    csv.angle(e.yaw / kDeg, 4);
   }
   for (size_t k = 0; k < row.q.size(); ++k) {
     if (k >= row.own.size()) {  // not known (pil, replay)
@@ -149,7 +149,7 @@ void ErrorsCsv::add(const EstimateRow& r) {
   csv_.field(r.t, 6);
   for (const AttitudeError& e : row_errors_) {
     csv_.field(e.tilt, 4);
-    csv_.field(e.heading, 4);
+    csv_.angle(e.heading, 4);
   }
   csv_.endRow();
 }
