@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <iterator>
 #include <stdexcept>
 #include <utility>
 
@@ -10,25 +11,33 @@
 
 namespace imubench {
 
+namespace {
+
+// The driver setting each writable CTRL register of firmware.registers sets (estimators/lsm6ds3_driver.h).
+struct DriverReg {
+  const char* name;
+  uint8_t Lsm6ds3Settings::*member;
+};
+constexpr DriverReg kDriverRegs[] = {
+    {"CTRL1_XL", &Lsm6ds3Settings::ctrl1_xl}, {"CTRL2_G", &Lsm6ds3Settings::ctrl2_g},
+    {"CTRL3_C", &Lsm6ds3Settings::ctrl3_c},   {"CTRL4_C", &Lsm6ds3Settings::ctrl4_c},
+    {"CTRL5_C", &Lsm6ds3Settings::ctrl5_c},   {"CTRL6_C", &Lsm6ds3Settings::ctrl6_c},
+    {"CTRL7_G", &Lsm6ds3Settings::ctrl7_g},   {"CTRL8_XL", &Lsm6ds3Settings::ctrl8_xl},
+    {"CTRL9_XL", &Lsm6ds3Settings::ctrl9_xl}, {"CTRL10_C", &Lsm6ds3Settings::ctrl10_c},
+    {"ORIENT_CFG_G", &Lsm6ds3Settings::orient_cfg_g},
+};
+
+}  // namespace
+
 Lsm6ds3Settings firmwareSettings(const Scenario& s) {
   Lsm6ds3Settings f = lsm6ds3DefaultSettings;
   f.address = static_cast<uint8_t>(s.firmware_address);
   f.gyroSensitivityMdpsLsb = static_cast<float>(s.gyro_sensitivity_mdps_lsb);  // 0: the datasheet's for FS_G
   for (const auto& kv : s.registers) {
-    const uint8_t v = static_cast<uint8_t>(kv.second);
-    const std::string& n = kv.first;
-    if (n == "CTRL1_XL") f.ctrl1_xl = v;
-    else if (n == "CTRL2_G") f.ctrl2_g = v;
-    else if (n == "CTRL3_C") f.ctrl3_c = v;
-    else if (n == "CTRL4_C") f.ctrl4_c = v;
-    else if (n == "CTRL5_C") f.ctrl5_c = v;
-    else if (n == "CTRL6_C") f.ctrl6_c = v;
-    else if (n == "CTRL7_G") f.ctrl7_g = v;
-    else if (n == "CTRL8_XL") f.ctrl8_xl = v;
-    else if (n == "CTRL9_XL") f.ctrl9_xl = v;
-    else if (n == "CTRL10_C") f.ctrl10_c = v;
-    else if (n == "ORIENT_CFG_G") f.orient_cfg_g = v;
-    else throw std::logic_error("firmware register " + n + " has no driver setting");
+    const DriverReg* r = std::find_if(std::begin(kDriverRegs), std::end(kDriverRegs),
+                                      [&](const DriverReg& d) { return kv.first == d.name; });
+    if (r == std::end(kDriverRegs)) throw std::logic_error("firmware register " + kv.first + " has no driver setting");
+    f.*(r->member) = static_cast<uint8_t>(kv.second);
   }
   return f;
 }
