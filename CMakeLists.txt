@@ -125,6 +125,9 @@ add_library(imubench_app STATIC
   app/outputs/gnuplot.cc
   app/outputs/report.cc
   app/outputs/course_tables.cc
+  app/outputs/course_tables_motion.cc
+  app/outputs/course_tables_firmware.cc
+  app/outputs/course_tables_render.cc
   app/outputs/report_html.cc
   app/outputs/batch.cc
   app/outputs/simreal.cc

@@ -48,6 +48,8 @@ struct CourseTableRow {
 const std::vector<CourseTableRow>& courseVerificationRows();
 // The accelerometer's expected reading for a true roll and pitch (course convention): g (-cos r sin p, sin r, cos r cos p).
 void expectedAccel(double roll_deg, double pitch_deg, double out_g[3]);
+// accel_tilt's choice (1, 2, 3) as the course names it, with its section, in the language.
+std::string accelTiltChoiceName(Lang l, int choice);
 
 class CourseTables {
  public:
@@ -66,7 +68,8 @@ class CourseTables {
     const char* view;
   };
   View viewOf() const;
-  // One table each (appended to `out` when it has something to show), in the report's order.
+  // One table each (appended to `out` when it has something to show), in the report's order: the motion's in
+  // course_tables_motion.cc, the firmware's and the rig's in course_tables_firmware.cc.
   void verificationTable(const SimStats& st, std::vector<CourseTableData>& out) const;
   void segmentsTable(const SimStats& st, std::vector<CourseTableData>& out) const;
   void calibrationTable(const SimStats& st, std::vector<CourseTableData>& out) const;
@@ -74,6 +77,13 @@ class CourseTables {
   void loopRateTables(const SimStats& st, std::vector<CourseTableData>& out) const;
   void potentiometerTable(const SimStats& st, std::vector<CourseTableData>& out) const;
   void ownAnglesTable(const SimStats& st, std::vector<CourseTableData>& out) const;
+  // The verification table's pieces (course_tables_motion.cc): the holds' means, one row, the note.
+  struct Hold;
+  struct ErrorSums;
+  std::vector<Hold> holds(int& skipped) const;
+  std::vector<TableCell> verificationRow(const std::string& label, double roll, double pitch, const Hold* h,
+                                         ErrorSums& sums) const;
+  std::string verificationNote(const std::vector<Hold>& holds, int skipped) const;
   struct Window {  // a hold of at least 2 s: its last second
     double t0, t1;
     double acc[3] = {}, cal_acc[3] = {}, angles[4] = {};  // angles: measured roll, pitch; true roll, pitch
@@ -110,7 +120,7 @@ class CourseTables {
   std::vector<long long> singular_;
 };
 
-// A table as GitHub Markdown: "### title", the table, the note.
+// Rendering (course_tables_render.cc). A table as GitHub Markdown: "### title", the table, the note.
 std::string tableMarkdown(const CourseTableData& t, Lang lang);
 // tables.xlsx: one sheet per table (numbers as numbers). Throws std::runtime_error naming the file on failure.
 void writeTablesXlsx(const std::string& path, const std::vector<CourseTableData>& tables);
