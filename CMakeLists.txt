@@ -129,6 +129,7 @@ add_library(imubench_app STATIC
   app/outputs/course_tables_firmware.cc
   app/outputs/course_tables_render.cc
   app/outputs/report_html.cc
+  app/outputs/markdown_html.cc
   app/outputs/batch.cc
   app/outputs/simreal.cc
   app/outputs/simreal_scoring.cc

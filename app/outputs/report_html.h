@@ -16,6 +16,7 @@
 
 #include "app/config/scenario.h"
 #include "app/outputs/decimate.h"
+#include "app/outputs/markdown_html.h"  // markdownToHtml: the pages' Markdown
 #include "app/outputs/metrics.h"
 #include "app/outputs/report.h"
 #include "app/pipeline/simulate.h"
@@ -36,11 +37,6 @@ struct ReportHtmlInputs {
 // The page; false with `error` set when dygraphs is not installed (the run then has no report.html and a warning).
 bool reportHtml(const Scenario& s, const PlotSeries& series, const ReportHtmlInputs& in, std::string& html,
                 std::string& error);
-
-// Markdown as report.md writes it (headings, paragraphs, lists, tables, code blocks, `code`, **bold**, links; images are
-// left out: the page draws its own plots) as HTML. Any Markdown table a section adds to report.md (the course's
-// tables) comes out as an HTML table with no change here.
-std::string markdownToHtml(const std::string& md);
 
 // index.html for a batch (report-all, sweep): a title, a paragraph, the summary table (Markdown) and a link per run.
 std::string indexHtml(Lang lang, const std::string& title, const std::string& intro_md, const std::string& table_md,

@@ -1,0 +1,103 @@
+// report.html's fixed parts, kept apart from the code that writes the page: the page's style sheet (also index.html's)
+// and its script (RUN, the run's data, is defined before it). Raw strings, so the CSS and JS read as they are and the
+// page's bytes are exactly these; no build step, and the compiler tracks the dependency like any header.
+#pragma once
+
+namespace imubench {
+namespace report_page {
+
+inline constexpr const char* kStyle = R"CSS(
+body{font:15px/1.45 "DejaVu Sans",Arial,sans-serif;margin:0 auto;max-width:1500px;padding:0 18px 40px;color:#222}
+h1{font-size:1.6em;margin:.6em 0 .2em}h2{font-size:1.25em;border-bottom:1px solid #ccc;margin-top:1.6em}
+table{border-collapse:collapse;margin:.6em 0;font-size:.92em}th,td{border:1px solid #bbb;padding:3px 8px;text-align:right}
+th:first-child,td:first-child{text-align:left}tr:nth-child(even){background:#f5f5f5}
+pre{background:#f6f6f6;padding:8px 10px;overflow:auto;font-size:.88em}code{background:#f0f0f0;padding:0 3px}
+#top{display:flex;gap:18px;align-items:flex-start;flex-wrap:wrap}#top video{max-width:640px;width:100%;background:#000}
+#toggles{columns:2;font-size:.92em;min-width:260px}#toggles label{display:block;white-space:nowrap}
+.sw{display:inline-block;width:22px;height:0;border-top:3px solid;vertical-align:middle;margin:0 5px}
+.chart{display:flex;gap:8px;margin:6px 0 16px}.plot{position:relative;flex:1 1 auto;height:260px;min-width:0}
+.legend{width:230px;flex:none;font-size:.8em}.legend .dygraph-legend-line{border-bottom-width:3px}
+.cursor{position:absolute;top:0;bottom:22px;width:0;border-left:1.5px solid #c00;pointer-events:none;display:none}
+.help{color:#555;font-size:.9em}#selftest{white-space:pre;font:12px monospace}
+)CSS";
+
+// The page's script: RUN (the data) is defined before it.
+inline constexpr const char* kScript = R"JS(
+(function(){
+var errors=[];
+window.addEventListener('error',function(e){errors.push(String(e.message||e));});
+var origError=console.error;console.error=function(){errors.push(Array.prototype.join.call(arguments,' '));origError.apply(console,arguments);};
+var t0=performance.now(),firstDraw=null;
+var video=document.getElementById('video');
+var N=RUN.charts.length,graphs=new Array(N),cursors=new Array(N),syncing=false,cursorT=null,win=[0,RUN.duration];
+var estOn=RUN.est.map(function(){return true;});
+function rows(ch){var n=RUN.t.length,out=new Array(n);for(var i=0;i<n;i++){var r=[RUN.t[i]];for(var j=0;j<ch.series.length;j++)r.push(ch.series[j].v[i]);out[i]=r;}return out;}
+function placeCursor(k){var g=graphs[k],c=cursors[k];if(!g)return;if(cursorT===null){c.style.display='none';return;}
+var a=g.getArea(),x=g.toDomXCoord(cursorT);if(x<a.x||x>a.x+a.w){c.style.display='none';return;}c.style.left=x+'px';c.style.display='block';}
+function placeCursors(){for(var k=0;k<N;k++)placeCursor(k);}
+// Every plot shows the same time window: a zoom or pan of one moves the others.
+function sync(src){if(syncing)return;syncing=true;win=src.xAxisRange();
+for(var k=0;k<N;k++){var g=graphs[k];if(!g||g===src)continue;var o=g.xAxisRange();if(o[0]!==win[0]||o[1]!==win[1])g.updateOptions({dateWindow:win});}
+syncing=false;placeCursors();}
+// A plot is made when it comes into view (the first ones at once): the page is usable before the last is drawn.
+function build(k){if(graphs[k])return;var ch=RUN.charts[k];
+  var box=document.getElementById('c'+k),leg=document.getElementById('l'+k);
+  var series={},colors=[],labels=['t'],vis=[];
+  ch.series.forEach(function(s){labels.push(s.label);colors.push(s.colour);vis.push(s.est<0||estOn[s.est]);
+    series[s.label]={strokePattern:s.dash.length?s.dash:null,strokeWidth:s.width};});
+  syncing=true;
+  var g=new Dygraph(box,rows(ch),{labels:labels,colors:colors,series:series,visibility:vis,connectSeparatedPoints:true,
+    logscale:!!ch.log,title:ch.title,ylabel:ch.ylabel,xlabel:RUN.xlabel,legend:'always',labelsDiv:leg,labelsSeparateLines:true,
+    dateWindow:win,digitsAfterDecimal:4,animatedZooms:false,axes:{y:{axisLabelWidth:60}},
+    clickCallback:function(e,x){cursorT=x;if(video){video.currentTime=Math.max(0,Math.min(x,video.duration||x));}placeCursors();},
+    drawCallback:function(gr,initial){if(!initial)sync(gr);}});
+  syncing=false;
+  graphs[k]=g;var c=document.createElement('div');c.className='cursor';box.appendChild(c);cursors[k]=c;placeCursor(k);
+  if(firstDraw===null)firstDraw=performance.now();}
+function buildAll(){for(var k=0;k<N;k++)build(k);}
+for(var k=0;k<Math.min(3,N);k++)build(k);
+if('IntersectionObserver' in window){var io=new IntersectionObserver(function(es){es.forEach(function(e){
+  if(e.isIntersecting){build(+e.target.id.slice(1));io.unobserve(e.target);}});},{rootMargin:'400px'});
+  for(var k=3;k<N;k++)io.observe(document.getElementById('c'+k));}
+else buildAll();
+// One checkbox per estimator: its curves in every plot.
+function setEstimator(k,on){estOn[k]=on;RUN.charts.forEach(function(ch,c){if(!graphs[c])return;
+  ch.series.forEach(function(s,j){if(s.est===k)graphs[c].setVisibility(j,on);});});}
+RUN.est.forEach(function(e,k){var cb=document.getElementById('e'+k);cb.addEventListener('change',function(){setEstimator(k,cb.checked);});});
+if(video){
+  var follow=function(){cursorT=video.currentTime;placeCursors();if(!video.paused&&!video.ended)requestAnimationFrame(follow);};
+  video.addEventListener('play',function(){requestAnimationFrame(follow);});
+  video.addEventListener('timeupdate',follow);video.addEventListener('seeked',follow);
+}
+window.imubench={graphs:graphs,setEstimator:setEstimator,errors:errors,buildAll:buildAll};
+if(location.hash!=='#selftest')return;
+// The self-test (headless Chromium): its verdict in #selftest.
+var firstMs=firstDraw,t1=performance.now();buildAll();var allMs=performance.now()-t1;
+function ink(g){var cv=g.hidden_||g.graphDiv.querySelector('canvas');var w=cv.width,h=cv.height;
+  var c2=document.createElement('canvas');c2.width=w;c2.height=h;var x=c2.getContext('2d',{willReadFrequently:true});x.drawImage(cv,0,0);
+  var d=x.getImageData(0,0,w,h).data,n=0,hash=0;
+  for(var i=0;i<d.length;i+=4){if(d[i+3]>0&&(d[i]<250||d[i+1]<250||d[i+2]<250))n++;hash=(hash*31+d[i]+7*d[i+1]+13*d[i+2]+d[i+3])|0;}
+  return {w:w,h:h,n:n,hash:hash};}
+var out=[],bad=0;function check(ok,msg){out.push((ok?'ok   ':'FAIL ')+msg);if(!ok)bad++;}
+var dpr=window.devicePixelRatio||1;
+graphs.forEach(function(g,k){var p=ink(g),box=document.getElementById('c'+k);
+  var ew=Math.round(box.clientWidth*dpr),eh=Math.round(box.clientHeight*dpr);
+  check(p.w===ew&&p.h===eh&&p.w>100&&p.h>100,'plot '+k+' ('+RUN.charts[k].title+'): canvas '+p.w+'x'+p.h+', box '+ew+'x'+eh);
+  check(p.n>0.01*p.w*p.h,'plot '+k+': '+p.n+' inked pixels of '+(p.w*p.h));});
+check(graphs.length===N&&N>=9,N+' plots');
+if(RUN.est.length>0){var before=ink(graphs[0]).hash;setEstimator(0,false);var hidden=ink(graphs[0]).hash;setEstimator(0,true);
+  var again=ink(graphs[0]).hash;check(before!==hidden,'hiding '+RUN.est[0].name+' changes plot 0');check(again===before,'showing it again restores plot 0');}
+else check(false,'no estimator to toggle');
+out.push('first_draw_ms '+Math.round(firstMs)+' (from navigation start; the first plot in '+Math.round(firstMs-t0)+' ms of script, all '+N+' plots '+Math.round(allMs+firstMs-t0)+' ms)');
+function finish(){check(errors.length===0,'no script error'+(errors.length?': '+errors.join(' | '):''));
+  var el=document.getElementById('selftest');el.textContent='SELFTEST '+(bad?'FAIL':'PASS')+'\n'+out.join('\n');document.title='SELFTEST '+(bad?'FAIL':'PASS');}
+if(!RUN.video){out.push('no video in this run');finish();return;}
+var done=false;function vcheck(){if(done)return;done=true;
+  check(isFinite(video.duration)&&Math.abs(video.duration-RUN.duration)<=1/RUN.fps+0.001,'video duration '+video.duration+' s, the run '+RUN.duration+' s');finish();}
+if(video.readyState>=1)vcheck();else{video.addEventListener('loadedmetadata',vcheck);video.addEventListener('error',function(){if(done)return;check(false,'video error '+(video.error&&video.error.code));done=true;finish();});
+  setTimeout(function(){if(!done){check(false,'video metadata not loaded in 8 s');done=true;finish();}},8000);}
+})();
+)JS";
+
+}  // namespace report_page
+}  // namespace imubench
