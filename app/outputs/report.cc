@@ -9,44 +9,12 @@
 
 namespace imubench {
 
-std::string metricsJson(const Scenario& s, const std::vector<EstimatorMetrics>& m,
-                        const std::vector<std::string>& warnings) {
-  nlohmann::ordered_json j;
-  j["scenario"] = s.name;
-  j["seed"] = s.seed;
-  j["duration_s"] = s.duration_s;
-  j["estimators"] = nlohmann::ordered_json::object();
-  // A figure of nothing (no estimate, or a bus that returned garbage) is null, never a number.
-  auto r = [](double v) -> nlohmann::ordered_json {
-    if (!std::isfinite(v)) return nullptr;
-    return std::round(v * 1e6) / 1e6;
-  };
-  for (const auto& e : m) {
-    nlohmann::ordered_json o;
-    o["tilt_rms_deg"] = r(e.tilt_rms_deg);
-    o["tilt_max_deg"] = r(e.tilt_max_deg);
-    o["total_rms_deg"] = r(e.total_rms_deg);
-    o["heading_rms_deg"] = r(e.heading_rms_deg);
-    o["roll_rms_deg"] = r(e.roll_rms_deg);
-    o["pitch_rms_deg"] = r(e.pitch_rms_deg);
-    o["yaw_rms_deg"] = r(e.yaw_rms_deg);
-    o["final_tilt_deg"] = r(e.final_tilt_deg);
-    o["nan_count"] = e.nan_count;
-    o["converge_s"] = r(e.converge_s);
-    o["samples"] = e.samples;
-    o["pitch_yaw_undefined_samples"] = e.euler_singular_samples;  // true roll within 5 deg of +-90: not in pitch/yaw RMS
-    if (!e.scored()) o["not_scored"] = e.unscored;
-    j["estimators"][e.name] = o;
-  }
-  j["warnings"] = warnings;
-  return j.dump(2) + "\n";
-}
+namespace {
 
-std::string reportMarkdown(const Scenario& s, const SimStats& st, const std::vector<EstimatorMetrics>& m,
-                           const ReportExtras& x) {
+// The title, the run's summary line, the angles' view, the links to the video and the spreadsheet.
+void summarySection(std::ostringstream& r, const Scenario& s, const SimStats& st, const ReportExtras& x) {
   const Lang l = s.lang;
   auto n = [&](double v, int d) { return number(l, v, d); };
-  std::ostringstream r;
   r << "# " << s.name << "\n\n" << s.description << "\n\n";
   r << tr(l, "Setup `", "Montage `") << setupName(s.setup) << "`"
     << (s.setup == SetupKind::wedge ? " (" + std::to_string(s.wedge_deg) + "°)" : std::string()) << ", " << n(s.duration_s, 1)
@@ -79,10 +47,20 @@ std::string reportMarkdown(const Scenario& s, const SimStats& st, const std::vec
   r << tr(l, "Spreadsheet: [tables.xlsx](tables.xlsx) (the course tables below).\n\n",
           "Tableur : [tables.xlsx](tables.xlsx) (les tableaux du cours ci-dessous).\n\n");
   if (st.bursts_without_increment > 0) r << "**" << st.warnings.front() << ".**\n\n";
+}
+
+// The chip's configuration and this device's error draw.
+void chipSections(std::ostringstream& r, const Scenario& s, const SimStats& st) {
+  const Lang l = s.lang;
   r << tr(l, "## Chip configuration (decoded from the registers the firmware wrote)\n\n",
           "## Configuration de la puce (décodée des registres écrits par le firmware)\n\n")
     << "```\n" << st.chip_config << "```\n\n";
   r << tr(l, "## This device's error draw\n\n", "## Les erreurs tirées pour ce composant\n\n") << "```\n" << st.chip_draw << "```\n\n";
+}
+
+void calibrationSection(std::ostringstream& r, const Scenario& s, const SimStats& st) {
+  const Lang l = s.lang;
+  auto n = [&](double v, int d) { return number(l, v, d); };
   r << tr(l, "## Calibration\n\n", "## Étalonnage\n\n");
   const bool calibrated = s.calibration_samples > 0;
   const std::string what = s.calibrate_accel ? tr(l, "gyrometer and accelerometer", "gyromètre et accéléromètre")
@@ -110,6 +88,13 @@ std::string reportMarkdown(const Scenario& s, const SimStats& st, const std::vec
               "l'accéléromètre n'est pas étalonné : ses valeurs sont celles du pilote, offsets compris.");
     r << tr(l, " In physical units: the calibration table below.\n\n", " En unités physiques : le tableau d'étalonnage ci-dessous.\n\n");
   }
+}
+
+// The metrics table and what its columns mean.
+void metricsSection(std::ostringstream& r, const Scenario& s, const std::vector<EstimatorMetrics>& m) {
+  const Lang l = s.lang;
+  auto n = [&](double v, int d) { return number(l, v, d); };
+  const bool calibrated = s.calibration_samples > 0;
   r << (calibrated ? tr(l, "## Metrics (after calibration, against the truth)\n\n",
                         "## Métriques (après l'étalonnage, par rapport au vrai)\n\n")
                    : tr(l, "## Metrics (no calibration: every firmware pass, against the truth)\n\n",
@@ -150,6 +135,11 @@ std::string reportMarkdown(const Scenario& s, const SimStats& st, const std::vec
             " estimation(s) avec le ROULIS vrai à moins de 5° de ±90° (blocage de cardan, §13) : TANGAGE et LACET n'y "
             "sont pas définis et sont exclus de leur RMS.");
   r << "\n\n";
+}
+
+// The course's tables, the plots, the warnings.
+void closingSections(std::ostringstream& r, const Scenario& s, const SimStats& st, const ReportExtras& x) {
+  const Lang l = s.lang;
   if (!x.tables.empty()) {
     r << tr(l, "## The course's tables\n\n", "## Les tableaux du cours\n\n");
     for (const auto& t : x.tables) r << tableMarkdown(t, l);
@@ -161,6 +151,51 @@ std::string reportMarkdown(const Scenario& s, const SimStats& st, const std::vec
   r << tr(l, "## Warnings\n\n", "## Avertissements\n\n");
   if (st.warnings.empty()) r << tr(l, "None.\n", "Aucun.\n");
   for (const auto& w : st.warnings) r << "- " << w << "\n";
+}
+
+}  // namespace
+
+std::string metricsJson(const Scenario& s, const std::vector<EstimatorMetrics>& m,
+                        const std::vector<std::string>& warnings) {
+  nlohmann::ordered_json j;
+  j["scenario"] = s.name;
+  j["seed"] = s.seed;
+  j["duration_s"] = s.duration_s;
+  j["estimators"] = nlohmann::ordered_json::object();
+  // A figure of nothing (no estimate, or a bus that returned garbage) is null, never a number.
+  auto r = [](double v) -> nlohmann::ordered_json {
+    if (!std::isfinite(v)) return nullptr;
+    return std::round(v * 1e6) / 1e6;
+  };
+  for (const auto& e : m) {
+    nlohmann::ordered_json o;
+    o["tilt_rms_deg"] = r(e.tilt_rms_deg);
+    o["tilt_max_deg"] = r(e.tilt_max_deg);
+    o["total_rms_deg"] = r(e.total_rms_deg);
+    o["heading_rms_deg"] = r(e.heading_rms_deg);
+    o["roll_rms_deg"] = r(e.roll_rms_deg);
+    o["pitch_rms_deg"] = r(e.pitch_rms_deg);
+    o["yaw_rms_deg"] = r(e.yaw_rms_deg);
+    o["final_tilt_deg"] = r(e.final_tilt_deg);
+    o["nan_count"] = e.nan_count;
+    o["converge_s"] = r(e.converge_s);
+    o["samples"] = e.samples;
+    o["pitch_yaw_undefined_samples"] = e.euler_singular_samples;  // true roll within 5 deg of +-90: not in pitch/yaw RMS
+    if (!e.scored()) o["not_scored"] = e.unscored;
+    j["estimators"][e.name] = o;
+  }
+  j["warnings"] = warnings;
+  return j.dump(2) + "\n";
+}
+
+std::string reportMarkdown(const Scenario& s, const SimStats& st, const std::vector<EstimatorMetrics>& m,
+                           const ReportExtras& x) {
+  std::ostringstream r;
+  summarySection(r, s, st, x);
+  chipSections(r, s, st);
+  calibrationSection(r, s, st);
+  metricsSection(r, s, m);
+  closingSections(r, s, st, x);
   return r.str();
 }
 
