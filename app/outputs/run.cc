@@ -58,6 +58,88 @@ void drawRunPlots(const RunDir& dir, const Scenario& s, const PlotSeries& series
   stats.warnings.insert(stats.warnings.end(), pr.warnings.begin(), pr.warnings.end());
 }
 
+// Every sink of a run, each fed by the simulation's hooks: the CSVs, the course's tables, the plotted series, the video.
+struct RunSinks {
+  RunSinks(const Scenario& s, const RunDir& dir)
+      : truth(dir.file("truth.csv"), s.truth_every),
+        imu(dir.file("imu.csv")),
+        estimates(dir.file("estimates.csv"), s.estimators),
+        errors(dir.file("errors.csv"), s.estimators),
+        table(s),
+        series(s),
+        keep(s.plots || s.report),
+        video(s, dir.file("video.mp4")) {}
+
+  SimHooks hooks(const Scenario& s, bool with_video) {
+    SimHooks h;
+    h.truth = [this](const TruthSample& t) {
+      truth.add(t);
+      table.addTruth(t);
+      if (keep) series.addTruth(t);
+    };
+    h.imu = [this](const ImuRow& r) {
+      video.onImu(r);
+      table.addImu(r);
+      imu.add(r);
+      if (keep) series.addImu(r);
+    };
+    h.estimate = [this](const EstimateRow& r) {
+      video.onEstimate(r);
+      estimates.add(r);
+      errors.add(r);
+      table.addEstimate(r);
+      if (keep) series.addEstimate(r, &errors.lastErrors());
+    };
+    h.lcd = [this](const std::string& text) { video.onLcd(text); };
+    if (with_video) {
+      h.frame_hz = s.video.fps;
+      h.frame = [this](World& w, const TruthSample& t) { video.frame(w, t); };
+    }
+    return h;
+  }
+
+  // The video, then the CSVs; the video's frames and rate into `res`.
+  void close(RunResult& res) {
+    video.close();
+    res.video_frames = video.frames();
+    if (res.video_frames > 0) res.render_fps = video.fps();
+    truth.close();
+    imu.close();
+    estimates.close();
+    errors.close();
+  }
+
+  TruthCsv truth;
+  ImuCsv imu;
+  EstimatesCsv estimates;
+  ErrorsCsv errors;
+  CourseTables table;
+  PlotSeries series;  // every plotted series, decimated in memory (the PNGs and report.html are drawn from it)
+  const bool keep;
+  VideoRecorder video;
+};
+
+// After the run: metrics.json, the PNGs, tables.xlsx, report.md and report.html.
+void writeRunReports(const RunDir& dir, const Scenario& s, const RunSinks& sinks, RunResult& res) {
+  writeText(dir.file("metrics.json"), metricsJson(s, res.metrics, res.stats.warnings));
+  ReportExtras extras;
+  extras.has_video = res.video_frames > 0;
+  if (s.plots) drawRunPlots(dir, s, sinks.series, extras, res.stats);
+  extras.tables = sinks.table.tables(res.stats, res.metrics);
+  writeTablesXlsx(dir.file("tables.xlsx"), extras.tables);
+  if (!s.report) return;
+  const std::string md = reportMarkdown(s, res.stats, res.metrics, extras) + pilReport(res.stats);
+  writeText(dir.file("report.md"), md);
+  // report.html: the same sections (the course's tables among them: markdownToHtml renders every table of
+  // report.md), the interactive plots, the video; hin.extra_sections_md takes any section report.md does not hold.
+  ReportHtmlInputs hin{md, toYaml(s), extras.has_video, {}};
+  std::string html, error;
+  if (reportHtml(s, sinks.series, hin, html, error))
+    writeText(dir.file("report.html"), html);
+  else
+    res.stats.warnings.push_back(error);
+}
+
 }  // namespace
 
 RunResult runScenario(const Scenario& scenario, const RunOptions& o) {
@@ -65,78 +147,21 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& o) {
   checkAgainstModel(s, s.video.enabled && o.video);
   RunDir dir(o.out.empty() ? defaultOut(s) : o.out, o.force);
   writeText(dir.file("scenario.yaml"), toYaml(s));
-
-  TruthCsv truth(dir.file("truth.csv"), s.truth_every);
-  ImuCsv imu(dir.file("imu.csv"));
-  EstimatesCsv estimates(dir.file("estimates.csv"), s.estimators);
-  ErrorsCsv errors(dir.file("errors.csv"), s.estimators);
-  CourseTables table(s);
-  PlotSeries series(s);  // every plotted series, decimated in memory (the PNGs and report.html are drawn from it)
-  const bool keep = s.plots || s.report;
-  VideoRecorder video(s, dir.file("video.mp4"));
+  RunSinks sinks(s, dir);
   // Without ffmpeg the run is made without its video (a warning), not thrown away at its first frame.
   const bool ffmpeg = !(s.video.enabled && o.video) || inPath("ffmpeg");
-  const bool with_video = s.video.enabled && o.video && ffmpeg;
-
-  SimHooks hooks;
-  hooks.truth = [&](const TruthSample& t) {
-    truth.add(t);
-    table.addTruth(t);
-    if (keep) series.addTruth(t);
-  };
-  hooks.imu = [&](const ImuRow& r) {
-    video.onImu(r);
-    table.addImu(r);
-    imu.add(r);
-    if (keep) series.addImu(r);
-  };
-  hooks.estimate = [&](const EstimateRow& r) {
-    video.onEstimate(r);
-    estimates.add(r);
-    errors.add(r);
-    table.addEstimate(r);
-    if (keep) series.addEstimate(r, &errors.lastErrors());
-  };
-  hooks.lcd = [&](const std::string& text) { video.onLcd(text); };
-  if (with_video) {
-    hooks.frame_hz = s.video.fps;
-    hooks.frame = [&](World& w, const TruthSample& t) { video.frame(w, t); };
-  }
   RunResult res;
-  res.stats = simulate(s, hooks);
+  res.stats = simulate(s, sinks.hooks(s, s.video.enabled && o.video && ffmpeg));
   if (!ffmpeg) res.stats.warnings.push_back("no video: ffmpeg not found in PATH (install ffmpeg, or --no-video)");
   if (res.stats.pil) writeText(dir.file("serial.txt"), res.stats.serial);
-  video.close();
-  res.video_frames = video.frames();
-  if (res.video_frames > 0) res.render_fps = video.fps();
-  truth.close();
-  imu.close();
-  estimates.close();
-  errors.close();
+  sinks.close(res);
   res.stepping_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - res.stats.loop_start).count();
-  res.metrics = errors.metrics();
+  res.metrics = sinks.errors.metrics();
   if (!res.stats.unscored.empty()) markUnscored(res.metrics, res.stats.unscored);
-  writeText(dir.file("metrics.json"), metricsJson(s, res.metrics, res.stats.warnings));
-  ReportExtras extras;
-  extras.has_video = res.video_frames > 0;
-  if (s.plots) drawRunPlots(dir, s, series, extras, res.stats);
-  extras.tables = table.tables(res.stats, res.metrics);
-  writeTablesXlsx(dir.file("tables.xlsx"), extras.tables);
-  if (s.report) {
-    const std::string md = reportMarkdown(s, res.stats, res.metrics, extras) + pilReport(res.stats);
-    writeText(dir.file("report.md"), md);
-    // report.html: the same sections (the course's tables among them: markdownToHtml renders every table of
-    // report.md), the interactive plots, the video; hin.extra_sections_md takes any section report.md does not hold.
-    ReportHtmlInputs hin{md, toYaml(s), extras.has_video, {}};
-    std::string html, error;
-    if (reportHtml(s, series, hin, html, error))
-      writeText(dir.file("report.html"), html);
-    else
-      res.stats.warnings.push_back(error);
-  }
-  res.truth_rows = truth.rows();
-  res.imu_rows = imu.rows();
-  res.estimate_rows = estimates.rows();
+  writeRunReports(dir, s, sinks, res);
+  res.truth_rows = sinks.truth.rows();
+  res.imu_rows = sinks.imu.rows();
+  res.estimate_rows = sinks.estimates.rows();
   dir.commit();
   res.dir = dir.finalPath();
   return res;
