@@ -174,6 +174,53 @@ std::vector<std::string> truthErrorColumns(const std::vector<std::string>& names
   return cols;
 }
 
+namespace {
+
+// Estimator k's estimate at row r (est is rows x n, row-major); false when it cannot be scored.
+bool estimateAt(const std::vector<ImuQuaternion>& est, size_t n, size_t r, size_t k, Eigen::Quaterniond* q) {
+  *q = toEigen(est[r * n + k]);
+  return scorable(*q);
+}
+
+Eigen::Quaterniond truthAt(const ReplayTruth& truth, size_t r) {
+  const auto& q = truth.q[r];
+  return Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
+}
+
+// The heading of q_est * q_true^-1 (twist about world Z).
+double headingOf(const Eigen::Quaterniond& e, const Eigen::Quaterniond& t) {
+  const Eigen::Quaterniond d = canonical(e.normalized() * t.conjugate());
+  return 2.0 * std::atan2(d.z(), d.w());
+}
+
+// Each estimator's heading offset to the truth (its first scored row's, or the circular mean over every scored row),
+// into out[k].heading_offset_deg; all zero without an alignment.
+std::vector<double> headingOffsets(const std::vector<ImuQuaternion>& est, size_t n, size_t rows, const ReplayTruth& truth,
+                                   HeadingAlign align, std::vector<TruthScore>& out) {
+  std::vector<double> offset(n, 0.0);
+  if (align == HeadingAlign::kNone) return offset;
+  for (size_t k = 0; k < n; ++k) {
+    double s = 0, c = 0;
+    for (size_t r = 0; r < rows; ++r) {
+      Eigen::Quaterniond q;
+      if (!truth.scored[r] || !estimateAt(est, n, r, k, &q)) continue;
+      const double h = headingOf(q, truthAt(truth, r));
+      if (align == HeadingAlign::kFirst) {
+        s = std::sin(h);
+        c = std::cos(h);
+        break;
+      }
+      s += std::sin(h);
+      c += std::cos(h);
+    }
+    offset[k] = (s == 0 && c == 0) ? 0.0 : std::atan2(s, c);
+    out[k].heading_offset_deg = offset[k] / kDeg;
+  }
+  return offset;
+}
+
+}  // namespace
+
 std::vector<TruthScore> scoreAgainstTruth(const std::vector<ReplaySample>& samples, const std::vector<ImuQuaternion>& est,
                                           const std::vector<std::string>& names, const ReplayTruth& truth,
                                           HeadingAlign align, CsvWriter* errors) {
@@ -181,50 +228,18 @@ std::vector<TruthScore> scoreAgainstTruth(const std::vector<ReplaySample>& sampl
   if (truth.q.size() != rows || est.size() != rows * n)
     throw std::logic_error("scoreAgainstTruth: " + std::to_string(truth.q.size()) + " truth rows for " +
                            std::to_string(rows) + " samples");
-  auto estAt = [&](size_t r, size_t k, Eigen::Quaterniond* q) {
-    *q = toEigen(est[r * n + k]);
-    return scorable(*q);
-  };
-  auto truthAt = [&](size_t r) {
-    const auto& q = truth.q[r];
-    return Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
-  };
-  // The heading of q_est * q_true^-1 (twist about world Z).
-  auto headingOf = [](const Eigen::Quaterniond& e, const Eigen::Quaterniond& t) {
-    const Eigen::Quaterniond d = canonical(e.normalized() * t.conjugate());
-    return 2.0 * std::atan2(d.z(), d.w());
-  };
   std::vector<TruthScore> out(n);
-  std::vector<double> offset(n, 0.0);
   for (size_t k = 0; k < n; ++k) out[k].name = names[k];
-  if (align != HeadingAlign::kNone) {
-    for (size_t k = 0; k < n; ++k) {
-      double s = 0, c = 0;
-      for (size_t r = 0; r < rows; ++r) {
-        Eigen::Quaterniond q;
-        if (!truth.scored[r] || !estAt(r, k, &q)) continue;
-        const double h = headingOf(q, truthAt(r));
-        if (align == HeadingAlign::kFirst) {
-          s = std::sin(h);
-          c = std::cos(h);
-          break;
-        }
-        s += std::sin(h);
-        c += std::cos(h);
-      }
-      offset[k] = (s == 0 && c == 0) ? 0.0 : std::atan2(s, c);
-      out[k].heading_offset_deg = offset[k] / kDeg;
-    }
-  }
+  const std::vector<double> offset = headingOffsets(est, n, rows, truth, align, out);
   std::vector<double> tilt2(n, 0), head2(n, 0), total2(n, 0);
   for (size_t r = 0; r < rows; ++r) {
     if (!truth.scored[r]) continue;
-    const Eigen::Quaterniond qt = truthAt(r);
+    const Eigen::Quaterniond qt = truthAt(truth, r);
     if (errors) errors->field(samples[r].t, 6);
     for (size_t k = 0; k < n; ++k) {
       Eigen::Quaterniond q;
       TruthScore& s = out[k];
-      if (!estAt(r, k, &q)) {
+      if (!estimateAt(est, n, r, k, &q)) {
         ++s.nan_count;
         if (errors) {
           errors->empty();
