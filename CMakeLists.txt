@@ -104,6 +104,8 @@ add_library(imubench_app STATIC
   app/config/yaml_check.cc
   app/config/scenario.cc
   app/config/scenario_tables.cc
+  app/config/scenario_tables_firmware.cc
+  app/config/scenario_tables_outputs.cc
   app/config/motion_parse.cc
   app/config/overrides.cc
   app/config/estimators.cc

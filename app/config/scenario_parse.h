@@ -15,6 +15,15 @@ namespace imubench {
 void parseRoot(const Ctx& c, const YAML::Node& root, Scenario& s);
 void emitRoot(YAML::Emitter& e, const Scenario& s);
 
+// The sections' tables: chip and firmware (scenario_tables_firmware.cc), estimators and outputs
+// (scenario_tables_outputs.cc); the rows of a firmware.press item and of outputs.video (for the schema's README table).
+Field<Scenario> chipSection();
+Field<Scenario> firmwareSection();
+Field<Scenario> estimatorsRow();
+Field<Scenario> outputsSection();
+const std::vector<Field<Scenario::Press>>& pressRows();
+const std::vector<Field<Scenario::Video>>& videoRows();
+
 // setup: and motion: (motion_parse.cc): joints and their units against the setup, locks, the servos' speed limits.
 void parseSetup(const Ctx& c, const YAML::Node& n, const std::string& path, Scenario& s);
 void emitSetup(YAML::Emitter& e, const Scenario& s);

@@ -1,0 +1,179 @@
+// The scenario schema's chip and firmware sections (app/config/schema.h): the chip's address, clock and error model; the
+// firmware's registers (reserved bits and ODR codes checked), loop, calibration, mode and push buttons.
+#include <cstdio>
+
+#include "app/config/scenario_parse.h"
+#include "sensors/chip_errors.h"
+#include "sensors/registers.h"
+
+namespace imubench {
+
+namespace {
+
+using S = Scenario;
+
+std::string i2cRule(double a) {
+  return a == 0x6A || a == 0x6B ? "" : "the LSM6DS3 answers at 0x6A (SA0 low) or 0x6B (SA0 high)";
+}
+
+// chip.errors: { ideal: true, <key>: value, ... } over chipErrorKeys(); `ideal` zeroes every term but the correlation
+// times, then the keys given set theirs.
+void parseChipErrors(const Ctx& c, const YAML::Node& e, const std::string& path, S& s) {
+  requireMap(c, e, path);
+  std::vector<std::string> allowed = {"ideal"};
+  for (const auto& k : chipErrorKeys()) allowed.push_back(k.key);
+  checkKeys(c, e, path, allowed);
+  if (const YAML::Node ideal = e["ideal"])
+    if (asBool(c, ideal, joinPath(path, "ideal")))
+      for (auto& kv : s.chip_errors)
+        if (kv.first.find("_corr_s") == std::string::npos) kv.second = 0;
+  for (const auto& k : chipErrorKeys()) {
+    const YAML::Node v = e[k.key];
+    if (!v) continue;
+    const bool positive = std::string(k.key).find("_corr_s") != std::string::npos;
+    for (auto& kv : s.chip_errors)
+      if (kv.first == k.key) kv.second = asNumber(c, v, joinPath(path, k.key), 0, k.max, positive);
+  }
+}
+
+void emitChipErrors(YAML::Emitter& e, const S& s) {
+  e << YAML::BeginMap;
+  for (const auto& kv : s.chip_errors) e << YAML::Key << kv.first << YAML::Value << kv.second;
+  e << YAML::EndMap;
+}
+
+void parsePreset(const Ctx& c, const YAML::Node& n, const std::string& path, S& s) {
+  const std::string name = asString(c, n, path);
+  std::vector<std::string> names;
+  for (const auto& p : registerPresets()) {
+    names.push_back(p.first);
+    if (p.first == name) {
+      s.firmware_preset = name;
+      s.registers = p.second;
+      return;
+    }
+  }
+  fail(c, n, path, "unknown preset '" + name + "' (expected one of: " + joinNames(names) + ")");
+}
+
+// firmware.registers: { CTRL2_G: 0x4C, ... } over the writable CTRL registers; reserved bits and ODR codes the datasheet
+// does not list are refused.
+void parseRegisters(const Ctx& c, const YAML::Node& r, const std::string& path, S& s) {
+  requireMap(c, r, path);
+  std::vector<std::string> allowed;
+  for (const auto& kv : s.registers) allowed.push_back(kv.first);
+  checkKeys(c, r, path, allowed);
+  for (auto& kv : s.registers) {
+    const YAML::Node v = r[kv.first];
+    if (!v) continue;
+    const std::string kp = joinPath(path, kv.first);
+    kv.second = static_cast<int>(asInteger(c, v, kp, 0, 255));  // decimal, 0x hex or 0b binary as the course writes them
+    const uint8_t reserved = reservedBits(static_cast<uint8_t>(registerAddress(kv.first))) & static_cast<uint8_t>(kv.second);
+    char msg[200];
+    if (reserved) {
+      std::snprintf(msg, sizeof(msg), "value 0x%02X sets reserved bits 0x%02X (they must be 0, datasheet §9)", kv.second,
+                    reserved);
+      fail(c, v, kp, msg);
+    }
+    if (kv.first == "CTRL1_XL" && (kv.second >> 4) > 10) {
+      std::snprintf(msg, sizeof(msg), "ODR_XL %d is not in the datasheet's list (0 power-down, 1..10 = 13..6660 Hz)",
+                    kv.second >> 4);
+      fail(c, v, kp, msg);
+    }
+    if (kv.first == "CTRL2_G" && (kv.second >> 4) > 8) {
+      std::snprintf(msg, sizeof(msg), "ODR_G %d is not in the datasheet's list (0 power-down, 1..8 = 13..1660 Hz)",
+                    kv.second >> 4);
+      fail(c, v, kp, msg);
+    }
+  }
+}
+
+void emitRegisters(YAML::Emitter& e, const S& s) {
+  e << YAML::Flow << YAML::BeginMap;
+  for (const auto& kv : s.registers) e << YAML::Key << kv.first << YAML::Value << YAML::Hex << kv.second << YAML::Dec;
+  e << YAML::EndMap;
+}
+
+}  // namespace
+
+const std::vector<Field<Scenario::Press>>& pressRows() {
+  using S = Scenario;
+  using P = S::Press;
+  static const std::vector<Field<P>> rows = {
+      require(integer("pin", &P::pin, 2, 13, "Arduino pin pulled to ground (D4 recalibrates, D5 picks the filter shown)")),
+      require(number("at_s", &P::at_s, 0, 1e6, "when the button goes down [s]")),
+      number("hold_s", &P::hold_s, 0.001, 1e6, "how long it stays down [s]", false),
+  };
+  return rows;
+}
+
+namespace {
+
+// firmware.press: one { pin, at_s, hold_s } or a list of them.
+void parsePresses(const Ctx& c, const YAML::Node& pr, const std::string& path, S& s) {
+  std::vector<YAML::Node> items;
+  if (pr.IsSequence())
+    for (const auto& i : pr) items.push_back(i);
+  else
+    items.push_back(pr);
+  for (const auto& i : items) {
+    requireMap(c, i, path);
+    checkKeys(c, i, path, keysOf(pressRows()));
+    if (!i["pin"] || !i["at_s"]) fail(c, i, path, "expected { pin: 2..13, at_s: ..., hold_s: ... }");
+    S::Press p;
+    parseRows(c, pressRows(), i, path, p);
+    s.presses.push_back(p);
+  }
+}
+
+void emitPresses(YAML::Emitter& e, const S& s) {
+  e << YAML::BeginSeq;
+  for (const auto& p : s.presses) {
+    e << YAML::Flow << YAML::BeginMap;
+    emitRows(e, pressRows(), p);
+    e << YAML::EndMap;
+  }
+  e << YAML::EndSeq;
+}
+
+}  // namespace
+
+Field<S> chipSection() {
+  return section<S>(
+      "chip",
+      {choice("variant", &S::chip_variant, {"lsm6ds3", "lsm6ds3trc"},
+              "lsm6ds3 (WHO_AM_I 0x69) or the LSM6DS3TR-C (0x6A, 256 LSB/degC)"),
+       checked(integer("address", &S::chip_address, 0, 127, "I2C address: 0x6A (SA0 low) or 0x6B", true), i2cRule),
+       number("clock_ppm", &S::clock_ppm, -10000, 10000, "the chip's ODR clock error [ppm]"),
+       custom<S>("errors", "mapping: ideal, and the keys of README \"Error model\"",
+                 "the error model's terms (datasheet defaults)", parseChipErrors, emitChipErrors)},
+      false, "the virtual LSM6DS3");
+}
+
+Field<S> firmwareSection() {
+  return section<S>(
+      "firmware",
+      {defaultDoc(custom<S>("preset", "rig_sketch / seeed_library", "the registers begin() writes", parsePreset,
+                            [](YAML::Emitter& e, const S& s) { e << s.firmware_preset; }),
+                  "rig_sketch"),
+       checked(integer("address", &S::firmware_address, 0, 127, "the address the driver talks to", true), i2cRule),
+       custom<S>("registers", "mapping CTRL register -> 0..255", "changes to the preset's registers", parseRegisters,
+                 emitRegisters),
+       number("loop_hz", &S::loop_hz, 1, 1000, "the sketch's f_ech [Hz]"),
+       choice("clock", &S::clock, {"millis", "micros", "exact"}, "how the loop measures its period"),
+       integer("calibration_samples", &S::calibration_samples, 0, 65535,
+               "samples averaged at rest at the start (0: none)"),
+       flag("calibrate_accel", &S::calibrate_accel, "false: gyro offsets only (a board that starts tilted)"),
+       number("loop_cost_us", &S::loop_cost_us, 0, 1e6, "CPU time of one loop pass [us]"),
+       number("gyro_sensitivity_mdps_lsb", &S::gyro_sensitivity_mdps_lsb, 0, 1000,
+              "the driver's gyro sensitivity (0: the datasheet's for FS_G; 61.04: the course's computed one)"),
+       number("boot_s", &S::boot_s, 0, 3600, "when setup() runs; the chip is off before [s]"),
+       choice("mode", &S::firmware_mode, {"host", "pil"},
+              "host: the library on the host; pil: the sketch's ELF on simavr"),
+       integer("serial_every", &S::serial_every, 1, 255, "pil: the sketch prints every Nth pass"),
+       custom<S>("press", "{ pin, at_s, hold_s } or a list of them", "pil: push buttons to ground", parsePresses,
+                 emitPresses)},
+      false, "what the firmware does");
+}
+
+}  // namespace imubench

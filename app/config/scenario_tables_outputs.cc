@@ -1,0 +1,186 @@
+// The scenario schema's estimators and outputs sections (app/config/schema.h): the estimators run (app/config/estimators.h's
+// registry) and their parameters; what the run directory holds (CSV decimation, language, plots, report, angles, video).
+#include "app/config/scenario_parse.h"
+
+namespace imubench {
+
+namespace {
+
+using S = Scenario;
+
+EstimatorSpec parseEstimator(const Ctx& c, const YAML::Node& key, const YAML::Node& params, const std::string& path) {
+  const std::string name = asString(c, key, path);
+  const EstimatorInfo* info = findEstimator(name);
+  if (!info) {
+    std::vector<std::string> names;
+    for (const auto& e : estimatorCatalogue()) names.push_back(e.name);
+    fail(c, key, path, "unknown estimator '" + name + "' (expected one of: " + joinNames(names) + ")");
+  }
+  EstimatorSpec spec = defaultSpec(*info);
+  if (!params || params.IsNull()) return spec;
+  const std::string pp = joinPath("estimators", name);
+  requireMap(c, params, pp);
+  std::vector<std::string> allowed;
+  for (const auto& p : info->params) allowed.push_back(p.key);
+  checkKeys(c, params, pp, allowed);
+  for (const auto& p : info->params) {
+    const YAML::Node v = params[p.key];
+    if (!v) continue;
+    const std::string kp = joinPath(pp, p.key);
+    const double value = p.is_bool  ? (asBool(c, v, kp) ? 1 : 0)
+                         : p.is_int ? static_cast<double>(asInteger(c, v, kp, static_cast<long long>(p.min),
+                                                                    static_cast<long long>(p.max)))
+                                    : asNumber(c, v, kp, p.min, p.max);
+    for (auto& kv : spec.params)
+      if (kv.first == p.key) kv.second = value;
+  }
+  return spec;
+}
+
+// estimators: a list of names (default parameters) or name -> parameters (app/config/estimators.cc's registry).
+void parseEstimators(const Ctx& c, const YAML::Node& n, const std::string& path, S& s) {
+  s.estimators.clear();
+  auto add = [&](EstimatorSpec spec, const YAML::Node& at, const std::string& ip) {
+    for (const auto& e : s.estimators)
+      if (e.name == spec.name) fail(c, at, ip, "estimator '" + spec.name + "' listed twice");
+    s.estimators.push_back(std::move(spec));
+  };
+  if (n.IsSequence()) {
+    for (size_t i = 0; i < n.size(); ++i) {
+      const std::string ip = joinPath(path, std::to_string(i));
+      add(parseEstimator(c, n[i], YAML::Node(), ip), n[i], ip);
+    }
+  } else if (n.IsMap()) {
+    for (auto it = n.begin(); it != n.end(); ++it) {
+      const std::string ip = joinPath(path, it->first.Scalar());
+      add(parseEstimator(c, it->first, it->second, ip), it->first, ip);
+    }
+  } else {
+    fail(c, n, path, "expected a list of names or a mapping name -> parameters, got " + describe(n));
+  }
+  if (s.estimators.empty()) fail(c, n, path, "names no estimator");
+}
+
+void emitEstimators(YAML::Emitter& e, const S& s) {
+  e << YAML::BeginMap;
+  for (const auto& est : s.estimators) {
+    e << YAML::Key << est.name << YAML::Value << YAML::Flow << YAML::BeginMap;
+    const EstimatorInfo* info = findEstimator(est.name);
+    for (size_t i = 0; i < est.params.size(); ++i) {
+      e << YAML::Key << est.params[i].first << YAML::Value;
+      if (info->params[i].is_bool)
+        e << (est.params[i].second != 0);
+      else if (info->params[i].is_int)
+        e << static_cast<long long>(est.params[i].second);
+      else
+        e << est.params[i].second;
+    }
+    e << YAML::EndMap;
+  }
+  e << YAML::EndMap;
+}
+
+}  // namespace
+
+const std::vector<Field<Scenario::Video>>& videoRows() {
+  using S = Scenario;
+  using V = S::Video;
+  static const std::vector<Field<V>> rows = {
+      flag("enabled", &V::enabled, "write video.mp4 (also `video: false`)"),
+      integer("width", &V::width, 16, 1920, "frame width, even (H.264 yuv420p) [px]"),
+      integer("height", &V::height, 16, 1080, "frame height, even [px]"),
+      integer("fps", &V::fps, 1, 120, "frames per second of simulated time: a 12 s scenario gives a 12 s video"),
+      text("camera", &V::camera, "a camera of the model (front, top), or free (the three keys below)"),
+      number("azimuth_deg", &V::azimuth_deg, -360, 360, "free camera: azimuth [deg]"),
+      number("elevation_deg", &V::elevation_deg, -90, 90, "free camera: elevation [deg]"),
+      number("distance_m", &V::distance_m, 0.01, 10, "free camera: distance to the chip [m]", true),
+      flag("track", &V::track, "the free camera follows the board"),
+      text("ghost", &V::ghost, "the estimator posing the translucent ghost board (none: no ghost)"),
+      choice("quality", &V::quality, {"fast", "high"}, "fast: no MSAA, no shadows; high: 4x MSAA, shadows, reflections"),
+  };
+  return rows;
+}
+
+namespace {
+
+// outputs.video: false, or the mapping of videoRows().
+void parseVideo(const Ctx& c, const YAML::Node& v, const std::string& path, S& s) {
+  if (v.IsScalar()) {
+    s.video.enabled = asBool(c, v, path);
+    return;
+  }
+  parseRows(c, videoRows(), v, path, s.video);
+  if (s.video.width % 2 || s.video.height % 2) fail(c, v, path, "width and height must be even (H.264 with yuv420p)");
+}
+
+void emitVideo(YAML::Emitter& e, const S& s) {
+  e << YAML::Flow << YAML::BeginMap;
+  emitRows(e, videoRows(), s.video);
+  e << YAML::EndMap;
+}
+
+// outputs.plots: true | false, or { enabled: true, estimators: [names] } choosing the estimators plotted.
+void parsePlots(const Ctx& c, const YAML::Node& n, const std::string& path, S& s) {
+  if (n.IsScalar()) {
+    s.plots = asBool(c, n, path);
+    return;
+  }
+  requireMap(c, n, path);
+  checkKeys(c, n, path, {"enabled", "estimators"});
+  if (n["enabled"]) s.plots = asBool(c, n["enabled"], joinPath(path, "enabled"));
+  if (const YAML::Node l = n["estimators"]) {
+    const std::string lp = joinPath(path, "estimators");
+    if (!l.IsSequence()) fail(c, l, lp, "expected a list of estimator names, got " + describe(l));
+    for (size_t i = 0; i < l.size(); ++i) {
+      const std::string ip = joinPath(lp, std::to_string(i));
+      const std::string name = asString(c, l[i], ip);
+      if (!findEstimator(name)) fail(c, l[i], ip, "unknown estimator '" + name + "'");
+      s.plot_estimators.push_back(name);
+    }
+  }
+}
+
+void emitPlots(YAML::Emitter& e, const S& s) {
+  if (s.plot_estimators.empty()) {
+    e << s.plots;
+    return;
+  }
+  e << YAML::Flow << YAML::BeginMap << YAML::Key << "enabled" << YAML::Value << s.plots << YAML::Key << "estimators"
+    << YAML::Value << s.plot_estimators << YAML::EndMap;
+}
+
+Field<S> langRow() {
+  Field<S> f = defaultDoc(choice("lang", &S::lang, {"en", "fr"},
+                      "report, HUD, plots, tables and printed summary in English or French (run --lang); default from "
+                      "LC_ALL / LC_MESSAGES / LANG (fr* gives fr). CSV files never change; errors stay English"),
+                          "the locale's");
+  f.set_number = [](S& s, double v) {
+    s.lang = static_cast<Lang>(static_cast<int>(v));
+    s.lang_given = true;
+  };
+  return f;
+}
+
+}  // namespace
+
+Field<S> estimatorsRow() {
+  return custom<S>("estimators", "list of names, or name -> parameters", "which estimators run (README \"Estimators\")",
+                   parseEstimators, emitEstimators);
+}
+
+Field<S> outputsSection() {
+  return section<S>(
+      "outputs",
+      {integer("truth_every", &S::truth_every, 1, 1000000, "write every Nth physics step to truth.csv"), langRow(),
+       defaultDoc(custom<S>("plots", "true / false, or { enabled, estimators: [names] }",
+                            "the PNGs (README \"Output\"); `estimators` chooses those plotted (default all)",
+                            parsePlots, emitPlots),
+                  "true"),
+       flag("report", &S::report, "report.md"),
+       choice("angles", &S::own_angles, {"course", "own"},
+              "the angles the report and plots show: the course convention, or each estimator's own"),
+       custom<S>("video", "false, or a mapping", "video.mp4", parseVideo, emitVideo)},
+      false, "what the run directory holds");
+}
+
+}  // namespace imubench
