@@ -2,8 +2,9 @@
 // docs as the scenario's `estimators:` key and the CLI's --estimators name them, and how to make a running one from the
 // firmware library's settings struct, init, update and quaternion). The scenario loader, the CLI's list, the bench and
 // app/pipeline/estimator_bank.h all read this one table: adding an estimator is its files in estimators/ and one entry in
-// estimators.cc. (tests/firmware/bench_entries.h keeps its own table: it is compiled by avr-g++ into a 32 KB image, without
-// the heap and the standard library this one uses.)
+// estimators.cc (a function returning its EstimatorInfo, named in estimatorCatalogue()'s list). (tests/firmware/
+// bench_entries.h keeps its own table: it is compiled by avr-g++ into a 32 KB image, without the heap and the standard
+// library this one uses.)
 #pragma once
 
 #include <functional>
