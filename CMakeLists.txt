@@ -104,6 +104,8 @@ add_library(imubench_app STATIC
   app/config/yaml_check.cc
   app/config/scenario.cc
   app/config/scenario_tables.cc
+  app/config/scenario_tables_firmware.cc
+  app/config/scenario_tables_outputs.cc
   app/config/motion_parse.cc
   app/config/overrides.cc
   app/config/estimators.cc
@@ -125,7 +127,11 @@ add_library(imubench_app STATIC
   app/outputs/gnuplot.cc
   app/outputs/report.cc
   app/outputs/course_tables.cc
+  app/outputs/course_tables_motion.cc
+  app/outputs/course_tables_firmware.cc
+  app/outputs/course_tables_render.cc
   app/outputs/report_html.cc
+  app/outputs/markdown_html.cc
   app/outputs/batch.cc
   app/outputs/simreal.cc
   app/outputs/simreal_scoring.cc
