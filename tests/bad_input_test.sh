@@ -70,7 +70,7 @@ seg table '{ hold_s: 1, move: { yaw_deg: 3 } }'; case_ "two kinds in a segment" 
 seg '{ kind: rig, locked: [roll] }' '{ move: { roll_deg: 5 }, for_s: 1 }'; case_ "moving a locked joint" "joint 'roll' is locked" -- run
 seg '{ kind: wedge, wedge_deg: 30 }' '{ hold_s: 1 }'; case_ "wedge angle not built" "the wedges have faces at 45, 60, 75 and 90 degrees" -- run
 scenario "$good"'outputs: { video: { width: 641 } }
-'; case_ "odd video width" "width and height must be even" -- run
+'; case_ "odd video width" "s.yaml:7:28: key 'outputs.video.width': value 641 is odd; frames are even" -- run
 scenario "$good"'outputs: { video: { ghost: kalmann } }
 '; case_ "ghost not running" "key 'outputs.video.ghost': estimator 'kalmann' does not run" -- run
 scenario "$good"'outputs: { plots: { estimators: [madgwik] } }

@@ -110,7 +110,10 @@ void parseVideo(const Ctx& c, const YAML::Node& v, const std::string& path, S& s
     return;
   }
   parseRows(c, videoRows(), v, path, s.video);
-  if (s.video.width % 2 || s.video.height % 2) fail(c, v, path, "width and height must be even (H.264 with yuv420p)");
+  for (const char* key : {"width", "height"}) {
+    const int px = key[0] == 'w' ? s.video.width : s.video.height;
+    if (px % 2) fail(c, v[key] ? v[key] : v, joinPath(path, key), "value " + std::to_string(px) + " is odd; frames are even (H.264 with yuv420p)");
+  }
 }
 
 void emitVideo(YAML::Emitter& e, const S& s) {
