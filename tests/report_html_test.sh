@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # report.html in a real browser: headless Chromium opens a short catalogue run's page with #selftest, the page checks
 # itself (no script error, every plot drawn: a canvas of its box's size with ink on it, hiding an estimator changes the
-# plot and showing it restores it, the video's duration is the run's) and writes its verdict into the DOM, which
+# plot and showing it restores it, a zoom of one plot moves every other, the video's duration is the run's, seeking the
+# video moves every plot's cursor there, a click on a plot seeks the video) and writes its verdict into the DOM, which
 # Chromium dumps. The console must hold no error either. A copy of the page pointed at a missing video must FAIL (the
 # test can fail). A screenshot is kept: OUT/report.png.
 #   report_html_test.sh IMUBENCH SOURCE_DIR OUT_DIR
@@ -45,6 +46,9 @@ check "the page's self-test passed" grep -q '^SELFTEST PASS' <<<"$verdict"
 check "every plot checked" bash -c "[ \$(grep -c '^ok   plot [0-9]*: [0-9]* inked' <<<'$verdict') -ge 9 ]"
 check "the estimator toggle checked" grep -q '^ok   hiding .* changes plot 0' <<<"$verdict"
 check "the video's duration checked" grep -q '^ok   video duration 3 s, the run 3 s' <<<"$verdict"
+check "a zoom of one plot moves the others" grep -q '^ok   zooming plot 0 to ' <<<"$verdict"
+check "the video's position moves every plot's cursor" grep -q '^ok   the video sought to 1.5 s' <<<"$verdict"
+check "a click on a plot seeks the video" grep -q '^ok   a click on plot 1 at 0.75 s seeks the video to 0.75 s' <<<"$verdict"
 check "no console error" bash -c "! grep -E 'CONSOLE.*(Uncaught|rror)' '$out/chromium.log'"
 # The test can fail: the same page with its video missing.
 sed 's|src="video.mp4"|src="missing.mp4"|' "$out/run/report.html" >"$out/run/broken.html"
