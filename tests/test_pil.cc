@@ -2,6 +2,7 @@
 // Arduino core, wired to the virtual LSM6DS3's register model, the ADC, the Grove LCD, a button and the UART.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstring>
@@ -10,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "app/outputs/course_tables.h"
 #include "avr/devices.h"
 #include "avr/uno.h"
 #include "sensors/registers.h"
@@ -185,6 +187,17 @@ TEST(Pil, ARigRunInLockstepGivesTheSketchsEstimatesAndItsLoopTiming) {
   // At rest on the level rig the complementary filter reads level to within the accelerometer's noise.
   const ImuQuaternion& q = rows.back().q[0];
   EXPECT_LT(tiltError(toEigen(q), rows.back().truth.q) / kDeg, 1.0);
+  // The course's loop-rate table counts every pass the sketch made (its reads of the chip), not the printed rows: the
+  // sketch prints one pass in serial_every, so the rows alone would give a rate several times too low.
+  CourseTables ct(s);
+  for (const EstimateRow& r : rows) ct.addEstimate(r);
+  const std::vector<CourseTableData> tables = ct.tables(st, {});
+  const auto loop = std::find_if(tables.begin(), tables.end(), [](const CourseTableData& t) { return t.id == "loop_rate"; });
+  ASSERT_NE(loop, tables.end());
+  ASSERT_EQ(loop->rows.size(), 1u);
+  EXPECT_LT(rows.size() * 2, static_cast<size_t>(st.pil_passes));
+  EXPECT_EQ(loop->rows[0][2].value, static_cast<double>(st.pil_passes));
+  EXPECT_NEAR(loop->rows[0][6].value, 1 / st.pil_period_s, 1e-9);
 }
 
 #include "app/pipeline/estimator_bank.h"

@@ -142,9 +142,16 @@ void CourseTables::sensitivityTable(const SimStats& st, std::vector<CourseTableD
 }
 
 // the complementary filter's alpha (§11.3.1) and the loop rate (§9.4.1, §10.3)
-void CourseTables::loopRateTables(const SimStats&, std::vector<CourseTableData>& out) const {
+void CourseTables::loopRateTables(const SimStats& st, std::vector<CourseTableData>& out) const {
   [[maybe_unused]] const auto [l, own, calibrated, view] = viewOf();
-  const double mean_period = n_est_ > 1 ? (last_est_t_ - first_est_t_) / static_cast<double>(n_est_ - 1) : NAN;
+  // The loop's passes: the bench's firmware loop gives a row each; a sketch on the emulated AVR prints only some of its
+  // passes, so there the passes are the chip's reads (SimStats' pil_*), as its "PIL" section measures them.
+  const bool pil = st.pil && st.pil_passes > 1;
+  const double passes = pil ? static_cast<double>(st.pil_passes) : static_cast<double>(n_est_);
+  const double mean_period =
+      pil ? st.pil_period_s : n_est_ > 1 ? (last_est_t_ - first_est_t_) / static_cast<double>(n_est_ - 1) : NAN;
+  const double shortest = pil ? st.pil_period_min_s : n_est_ > 1 ? min_period_ : NAN;
+  const double longest = pil ? st.pil_period_max_s : n_est_ > 1 ? max_period_ : NAN;
   {
     CourseTableData t;
     t.id = "loop_rate";
@@ -153,13 +160,17 @@ void CourseTables::loopRateTables(const SimStats&, std::vector<CourseTableData>&
     t.header = {tr(l, "f_ech set [Hz]", "f_ech réglée [Hz]"), tr(l, "clock", "horloge"), tr(l, "passes", "passages"),
                 tr(l, "mean period [ms]", "période moyenne [ms]"), tr(l, "shortest [ms]", "plus courte [ms]"),
                 tr(l, "longest [ms]", "plus longue [ms]"), tr(l, "f_ech measured [Hz]", "f_ech mesurée [Hz]")};
-    t.rows.push_back({TableCell::num(s_.loop_hz, 1), TableCell::txt(loopClockName(s_.clock)), TableCell::num(static_cast<double>(n_est_), 0),
-                      TableCell::num(mean_period * 1e3, 4), TableCell::num(n_est_ > 1 ? min_period_ * 1e3 : NAN, 3),
-                      TableCell::num(n_est_ > 1 ? max_period_ * 1e3 : NAN, 3), TableCell::num(1.0 / mean_period, 3)});
-    t.note = std::string(calibrated ? tr(l, "From the instants of the firmware's estimator passes once calibrated: ",
-                                         "D'après les instants des passages des estimateurs une fois étalonnés : ")
-                                    : tr(l, "From the instants of the firmware's estimator passes: ",
-                                         "D'après les instants des passages des estimateurs : ")) +
+    t.rows.push_back({TableCell::num(s_.loop_hz, 1), TableCell::txt(loopClockName(s_.clock)), TableCell::num(passes, 0),
+                      TableCell::num(mean_period * 1e3, 4), TableCell::num(shortest * 1e3, 3),
+                      TableCell::num(longest * 1e3, 3), TableCell::num(1.0 / mean_period, 3)});
+    t.note = std::string(pil ? tr(l, "From the instants the sketch on the emulated ATmega328p read the chip (every pass, "
+                                     "not only the printed ones): ",
+                                  "D'après les instants où le programme sur l'ATmega328p émulé a lu la puce (chaque "
+                                  "passage, pas seulement ceux affichés) : ")
+                         : calibrated ? tr(l, "From the instants of the firmware's estimator passes once calibrated: ",
+                                           "D'après les instants des passages des estimateurs une fois étalonnés : ")
+                                      : tr(l, "From the instants of the firmware's estimator passes: ",
+                                           "D'après les instants des passages des estimateurs : ")) +
              tr(l, "the sketch's `if (millis() - t0 >= 1000 / f_ech)` (integer ms) cannot keep every f_ech.",
                 "le test `if (millis() - t0 >= 1000 / f_ech)` du programme (ms entières) ne tient pas toutes les f_ech.");
     out.push_back(t);
