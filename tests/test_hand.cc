@@ -1,6 +1,7 @@
 // The hand setup: pose tracks, the pose servo and recorded pose files, checked against their definitions and physics.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <cstdio>
@@ -301,4 +302,162 @@ TEST(SimReal, ARecordingMadeByTheBenchAgreesWithItsOwnSimulation) {
   // The accelerometer within 5 % of the motion's 0.15 g RMS (the recording's positions, rounded to 0.1 um and sampled
   // at 285.7 Hz, are smoothed and differentiated twice).
   for (int a = 3; a < 6; ++a) EXPECT_LT(r[0].signal_rms[a], 0.05 * 0.15) << "accel axis " << a - 3;  // g
+}
+
+namespace {
+
+// The catalogue's hand scenarios: scenarios/hand_*.yaml.
+std::vector<std::string> handScenarios() {
+  std::vector<std::string> v;
+  for (const auto& e : std::filesystem::directory_iterator(imubenchHome() + "/scenarios")) {
+    const std::string stem = e.path().stem().string();
+    if (e.path().extension() == ".yaml" && stem.rfind("hand_", 0) == 0) v.push_back(e.path().string());
+  }
+  std::sort(v.begin(), v.end());
+  return v;
+}
+
+// A scenario's synthetic hand segment and when it starts.
+struct HandSegment {
+  int index = -1;
+  double t0 = 0;
+  HandMotionSpec spec;
+  std::shared_ptr<const PoseSource> track;
+};
+HandSegment handSegment(const Scenario& sc) {
+  HandSegment h;
+  for (size_t i = 0; i < sc.motion.size(); ++i) {
+    if (sc.motion[i].kind == MotionKind::hand) {
+      h.index = static_cast<int>(i);
+      h.spec = sc.motion[i].hand;
+      h.track = sc.motion[i].track;
+      return h;
+    }
+    h.t0 += sc.motion[i].duration_s;
+  }
+  return h;
+}
+
+// Whether the hand moves at full amplitude at tau into its segment (envelope 1: 0.5 s away from every rest).
+bool fullMotion(const HandMotionSpec& h, double tau) {
+  if (tau < 1.5 || tau > h.duration_s - 1.5) return false;
+  if (h.rest_every_s > 0)
+    for (double r = h.rest_every_s; r + h.rest_s < h.duration_s - 1; r += h.rest_every_s)
+      if (tau > r - 0.5 && tau < r + h.rest_s + 0.5) return false;
+  return true;
+}
+
+// The RMS norm of the track's acceleration (second difference at 1 ms: (w h)^2 / 12 < 2e-5 low at 2 Hz) at full motion.
+double accelerationRms(const PoseSource& track, const HandMotionSpec& h) {
+  const double dt = 1e-3;
+  double a2 = 0, n = 0;
+  Eigen::Vector3d before = track.at(0).p, now = track.at(dt).p;
+  for (int i = 1; i * dt < h.duration_s; ++i) {
+    const Eigen::Vector3d after = track.at((i + 1) * dt).p;
+    if (fullMotion(h, (i - 1) * dt) && fullMotion(h, (i + 1) * dt)) {
+      a2 += ((after - 2 * now + before) / (dt * dt)).squaredNorm();
+      n += 1;
+    }
+    before = now;
+    now = after;
+  }
+  return std::sqrt(a2 / n);
+}
+
+const char* kSeeds[] = {"2", "3", "17"};
+
+}  // namespace
+
+TEST(HandMotion, EveryCatalogueHandStaysWithinReachOfItsStartAndAboveTheFloor) {
+  // A hand moves a board within its reach: every coordinate of the chip within kHandReachM of where the hand segment
+  // starts, and the board (it and the palm lie within 10 cm of the chip) above the floor at z = 0. The truth of each
+  // catalogue hand_* scenario as it is; for other motion seeds, the pose source itself (the truth is that source sampled
+  // at the steps: TheBodyFollowsItsPoseExactly... above).
+  for (const std::string& file : handScenarios()) {
+    const Scenario sc = loadScenario(file);
+    const HandSegment seg = handSegment(sc);
+    ASSERT_GE(seg.index, 0) << file;
+    std::vector<TruthSample> truth;
+    simulate(sc, [&](const TruthSample& t) { truth.push_back(t); });
+    ASSERT_FALSE(truth.empty());
+    const Eigen::Vector3d start = truth.front().pos;
+    double reach = 0, lowest = 1e9, w2 = 0, n = 0;
+    for (const auto& x : truth) {
+      reach = std::max(reach, (x.pos - start).cwiseAbs().maxCoeff());
+      lowest = std::min(lowest, x.pos.z() - 0.1);
+      if (fullMotion(seg.spec, x.t - seg.t0)) {
+        w2 += x.omega_body.squaredNorm();
+        n += 1;
+      }
+    }
+    EXPECT_LE(reach, kHandReachM) << file;
+    EXPECT_GT(reach, 0.25 * kHandReachM) << file << ": the hand hardly moves";
+    EXPECT_GT(lowest, 0) << file;
+    // The rotation as asked, within 15 % (r's rate has the RMS asked for; the body rate is r's only for small angles).
+    EXPECT_NEAR(std::sqrt(w2 / n) / kDeg, seg.spec.rate_rms_dps, 0.15 * seg.spec.rate_rms_dps) << file;
+    for (const char* seed : kSeeds) {
+      const std::string set = "motion." + std::to_string(seg.index) + ".hand.motion_seed=" + seed;
+      const HandSegment other = handSegment(loadScenario(file, {set}));
+      const Eigen::Vector3d p0 = other.track->at(0).p;
+      double r = 0;
+      for (double tau = 0; tau <= other.spec.duration_s; tau += 1e-3)
+        r = std::max(r, (other.track->at(tau).p - p0).cwiseAbs().maxCoeff());
+      EXPECT_LE(r, kHandReachM) << file << " " << set;
+    }
+  }
+}
+
+TEST(HandMotion, EveryCatalogueHandHasTheRmsAccelerationAndRateAskedFor) {
+  // Within reach, the catalogue's motions keep the RMS acceleration asked for (the band's low end rises instead). The
+  // translation alone (taps and vibration off), per catalogue scenario and a few motion seeds: its tones have that RMS
+  // over the whole segment, so over the full-motion time (the segment less its ends, rests and their transitions) it is
+  // within 10 % of acc_rms_g. And the reach is no concern of the rotation: the same with the translation off.
+  for (const std::string& file : handScenarios()) {
+    const HandSegment seg = handSegment(loadScenario(file));
+    const std::string at = "motion." + std::to_string(seg.index) + ".hand.";
+    for (const char* seed : {"", "2", "3", "17"}) {
+      std::vector<std::string> sets = {at + "taps_per_s=0", at + "vibration_hz=0"};
+      if (*seed) sets.push_back(at + "motion_seed=" + seed);
+      const HandSegment h = handSegment(loadScenario(file, sets));
+      const HandTranslationInfo info = handTranslationInfo(h.spec);
+      EXPECT_EQ(info.acc_rms_g, h.spec.acc_rms_g) << file << " seed " << seed;
+      EXPECT_GE(info.lowest_hz, 0.1 * h.spec.bandwidth_hz);
+      EXPECT_LE(info.peak_m, kHandReachM);
+      EXPECT_NEAR(accelerationRms(*h.track, h.spec) / kStandardGravity, h.spec.acc_rms_g, 0.1 * h.spec.acc_rms_g)
+          << file << " seed " << seed << ", band from " << info.lowest_hz << " Hz";
+      sets.push_back(at + "acc_rms_g=0");
+      const HandSegment still = handSegment(loadScenario(file, sets));
+      for (double tau = 0; tau < h.spec.duration_s; tau += 0.1)
+        ASSERT_EQ(h.track->at(tau).q.coeffs(), still.track->at(tau).q.coeffs()) << file << " " << tau;
+    }
+  }
+}
+
+TEST(HandMotion, AnAccelerationTheReachCannotHoldIsScaledDownToWhatItCan) {
+  // 3 g RMS up to 0.5 Hz within +-0.25 m: a displacement bounded by R with no frequency above B has at most R (2 pi B)^2
+  // of acceleration on each axis (Bernstein's inequality), 0.44 g for the norm. The motion keeps to the reach, puts its
+  // tones at the bandwidth and reports the RMS it has, which the truth shows.
+  const std::string spec = "rate_rms_dps: 30, acc_rms_g: 3, bandwidth_hz: 0.5";
+  const auto s = runHand(spec, 1e-3, 40);
+  HandMotionSpec h;
+  h.duration_s = 40;
+  h.rate_rms_dps = 30;
+  h.acc_rms_g = 3;
+  h.bandwidth_hz = 0.5;
+  const HandTranslationInfo info = handTranslationInfo(h);
+  EXPECT_DOUBLE_EQ(info.lowest_hz, 0.5);
+  const double cap = std::sqrt(3.0) * kHandReachM * std::pow(2 * kPi * 0.5, 2) / kStandardGravity;
+  EXPECT_LT(info.acc_rms_g, cap);
+  EXPECT_GT(info.acc_rms_g, 0.1 * cap);
+  EXPECT_NEAR(info.peak_m, kHandReachM, 1e-9);
+  double a2 = 0, n = 0, reach = 0;
+  for (const auto& x : s) {
+    reach = std::max(reach, (x.pos - s.front().pos).cwiseAbs().maxCoeff());
+    if (!fullMotion(h, x.t)) continue;
+    a2 += (x.q * x.f_body - Eigen::Vector3d(0, 0, kStandardGravity)).squaredNorm();
+    n += 1;
+  }
+  EXPECT_LE(reach, kHandReachM);
+  EXPECT_LT(std::sqrt(a2 / n) / kStandardGravity, cap);
+  EXPECT_NEAR(std::sqrt(a2 / n) / kStandardGravity, info.acc_rms_g, 0.1 * info.acc_rms_g);
 }

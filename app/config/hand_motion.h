@@ -24,14 +24,34 @@ struct HandMotionSpec {
   double vibration_g = 1.5;     // ... with this peak acceleration
 };
 
+// How far a hand holding the board moves it from where the segment starts, per world axis: a forearm's reach about
+// the elbow and wrist, a few tens of centimetres (the board 1 m above the floor never reaches it).
+constexpr double kHandReachM = 0.25;
+
 // The motion as a pose source, starting flat at (0, 0, 1) m (the driver moves it to where the hand is), evaluated
 // analytically at any time, so the vibration and the taps are exact at any physics step.
 //
 // Rotation: q(t) = exp(e(t) r(t)), r a rotation vector whose components are sums of 12 sinusoids (random frequencies in
 // [0.1, 1] x bandwidth, random phases, amplitudes 1/f so every frequency carries the same rate), scaled so that the rate
 // of r has the requested RMS norm; translation likewise with amplitudes 1/f^2 (the same acceleration per frequency),
-// scaled to the requested RMS acceleration norm. e(t) is 0 at rest and 1 in motion, with 0.5 s quintic transitions, so a
-// rest is still and the motion starts and ends there.
+// scaled to the requested RMS acceleration norm, its band [lo, 1] x bandwidth with lo = 0.1 raised as far as needed
+// for every coordinate to stay within kHandReachM of the start (see HandTranslationInfo). e(t) is 0 at rest and 1 in
+// motion, with 0.5 s quintic transitions, so a rest is still and the motion starts and ends there.
+std::shared_ptr<const PoseSource> makeHandMotion(const HandMotionSpec& spec);
+
+// What the translation became to stay within reach. A displacement bounded by R that oscillates at f has at most
+// (2 pi f)^2 R of acceleration, so a large acc_rms_g cannot be carried by the band's low end: its lowest frequency rises
+// from 0.1 x bandwidth until the peak of each coordinate (over the segment, of the 12 tones together, less the taps' and
+// the vibration's share) fits the reach; if all the tones at the bandwidth itself still overshoot, the amplitude is
+// scaled down and acc_rms_g is that much lower than asked.
+struct HandTranslationInfo {
+  double lowest_hz = 0;    // the band's lower edge: 0.1 x bandwidth unless the reach needed more
+  double acc_rms_g = 0;    // the RMS acceleration norm while moving (the one asked for unless scaled down)
+  double peak_m = 0;       // a bound on |displacement| of every coordinate over the segment (<= the reach given)
+  double reach_m = 0;      // the reach left to the translation: kHandReachM less the taps' and the vibration's offsets
+};
+HandTranslationInfo handTranslationInfo(const HandMotionSpec& spec);
+
 std::shared_ptr<const PoseSource> makeHandMotion(const HandMotionSpec& spec);
 
 }  // namespace imubench
