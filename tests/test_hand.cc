@@ -190,7 +190,8 @@ TEST(SimReal, SpearmanRankCorrelation) {
 
 namespace {
 
-std::vector<TruthSample> runHand(const std::string& hand, double timestep, double duration = 20) {
+std::vector<TruthSample> runHand(const std::string& hand, double timestep, double duration = 20,
+                                 std::vector<std::string>* warnings = nullptr) {
   char text[1024];
   std::snprintf(text, sizeof text,
                 "name: h\ndescription: d\nduration_s: %g\nsetup: hand\nphysics: { timestep_s: %g }\nmotion:\n"
@@ -198,7 +199,8 @@ std::vector<TruthSample> runHand(const std::string& hand, double timestep, doubl
                 duration, timestep, hand.c_str(), duration);
   const Scenario sc = parseScenario(text, "inline.yaml");
   std::vector<TruthSample> s;
-  simulate(sc, [&](const TruthSample& t) { s.push_back(t); });
+  const SimStats st = simulate(sc, [&](const TruthSample& t) { s.push_back(t); });
+  if (warnings) *warnings = st.warnings;
   return s;
 }
 
@@ -438,7 +440,8 @@ TEST(HandMotion, AnAccelerationTheReachCannotHoldIsScaledDownToWhatItCan) {
   // of acceleration on each axis (Bernstein's inequality), 0.44 g for the norm. The motion keeps to the reach, puts its
   // tones at the bandwidth and reports the RMS it has, which the truth shows.
   const std::string spec = "rate_rms_dps: 30, acc_rms_g: 3, bandwidth_hz: 0.5";
-  const auto s = runHand(spec, 1e-3, 40);
+  std::vector<std::string> warnings;
+  const auto s = runHand(spec, 1e-3, 40, &warnings);
   HandMotionSpec h;
   h.duration_s = 40;
   h.rate_rms_dps = 30;
@@ -460,4 +463,15 @@ TEST(HandMotion, AnAccelerationTheReachCannotHoldIsScaledDownToWhatItCan) {
   EXPECT_LE(reach, kHandReachM);
   EXPECT_LT(std::sqrt(a2 / n) / kStandardGravity, cap);
   EXPECT_NEAR(std::sqrt(a2 / n) / kStandardGravity, info.acc_rms_g, 0.1 * info.acc_rms_g);
+  // The run says so, at the key, with what the motion carries.
+  const auto said = std::find_if(warnings.begin(), warnings.end(), [](const std::string& w) {
+    return w.rfind("motion.0.hand.acc_rms_g: 3 g within the hand's reach of 0.25 m", 0) == 0;
+  });
+  ASSERT_NE(said, warnings.end());
+  char carries[64];
+  std::snprintf(carries, sizeof carries, "carries %.3g g RMS", info.acc_rms_g);
+  EXPECT_NE(said->find(carries), std::string::npos) << *said;
+  // A request the reach holds says nothing of it.
+  runHand("rate_rms_dps: 30, acc_rms_g: 0.1, bandwidth_hz: 1.5", 1e-3, 5, &warnings);
+  for (const auto& w : warnings) EXPECT_EQ(w.find("hand's reach"), std::string::npos) << w;
 }

@@ -109,6 +109,18 @@ SimStats simulate(const Scenario& s, const SimHooks& hooks) {
                   s.duration_s);
     stats.warnings.emplace_back(msg);
   }
+  for (size_t k = 0; k < s.motion.size(); ++k) {  // a hand's translation that its reach cannot carry
+    if (s.motion[k].kind != MotionKind::hand) continue;
+    const HandTranslationInfo h = handTranslationInfo(s.motion[k].hand);
+    if (h.acc_rms_g < s.motion[k].hand.acc_rms_g * (1 - 1e-6)) {
+      char msg[240];
+      std::snprintf(msg, sizeof(msg),
+                    "motion.%zu.hand.acc_rms_g: %.3g g within the hand's reach of %.2f m needs more than bandwidth_hz "
+                    "allows; the motion carries %.3g g RMS",
+                    k, s.motion[k].hand.acc_rms_g, kHandReachM, h.acc_rms_g);
+      stats.warnings.emplace_back(msg);
+    }
+  }
   // The virtual chip on its bus; the firmware: the sketch's ELF on the emulated Uno (pil), or the library on the host.
   Lsm6ds3Chip chip(chipParams(s), s.seed, 1.0 / s.timestep_s);
   VirtualBus vbus{&chip, static_cast<uint8_t>(s.chip_address)};
