@@ -56,6 +56,7 @@ void panel(std::ostream& g, Script& sc, const std::vector<Curve>& curves, const 
     hi = std::max(hi, h.first);
   }
   g << "set title " << gnuplotQuoted(title) << "\nset ylabel " << gnuplotQuoted(ylabel) << "\n";
+  bool explicit_tics = false;  // a log panel's own tic list, reset after its plot for whatever the script draws next
   if (!(lo <= hi)) {  // nothing to draw: an empty frame with a word
     g << "unset logscale y\nset yrange [-1:1]\nset label 1 'no data' at graph 0.5, 0.5 center\nplot NaN notitle\n"
          "unset label 1\n";
@@ -66,6 +67,22 @@ void panel(std::ostream& g, Script& sc, const std::vector<Curve>& curves, const 
     if (h - l < 1) l = h - 1;
     const double m = 0.06 * (h - l);
     g << "set logscale y\nset format y '%g'\nset yrange [" << std::pow(10, l - m) << ":" << std::pow(10, h + m) << "]\n";
+    // Under two decades gnuplot labels one or two powers of ten: the 2s and 5s between them are labelled too.
+    if (h - l < 2) {
+      explicit_tics = true;
+      g << "set ytics (";
+      const char* sep = "";
+      for (int k = static_cast<int>(std::floor(l - m)); k <= static_cast<int>(std::ceil(h + m)); ++k)
+        for (double f : {1.0, 2.0, 5.0}) {
+          const double v = f * std::pow(10.0, k);
+          if (v < std::pow(10, l - m) || v > std::pow(10, h + m)) continue;
+          g << sep << v;
+          sep = ", ";
+        }
+      g << ")\n";
+    } else {
+      g << "set ytics autofreq\n";
+    }
   } else {
     if (hi - lo < o.min_span) {
       const double mid = 0.5 * (lo + hi);
@@ -73,7 +90,7 @@ void panel(std::ostream& g, Script& sc, const std::vector<Curve>& curves, const 
       hi = mid + 0.5 * o.min_span;
     }
     const double m = 0.06 * (hi - lo);
-    g << "unset logscale y\nset format y '%g'\nset yrange [" << lo - m << ":" << hi + m << "]\n";
+    g << "unset logscale y\nset format y '%g'\nset ytics autofreq\nset yrange [" << lo - m << ":" << hi + m << "]\n";
   }
   g << "plot ";
   bool first = true;
@@ -93,6 +110,7 @@ void panel(std::ostream& g, Script& sc, const std::vector<Curve>& curves, const 
     first = false;
   }
   g << "\n";
+  if (explicit_tics) g << "set ytics autofreq\n";
 }
 
 std::string style(const std::string& colour, int dash, double width) {
