@@ -154,12 +154,16 @@ std::pair<double, double> writeSweepCsvs(RunDir& dir, const SweepGrid& g, const 
 }
 
 // sweep.png from sweep_stats.csv; false (and error) when gnuplot could not draw it.
-bool plotSweep(RunDir& dir, const SweepGrid& g, const SweepOptions& o, const std::string& name, std::string& error) {
+bool plotSweep(RunDir& dir, const SweepGrid& g, const SweepOptions& o, const std::string& name, Lang lang,
+               std::string& error) {
   std::ostringstream p;
   p << "set datafile separator ','\nset terminal pngcairo size 1000,600 font 'DejaVu Sans,10' noenhanced\n"
-    << "set output 'sweep.png'\nset grid\nset xlabel " << gnuplotQuoted(g.key) << "\nset ylabel "
-    << gnuplotQuoted(g.estimator + " " + o.metric) << "\nset title " << gnuplotQuoted(name + ": " + std::to_string(o.seeds) +
-    " seed(s) per value, mean and min..max") << "\nplot 'sweep_stats.csv' using 1:2:3:4 with yerrorlines lw 2 title 'mean (min..max)'\n";
+    << "set output 'sweep.png'\nset grid\nset offsets graph 0.04, graph 0.04, graph 0.06, graph 0.06\nset yrange [0<*:*]\nset xlabel "
+    << gnuplotQuoted(g.key) << "\nset ylabel " << gnuplotQuoted(g.estimator + " " + o.metric) << "\nset title "
+    << gnuplotQuoted(name + tr(lang, ": ", " : ") + std::to_string(o.seeds) +
+                     tr(lang, " seed(s) per value, mean and min..max", " graine(s) par valeur, moyenne et min..max"))
+    << "\nplot 'sweep_stats.csv' using 1:2:3:4 with yerrorlines lw 2 title "
+    << gnuplotQuoted(tr(lang, "mean (min..max)", "moyenne (min..max)")) << "\n";
   const bool drawn = runGnuplot(dir.file(""), p.str(), error);
   if (!drawn) std::remove(dir.file("sweep.png").c_str());
   return drawn;
@@ -234,8 +238,9 @@ int runSweep(const SweepOptions& o) {
     throw ScenarioError("--param " + o.param + ": no value gave " + g.estimator + " a score on every seed (no estimate " +
                         "after calibration, or a bus that returned garbage): no best value");
   std::string error;
-  const bool drawn = plotSweep(dir, g, o, name, error);
-  writeSweepIndex(dir, g, o, result, scenarioAt(0, 1).lang, name, best, drawn);
+  const Lang lang = scenarioAt(0, 1).lang;
+  const bool drawn = plotSweep(dir, g, o, name, lang, error);
+  writeSweepIndex(dir, g, o, result, lang, name, best, drawn);
   dir.commit();
   if (!drawn) std::fprintf(stderr, "imubench: warning: sweep.png not drawn: %s\n", error.c_str());
   std::printf("best %s = %.6g: mean %s %s = %.4f over %d seed(s)\nsweep directory: %s (sweep.csv, sweep_stats.csv%s)\n",
