@@ -138,7 +138,10 @@ scenario "$good"; case_ "--set error on an intermediate key blames the --set" "-
 scenario "$good"; case_ "--estimators with an unknown name blames --estimators" "--estimators madgwick,kalmann: key 'estimators.kalmann': unknown estimator" -- run --estimators madgwick,kalmann
 scenario "$good"'estimators: { madgwick: { beta: -1 } }
 '; case_ "--estimators keeps (and checks) the file's parameters" "s.yaml:7:33: key 'estimators.madgwick.beta': value -1 is out of range" -- run --estimators madgwick
-scenario "$good"; case_ "unknown camera, before the run" "key 'outputs.video.camera': the model table.xml has no camera 'nosuch' (cameras: front, top, free" -- "$bin" run "$tmp/s.yaml" --out "$tmp/out" --set outputs.video.camera=nosuch
+scenario "$good"; case_ "unknown camera, at its --set" "--set outputs.video.camera=nosuch: key 'outputs.video.camera': unknown camera 'nosuch' (expected one of: front, top, free)" -- "$bin" run "$tmp/s.yaml" --out "$tmp/out" --set outputs.video.camera=nosuch
+scenario "$good"'outputs: { video: { camera: frnt } }
+'; case_ "unknown camera in the file, with a suggestion" "s.yaml:7:29: key 'outputs.video.camera': unknown camera 'frnt'; did you mean 'front'?" -- run
+scenario "$good"; case_ "resolve checks the camera too" "unknown camera 'nosuch'" -- "$bin" resolve "$tmp/s.yaml" --set outputs.video.camera=nosuch
 scenario "$good"'seed: 0o17
 '; case_ "integers are decimal, 0x or 0b (no 0o)" "key 'seed': expected an integer, got '0o17'" -- run
 scenario "$good"'seed: 99999999999999999999

@@ -144,6 +144,14 @@ TEST(VideoAxes, EveryModelHasItsWorldAxesSiteAtRestInTheWorld) {
   }
 }
 
+TEST(VideoCameras, EveryModelHasTheCamerasTheSchemaOffers) {
+  // outputs.video.camera is checked at its key against front, top and free: every setup's model must have the two.
+  for (const auto& setup : setups()) {
+    World w = loadWorld(imubenchHome() + "/models/" + setup.model_file);
+    for (const char* cam : {"front", "top"}) EXPECT_GE(mj_name2id(w.m.get(), mjOBJ_CAMERA, cam), 0) << setup.model_file << ": " << cam;
+  }
+}
+
 namespace {
 // Pixels that change when the board turns magenta: where the board is in the frame.
 std::vector<int> boardColumns(World& w, const RenderSettings& rs, int& panel) {

@@ -90,7 +90,7 @@ const std::vector<Field<Scenario::Video>>& videoRows() {
       integer("width", &V::width, 16, 1920, "frame width, even (H.264 yuv420p) [px]"),
       integer("height", &V::height, 16, 1080, "frame height, even [px]"),
       integer("fps", &V::fps, 1, 120, "frames per second of simulated time: a 12 s scenario gives a 12 s video"),
-      text("camera", &V::camera, "a camera of the model (front, top), or free (the three keys below)"),
+      text("camera", &V::camera, "front, top (the model's cameras) or free (the three keys below)"),
       number("azimuth_deg", &V::azimuth_deg, -360, 360, "free camera: azimuth [deg]"),
       number("elevation_deg", &V::elevation_deg, -90, 90, "free camera: elevation [deg]"),
       number("distance_m", &V::distance_m, 0.01, 10, "free camera: distance to the chip [m]", true),
@@ -110,6 +110,14 @@ void parseVideo(const Ctx& c, const YAML::Node& v, const std::string& path, S& s
     return;
   }
   parseRows(c, videoRows(), v, path, s.video);
+  // Every model has the cameras front and top (tests/test_video.cc checks the MJCF files): a typo is found here, at its key.
+  if (s.video.camera != "front" && s.video.camera != "top" && s.video.camera != "free") {
+    const std::vector<std::string> cams = {"front", "top", "free"};
+    const std::string hint = suggestion(s.video.camera, cams);
+    fail(c, v["camera"], joinPath(path, "camera"),
+         "unknown camera '" + s.video.camera + "'" + (hint.empty() ? " " : "; " + hint) + "(expected one of: " +
+             joinNames(cams) + ")");
+  }
   for (const char* key : {"width", "height"}) {
     const int px = key[0] == 'w' ? s.video.width : s.video.height;
     if (px % 2) fail(c, v[key] ? v[key] : v, joinPath(path, key), "value " + std::to_string(px) + " is odd; frames are even (H.264 with yuv420p)");
