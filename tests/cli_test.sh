@@ -212,6 +212,9 @@ motion:
 firmware: { calibration_samples: 10 }
 '
 printf '%s' "$tiny" >"$tmp/tiny.yaml"
+# A key of the other firmware mode is said, not silently dropped.
+"$bin" run "$tmp/tiny.yaml" --set 'firmware.press={pin: 4, at_s: 0.1, hold_s: 0.1}' --out "$tmp/press" --no-video >/dev/null 2>"$tmp/err"
+check "host mode says it ignores firmware.press" grep -q "warning: firmware.press: the buttons are the sketch's" "$tmp/err"
 # Paths are argv elements, never shell text: quotes, spaces and semicolons in --out, with plots and video.
 mkdir -p "$tmp/inj"
 (cd "$tmp/inj" && "$bin" run "$tmp/tiny.yaml" --out "x';touch PWNED;' y" --set outputs.video.width=64 \
