@@ -84,42 +84,14 @@ ChipConfig decodeConfig(const Lsm6ds3Registers& r) {
   return c;
 }
 
-std::string describeConfig(const Lsm6ds3Registers& r, const ChipConfig& c) {
-  char buf[1024];
-  std::snprintf(buf, sizeof(buf),
-                "CTRL1_XL 0x%02X, CTRL2_G 0x%02X, CTRL3_C 0x%02X, CTRL4_C 0x%02X, CTRL6_C 0x%02X, CTRL7_G 0x%02X, "
-                "CTRL8_XL 0x%02X, CTRL9_XL 0x%02X, CTRL10_C 0x%02X, ORIENT_CFG_G 0x%02X\n"
-                "accel: %s%.0f Hz, +-%.0f g (%.3f mg/LSB), %s mode, anti-alias %.0f Hz%s%s\n"
-                "gyro:  %s%.0f Hz, +-%.0f dps (%.3f mdps/LSB), %s mode, low-pass %.1f Hz%s\n"
-                "interface: IF_INC %d, BLE %d, BDU %d\n",
-                r.value(reg::CTRL1_XL), r.value(reg::CTRL2_G), r.value(reg::CTRL3_C), r.value(reg::CTRL4_C),
-                r.value(reg::CTRL6_C), r.value(reg::CTRL7_G), r.value(reg::CTRL8_XL), r.value(reg::CTRL9_XL),
-                r.value(reg::CTRL10_C), r.value(reg::ORIENT_CFG_G), c.odr_xl_hz == 0 ? "power-down, " : "",
-                c.odr_xl_hz, c.fs_xl_g, c.sens_xl_g * 1e3, c.xl_high_performance ? "high-performance" : "normal/low-power",
-                c.aa_xl_hz, c.lpf2_xl ? ", LPF2 on" : "", c.hp_xl ? ", high-pass on" : "",
-                c.odr_g_hz == 0 ? "power-down, "
-                : c.g_sleep     ? "sleep (CTRL4_C SLEEP_G: no samples, outputs frozen), ODR_G set to "
-                                : "",
-                c.odr_g_hz, c.fs_g_dps, c.sens_g_dps * 1e3,
-                c.g_high_performance ? "high-performance" : "normal/low-power", c.lpf_g_hz, c.hp_g ? ", high-pass on" : "",
-                c.if_inc, c.ble, c.bdu);
-  return buf;
-}
-
-std::string describeDraw(const TriadDraw& g, const TriadDraw& a, double temp_offset_c) {
-  char buf[600];
-  std::snprintf(buf, sizeof(buf),
-                "gyro turn-on bias (X, Y, Z): %+.3f, %+.3f, %+.3f dps; sensitivity error %+.3f, %+.3f, %+.3f %%\n"
-                "accel turn-on bias (X, Y, Z): %+.2f, %+.2f, %+.2f mg; sensitivity error %+.3f, %+.3f, %+.3f %%\n"
-                "gyro bias drift %+.4f, %+.4f, %+.4f dps/degC; accel bias drift %+.3f, %+.3f, %+.3f mg/degC\n"
-                "temperature sensor offset %+.2f degC\n",
-                g.bias[0] / kDeg, g.bias[1] / kDeg, g.bias[2] / kDeg, 100 * (g.gain(0, 0) - 1), 100 * (g.gain(1, 1) - 1),
-                100 * (g.gain(2, 2) - 1), a.bias[0] / kStandardGravity * 1e3, a.bias[1] / kStandardGravity * 1e3,
-                a.bias[2] / kStandardGravity * 1e3, 100 * (a.gain(0, 0) - 1), 100 * (a.gain(1, 1) - 1),
-                100 * (a.gain(2, 2) - 1), g.bias_tempco[0] / kDeg, g.bias_tempco[1] / kDeg, g.bias_tempco[2] / kDeg,
-                a.bias_tempco[0] / kStandardGravity * 1e3, a.bias_tempco[1] / kStandardGravity * 1e3,
-                a.bias_tempco[2] / kStandardGravity * 1e3, temp_offset_c);
-  return buf;
+ChipSummary summariseConfig(const Lsm6ds3Registers& r, const ChipConfig& c) {
+  ChipSummary out;
+  out.known = true;
+  const uint8_t addresses[10] = {reg::CTRL1_XL, reg::CTRL2_G, reg::CTRL3_C,  reg::CTRL4_C,  reg::CTRL6_C,
+                                 reg::CTRL7_G,  reg::CTRL8_XL, reg::CTRL9_XL, reg::CTRL10_C, reg::ORIENT_CFG_G};
+  for (int i = 0; i < 10; ++i) out.ctrl[i] = r.value(addresses[i]);
+  out.config = c;
+  return out;
 }
 
 }  // namespace imubench

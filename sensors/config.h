@@ -41,11 +41,19 @@ struct ChipConfig {
 
 ChipConfig decodeConfig(const Lsm6ds3Registers& r);
 
-// One line per setting, for reports: "CTRL1_XL 0x64: accel 416 Hz, +-16 g (0.488 mg/LSB), anti-alias 400 Hz", ...
-std::string describeConfig(const Lsm6ds3Registers& r, const ChipConfig& c);
+// What a report says of the chip after a run, as data only (sensors/ holds no text a person reads: app/pipeline/
+// chip_reader.h words it in the report's language): the control registers as the firmware wrote them, their decoding,
+// and this device's error-model draw.
+struct ChipSummary {
+  bool known = false;  // false: no chip was summarised (nothing to describe)
+  // CTRL1_XL, CTRL2_G, CTRL3_C, CTRL4_C, CTRL6_C, CTRL7_G, CTRL8_XL, CTRL9_XL, CTRL10_C, ORIENT_CFG_G as written
+  uint8_t ctrl[10] = {};
+  ChipConfig config;
+  TriadDraw gyro, accel;     // this device's draw (sensors/error_model.h)
+  double temp_offset_c = 0;  // its temperature sensor's offset
+};
 
-// This device's error-model draw, one line per term, for reports: "gyro turn-on bias (X, Y, Z): +0.123, ... dps;
-// sensitivity error ... %", the same for the accelerometer, their bias drifts, the temperature sensor's offset.
-std::string describeDraw(const TriadDraw& gyro, const TriadDraw& accel, double temp_offset_c);
+// The registers and configuration part of a ChipSummary (the draw left at its defaults); known = true.
+ChipSummary summariseConfig(const Lsm6ds3Registers& r, const ChipConfig& c);
 
 }  // namespace imubench

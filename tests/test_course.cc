@@ -256,7 +256,21 @@ TEST(CourseTables, FrenchReport) {
     EXPECT_NE(md.find(term), std::string::npos) << term;
   EXPECT_NE(md.find("| 250,0 | millis |"), std::string::npos);  // f_ech with a decimal comma
   EXPECT_EQ(md.find("Metrics ("), std::string::npos);
+  // The chip's configuration and this device's draw in French, with the decimal comma (spin_36dps runs the rig's sketch
+  // settings: +-16 g, 0.488 mg/LSB in datasheet table 3); the register names and values as written.
+  for (const char* term : {"accéléromètre : 416 Hz, ±16 g (0,488 mg/LSB)", "filtre anti-repliement", "CTRL1_XL 0x",
+                           "biais à la mise sous tension du gyromètre", "erreur de sensibilité", "°/s/°C",
+                           "décalage du capteur de température : "})
+    EXPECT_NE(md.find(term), std::string::npos) << term;
+  for (const char* english : {"anti-alias", "sensitivity error", "degC", "turn-on bias", "high-performance"})
+    EXPECT_EQ(md.find(english), std::string::npos) << english;
+  // The motion segments' names: spin_36dps holds, turns at 36 °/s, holds.
+  EXPECT_NE(md.find("| arrêt |"), std::string::npos);
+  EXPECT_NE(md.find("| rotation à vitesse constante |"), std::string::npos);
+  EXPECT_EQ(md.find("| hold |"), std::string::npos);
   r.s.lang = Lang::en;
   const std::string en = reportMarkdown(r.s, r.st, r.m, x);
   EXPECT_NE(en.find("## Metrics (after calibration"), std::string::npos);
+  EXPECT_NE(en.find("accel: 416 Hz, +-16 g (0.488 mg/LSB)"), std::string::npos);
+  EXPECT_NE(en.find("sensitivity error"), std::string::npos);
 }

@@ -2,6 +2,7 @@
 // data-ready flags, SW_RESET, read-only and reserved writes.
 #include <gtest/gtest.h>
 
+#include "app/pipeline/chip_reader.h"
 #include "sensors/config.h"
 #include "sensors/registers.h"
 
@@ -158,9 +159,61 @@ TEST(Registers, SleepGIsNotDescribedAsRunning) {
   r.write(reg::CTRL1_XL, 0x64);
   r.write(reg::CTRL2_G, 0x6C);
   r.write(reg::CTRL4_C, 0x40);
-  const std::string d = describeConfig(r, decodeConfig(r));
+  const std::string d = describeConfig(summariseConfig(r, decodeConfig(r)), Lang::en);
   EXPECT_EQ(d.find("gyro:  416 Hz"), std::string::npos) << d;
   EXPECT_NE(d.find("gyro:  sleep"), std::string::npos) << d;
   r.write(reg::CTRL4_C, 0x00);
-  EXPECT_NE(describeConfig(r, decodeConfig(r)).find("gyro:  416 Hz"), std::string::npos);
+  EXPECT_NE(describeConfig(summariseConfig(r, decodeConfig(r)), Lang::en).find("gyro:  416 Hz"), std::string::npos);
+}
+
+TEST(Registers, ChipConfigurationInFrench) {
+  // CTRL1_XL 0x64: ODR_XL 0110 (416 Hz), FS_XL 01 (+-16 g: 0.488 mg/LSB, datasheet table 3); CTRL2_G 0x6C: 416 Hz,
+  // FS_G 11 (+-2000 dps: 70 mdps/LSB). Under fr: French words, the decimal comma, the register names and values as written.
+  Lsm6ds3Registers r;
+  r.write(reg::CTRL1_XL, 0x64);
+  r.write(reg::CTRL2_G, 0x6C);
+  const ChipSummary c = summariseConfig(r, decodeConfig(r));
+  const std::string fr = describeConfig(c, Lang::fr), en = describeConfig(c, Lang::en);
+  EXPECT_NE(fr.find("CTRL1_XL 0x64, CTRL2_G 0x6C"), std::string::npos) << fr;
+  EXPECT_NE(fr.find("accéléromètre : 416 Hz, ±16 g (0,488 mg/LSB), mode haute performance, filtre anti-repliement "),
+            std::string::npos) << fr;
+  EXPECT_NE(fr.find("gyromètre : 416 Hz, ±2000 °/s (70,000 mdps/LSB)"), std::string::npos) << fr;
+  EXPECT_NE(fr.find("filtre passe-bas "), std::string::npos) << fr;
+  EXPECT_NE(fr.find("interface : IF_INC 1"), std::string::npos) << fr;
+  for (const char* english : {"anti-alias", "high-performance", "low-pass", "accel:", "gyro:", "dps ("})
+    EXPECT_EQ(fr.find(english), std::string::npos) << english << " in " << fr;
+  EXPECT_NE(en.find("accel: 416 Hz, +-16 g (0.488 mg/LSB), high-performance mode, anti-alias "), std::string::npos) << en;
+  EXPECT_NE(en.find("gyro:  416 Hz, +-2000 dps (70.000 mdps/LSB), high-performance mode, low-pass "), std::string::npos)
+      << en;
+  r.write(reg::CTRL4_C, 0x40);  // SLEEP_G
+  EXPECT_NE(describeConfig(summariseConfig(r, decodeConfig(r)), Lang::fr).find("gyromètre : veille (CTRL4_C SLEEP_G"),
+            std::string::npos);
+  r.write(reg::CTRL1_XL, 0x00);  // ODR_XL 0000: power-down
+  EXPECT_NE(describeConfig(summariseConfig(r, decodeConfig(r)), Lang::fr).find("accéléromètre : arrêt (power-down), "),
+            std::string::npos);
+  EXPECT_EQ(describeConfig(ChipSummary(), Lang::fr), "");  // no chip, nothing to say
+}
+
+TEST(Registers, ErrorDrawInFrench) {
+  // A draw of known values: gyro bias (1, -2, 0.5) dps, sensitivity +1 %, -0.5 %, 0; accel bias 9.80665e-3 m/s^2 on X
+  // (1 mg); temperature offset +1.5 degC.
+  ChipSummary c;
+  c.known = true;
+  const double deg = 3.14159265358979323846 / 180;
+  c.gyro.bias = Eigen::Vector3d(1 * deg, -2 * deg, 0.5 * deg);
+  c.gyro.gain.diagonal() = Eigen::Vector3d(1.01, 0.995, 1);
+  c.accel.bias = Eigen::Vector3d(9.80665e-3, 0, 0);
+  c.temp_offset_c = 1.5;
+  const std::string fr = describeDraw(c, Lang::fr), en = describeDraw(c, Lang::en);
+  EXPECT_NE(fr.find("gyromètre (X ; Y ; Z) : +1,000 ; -2,000 ; +0,500 °/s — erreur de sensibilité : +1,000 ; -0,500 ; "
+                    "+0,000 %"),
+            std::string::npos) << fr;
+  EXPECT_NE(fr.find("(X ; Y ; Z) : +1,00 ; +0,00 ; +0,00 mg"), std::string::npos) << fr;
+  EXPECT_NE(fr.find("°/s/°C"), std::string::npos) << fr;
+  EXPECT_NE(fr.find("décalage du capteur de température : +1,50 °C\n"), std::string::npos) << fr;
+  for (const char* english : {"degC", "sensitivity error", "turn-on bias", "dps"})
+    EXPECT_EQ(fr.find(english), std::string::npos) << english << " in " << fr;
+  EXPECT_NE(en.find("gyro turn-on bias (X, Y, Z): +1.000, -2.000, +0.500 dps; sensitivity error +1.000, -0.500, +0.000 %"),
+            std::string::npos) << en;
+  EXPECT_NE(en.find("temperature sensor offset +1.50 degC\n"), std::string::npos) << en;
 }

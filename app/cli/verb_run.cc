@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "app/cli/verbs.h"
+#include "app/pipeline/chip_reader.h"
 #include "app/config/scenario.h"
 #include "app/outputs/run.h"
 #include "app/util/lang.h"
@@ -85,7 +86,7 @@ int cmdRun(const std::string& file, const std::string& out, bool force, bool no_
                   num(e.tilt_max_deg, 3).c_str(), num(e.heading_rms_deg, 3).c_str());
   std::printf(tr(L, "chip configuration (decoded from the registers the firmware wrote):\n%s",
                  "configuration de la puce (décodée des registres écrits par le firmware) :\n%s"),
-              r.stats.chip_config.c_str());
+              describeConfig(r.stats.chip, L).c_str());
   return 0;
 }
 

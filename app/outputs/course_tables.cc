@@ -91,7 +91,7 @@ CourseTables::CourseTables(const Scenario& s) : s_(s) {
     };
     const double h0 = i > 0 ? edge(i - 1, i) : 0.0, h1 = i + 1 < s.motion.size() ? edge(i, i + 1) : 0.0;
     Segment g;
-    g.kind = motionKindName(seg.kind);
+    g.kind = seg.kind;
     g.t0 = t0;
     g.t1 = std::min(t1, s.duration_s);
     g.m0 = t0 + h0;

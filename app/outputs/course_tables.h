@@ -91,7 +91,7 @@ class CourseTables {
     long long n_singular = 0;
   };
   struct Segment {
-    std::string kind;
+    MotionKind kind;
     double t0, t1;            // the segment
     double m0, m1;            // its steady part (means): without the motion's blend edges
     double a0, a1;            // its whole movement (angle turned): a rate's with the blend edges on either side

@@ -42,6 +42,20 @@ void undefinedAngles(int choice, const double a[3], bool& roll_undef, bool& pitc
 
 std::string f1(Lang l, double v) { return number(l, v, 1); }
 
+// A segment's motion in the "Motion segments" table: the scenario file's word in English (motionKindName), French under fr.
+const char* motionName(Lang l, MotionKind k) {
+  switch (k) {
+    case MotionKind::hold: return tr(l, "hold", "arrêt");
+    case MotionKind::move: return tr(l, "move", "déplacement");
+    case MotionKind::rate: return tr(l, "rate", "rotation à vitesse constante");
+    case MotionKind::sine: return tr(l, "sine", "sinusoïde");
+    case MotionKind::free: return tr(l, "free", "libre");
+    case MotionKind::trajectory: return tr(l, "trajectory", "trajectoire");
+    case MotionKind::hand: return tr(l, "hand", "à la main");
+  }
+  return motionKindName(k);
+}
+
 }  // namespace
 
 // Every hold's means over its last second; `skipped`: the holds without an estimate there.
@@ -231,7 +245,7 @@ void CourseTables::segmentsTable(const SimStats&, std::vector<CourseTableData>& 
     const std::string before = tr(l, "before calibration", "avant l'étalonnage");
     for (size_t i = 0; i < segments_.size(); ++i) {
       const Segment& g = segments_[i];
-      std::vector<TableCell> row = {TableCell::num(static_cast<double>(i), 0), TableCell::txt(g.kind),
+      std::vector<TableCell> row = {TableCell::num(static_cast<double>(i), 0), TableCell::txt(motionName(l, g.kind)),
                                     TableCell::num(g.t0, 2), TableCell::num(g.t1, 2)};
       if (g.n_mean > 0) {
         for (int k = 0; k < 3; ++k) row.push_back(TableCell::num(g.gyro[k] / g.n_mean, 2));

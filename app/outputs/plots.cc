@@ -101,6 +101,8 @@ struct PlotContext {
   int ncol = 1;
   const char* family_name[3];
   const char* angle_name[3];
+  // A plot's title, "wedge_60: what it shows" ("wedge_60 : ..." in French typography).
+  std::string title(const std::string& what) const { return s.name + tr(L, ": ", " : ") + what; }
 };
 
 std::string terminal(int w, int h, const std::string& file) {
@@ -116,11 +118,11 @@ void PlotContext::anglesPlot(std::vector<Plot>& plots) const {
     std::ostringstream g;
     g << terminal(std::min(700 + 500 * ncol, 2000), 1100, "angles.png") << "set multiplot layout 3," << ncol
       << " title "
-      << gnuplotQuoted(s.name + ": " +
+      << gnuplotQuoted(title(
                        (s.own_angles ? tr(L, "each estimator's own angles, as its firmware prints them (outputs.angles: own)",
                                           "les angles propres de chaque estimateur, tels que son firmware les affiche")
                                      : tr(L, "angles, course convention (R = Rz(yaw) Rx(roll) Ry(pitch))",
-                                          "angles, convention du cours (R = Rz(lacet) Rx(roulis) Ry(tangage))")))
+                                          "angles, convention du cours (R = Rz(lacet) Rx(roulis) Ry(tangage))"))))
       << "\n";
     for (int a = 0; a < 3; ++a)
       for (int c = 0; c < ncol; ++c) {
@@ -154,7 +156,7 @@ void PlotContext::errorsPlot(std::vector<Plot>& plots) const {
     Script& sc = *scp;
     std::ostringstream g;
     g << terminal(std::min(700 + 500 * ncol, 2000), 900, "errors.png") << "set multiplot layout 2," << ncol << " title "
-      << gnuplotQuoted(s.name + ": " + tr(L, "errors against the truth", "erreurs par rapport à la vérité")) << "\n";
+      << gnuplotQuoted(title(tr(L, "errors against the truth", "erreurs par rapport à la vérité"))) << "\n";
     for (int c = 0; c < ncol; ++c) {
       const int f = shown[static_cast<size_t>(c)];
       std::vector<Curve> curves;
@@ -192,20 +194,21 @@ void PlotContext::rawPlot(std::vector<Plot>& plots) const {
     Script& sc = *scp;
     std::ostringstream g;
     g << terminal(1400, 900, "raw.png") << "set multiplot layout 2,1 title "
-      << gnuplotQuoted(s.name + ": " + tr(L, "raw register values (int16) as the firmware read them",
-                                         "valeurs brutes des registres (int16) lues par le firmware"))
+      << gnuplotQuoted(title(tr(L, "raw register values (int16) as the firmware read them",
+                                         "valeurs brutes des registres (int16) lues par le firmware")))
       << "\n";
     for (int sensor = 0; sensor < 2; ++sensor) {
       std::vector<Curve> curves;
       int peak = 0;
       for (int k = 0; k < 3; ++k) {
         const size_t i = static_cast<size_t>(3 * sensor + k);
-        curves.push_back({&ps.raw[i], std::string("raw ") + (sensor ? "a" : "g") + "xyz"[k], style(kAxisColour[k], 0, 1.2)});
+        const std::string axis = std::string(sensor ? "a" : "g") + "xyz"[k];
+        curves.push_back({&ps.raw[i], L == Lang::fr ? axis + " brut" : "raw " + axis, style(kAxisColour[k], 0, 1.2)});
         peak = std::max({peak, std::abs(static_cast<int>(ps.raw_min[i])), std::abs(static_cast<int>(ps.raw_max[i]))});
       }
       PanelOptions o{false, 20, {}, {}};
       if (peak > 24576) {
-        o.hlines.push_back({32767, "dt 2 lc rgb 'red' title 'int16 limits'"});
+        o.hlines.push_back({32767, std::string("dt 2 lc rgb 'red' title ") + tr(L, "'int16 limits'", "'limites int16'")});
         o.hlines.push_back({-32768, "dt 2 lc rgb 'red' notitle"});
       }
       char yl[128];
@@ -227,8 +230,8 @@ void PlotContext::ratesPlot(std::vector<Plot>& plots) const {
     Script& rs = *rsp;
     std::ostringstream r;
     r << terminal(1400, 1100, "rates.png") << "set rmargin " << (L == Lang::fr ? 38 : 33) << "\nset multiplot layout 3,1 title "
-      << gnuplotQuoted(s.name + ": " + tr(L, "angular rate: the gyroscope as the driver converted it, and the truth",
-                                         "vitesse angulaire : le gyromètre converti par le driver, et la vérité"))
+      << gnuplotQuoted(title(tr(L, "angular rate: the gyroscope as the driver converted it, and the truth",
+                                         "vitesse angulaire : le gyromètre converti par le driver, et la vérité")))
       << "\n";
     const bool calibrated = s.calibration_samples > 0 && st.calibration_end_s >= 0;
     for (int k = 0; k < 3; ++k) {
@@ -269,8 +272,8 @@ void PlotContext::quaternionPlot(std::vector<Plot>& plots) const {
     Script& sc = *scp;
     std::ostringstream g;
     g << terminal(std::min(700 + 500 * ncol, 2000), 1300, "quaternion.png") << "set multiplot layout 4," << ncol << " title "
-      << gnuplotQuoted(s.name + ": " + tr(L, "attitude quaternion (body to world, w >= 0)",
-                                         "quaternion d'attitude (corps vers monde, w >= 0)"))
+      << gnuplotQuoted(title(tr(L, "attitude quaternion (body to world, w >= 0)",
+                                         "quaternion d'attitude (corps vers monde, w >= 0)")))
       << "\n";
     const char* comp[4] = {"w", "x", "y", "z"};
     for (int k = 0; k < 4; ++k)
@@ -297,8 +300,8 @@ void PlotContext::potsPlot(std::vector<Plot>& plots) const {
     Script& sc = *pp;
     std::ostringstream g;
     g << terminal(1400, 1100, "pots.png") << "set multiplot layout 3,1 title "
-      << gnuplotQuoted(s.name + ": " + tr(L, "the potentiometers (the sketch's two-point conversion) against the true joints",
-                                         "les potentiomètres (conversion à deux points du programme) et les angles vrais"))
+      << gnuplotQuoted(title(tr(L, "the potentiometers (the sketch's two-point conversion) against the true joints",
+                                         "les potentiomètres (conversion à deux points du programme) et les angles vrais")))
       << "\n";
     for (int k = 0; k < 2; ++k) {
       std::vector<Curve> curves = {
@@ -321,8 +324,8 @@ void PlotContext::allanPlot(std::vector<Plot>& plots) const {
     std::ostringstream g;
     const double ng = s.chipError("gyro_noise_dps_rthz"), na = s.chipError("accel_noise_g_rthz");
     g << terminal(1400, 700, "allan.png") << "set datafile separator ','\nset multiplot layout 1,2 title "
-      << gnuplotQuoted(s.name + ": " + tr(L, "Allan deviation (overlapping) with the datasheet noise density N / sqrt(tau)",
-                                         "écart-type d'Allan (recouvrant) et densité de bruit de la fiche technique N / sqrt(tau)"))
+      << gnuplotQuoted(title(tr(L, "Allan deviation (overlapping) with the datasheet noise density N / sqrt(tau)",
+                                         "écart-type d'Allan (recouvrant) et densité de bruit de la fiche technique N / sqrt(tau)")))
       << "\nset logscale xy\nset xrange [*:*]\nset autoscale fix\nset offsets graph 0.04, graph 0.04, graph 0.08, graph 0.08\n"
       << "set key inside bottom left\nset rmargin 4\nset xlabel 'tau [s]'\nset format y '%g'\n"
       << "set ylabel " << gnuplotQuoted(tr(L, "gyroscope [°/s]", "gyromètre [°/s]"))

@@ -7,6 +7,8 @@
 #include <cstdio>
 #include <sstream>
 
+#include "app/pipeline/chip_reader.h"
+
 namespace imubench {
 
 namespace {
@@ -54,8 +56,8 @@ void chipSections(std::ostringstream& r, const Scenario& s, const SimStats& st) 
   const Lang l = s.lang;
   r << tr(l, "## Chip configuration (decoded from the registers the firmware wrote)\n\n",
           "## Configuration de la puce (décodée des registres écrits par le firmware)\n\n")
-    << "```\n" << st.chip_config << "```\n\n";
-  r << tr(l, "## This device's error draw\n\n", "## Les erreurs tirées pour ce composant\n\n") << "```\n" << st.chip_draw << "```\n\n";
+    << "```\n" << describeConfig(st.chip, l) << "```\n\n";
+  r << tr(l, "## This device's error draw\n\n", "## Les erreurs tirées pour ce composant\n\n") << "```\n" << describeDraw(st.chip, l) << "```\n\n";
 }
 
 void calibrationSection(std::ostringstream& r, const Scenario& s, const SimStats& st) {

@@ -178,7 +178,8 @@ Overlay VideoRecorder::overlay(const TruthSample& t) const {
   o.rows.push_back(truth);
   // Rows for the estimators this run has (a PIL sketch runs its own three).
   if (at_index_ < s_.estimators.size()) o.rows.push_back(angles(tr(L, "accelerometer", "accéléromètre"), at_index_, false));
-  if (ge_index_ < s_.estimators.size()) o.rows.push_back(angles(tr(L, "gyro (Euler)", "gyromètre"), ge_index_, true));
+  if (ge_index_ < s_.estimators.size())
+    o.rows.push_back(angles(tr(L, "gyro (Euler)", "gyromètre (Euler)"), ge_index_, true));
   if (ghost_ < s_.estimators.size())
     o.rows.push_back(angles(s_.estimators[ghost_].name + tr(L, " (ghost)", " (fantôme)"), ghost_, true));
   // Where the course convention has no pitch or yaw: roll at +-90 deg (the middle angle).

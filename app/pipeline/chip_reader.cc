@@ -79,11 +79,13 @@ void burstWarning(const Lsm6ds3Chip& chip, const ImuRow& last, const Lsm6ds3* de
 
 void summariseChip(const Lsm6ds3Chip& chip, const ImuRow& last, const Lsm6ds3* dev, SimStats& stats) {
   const ChipConfig& c = chip.config();
-  stats.chip_config = describeConfig(chip.registers(), c);
+  stats.chip = summariseConfig(chip.registers(), c);
+  stats.chip.gyro = chip.gyroErrors().draw();
+  stats.chip.accel = chip.accelErrors().draw();
+  stats.chip.temp_offset_c = chip.tempOffset();
   stats.gyro_fs_dps = c.fs_g_dps;
   stats.accel_fs_g = c.fs_xl_g;
   stats.odr_xl_hz = c.odr_xl_hz;
-  stats.chip_draw = describeDraw(chip.gyroErrors().draw(), chip.accelErrors().draw(), chip.tempOffset());
   stats.gyro_samples = chip.samplesGyro();
   stats.accel_samples = chip.samplesAccel();
   stats.gyro_clipped = chip.clippedGyro();
@@ -109,6 +111,90 @@ void summariseChip(const Lsm6ds3Chip& chip, const ImuRow& last, const Lsm6ds3* d
   else if (stats.accel_samples == 0)
     stats.warnings.push_back(
         "the accelerometer produced no sample (ODR_XL 0000: power-down): its outputs read 0 all run");
+}
+
+namespace {
+
+// The numbers of the chip's text: printf's "%.Nf" (or "%+.Nf" with sign) in English, the same with a decimal comma in
+// French.
+std::string num(Lang l, double v, int decimals, bool sign = false) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, sign ? "%+.*f" : "%.*f", decimals, v);
+  std::string s = buf;
+  if (l == Lang::fr)
+    for (char& ch : s)
+      if (ch == '.') ch = ',';
+  return s;
+}
+
+// Three values: "+1.000, -2.000, +3.000" (en), "+1,000 ; -2,000 ; +3,000" (fr: the comma is the decimal separator).
+std::string triple(Lang l, double a, double b, double c, int decimals) {
+  const char* sep = tr(l, ", ", " ; ");
+  return num(l, a, decimals, true) + sep + num(l, b, decimals, true) + sep + num(l, c, decimals, true);
+}
+
+}  // namespace
+
+std::string describeConfig(const ChipSummary& s, Lang l) {
+  if (!s.known) return "";
+  const ChipConfig& c = s.config;
+  char regs[256];
+  std::snprintf(regs, sizeof(regs),
+                "CTRL1_XL 0x%02X, CTRL2_G 0x%02X, CTRL3_C 0x%02X, CTRL4_C 0x%02X, CTRL6_C 0x%02X, CTRL7_G 0x%02X, "
+                "CTRL8_XL 0x%02X, CTRL9_XL 0x%02X, CTRL10_C 0x%02X, ORIENT_CFG_G 0x%02X\n",
+                s.ctrl[0], s.ctrl[1], s.ctrl[2], s.ctrl[3], s.ctrl[4], s.ctrl[5], s.ctrl[6], s.ctrl[7], s.ctrl[8],
+                s.ctrl[9]);
+  const char* pm = tr(l, "+-", "±");
+  const std::string perf_xl = c.xl_high_performance ? tr(l, "high-performance mode", "mode haute performance")
+                                                    : tr(l, "normal/low-power mode", "mode normal/basse consommation");
+  const std::string perf_g = c.g_high_performance ? tr(l, "high-performance mode", "mode haute performance")
+                                                  : tr(l, "normal/low-power mode", "mode normal/basse consommation");
+  std::string out = regs;
+  out += tr(l, "accel: ", "accéléromètre : ");
+  if (c.odr_xl_hz == 0) out += tr(l, "power-down, ", "arrêt (power-down), ");
+  out += num(l, c.odr_xl_hz, 0) + " Hz, " + pm + num(l, c.fs_xl_g, 0) + " g (" + num(l, c.sens_xl_g * 1e3, 3) +
+         " mg/LSB), " + perf_xl + tr(l, ", anti-alias ", ", filtre anti-repliement ") + num(l, c.aa_xl_hz, 0) + " Hz";
+  if (c.lpf2_xl) out += tr(l, ", LPF2 on", ", LPF2 activé");
+  if (c.hp_xl) out += tr(l, ", high-pass on", ", passe-haut activé");
+  out += tr(l, "\ngyro:  ", "\ngyromètre : ");
+  if (c.odr_g_hz == 0) out += tr(l, "power-down, ", "arrêt (power-down), ");
+  else if (c.g_sleep)
+    out += tr(l, "sleep (CTRL4_C SLEEP_G: no samples, outputs frozen), ODR_G set to ",
+              "veille (CTRL4_C SLEEP_G : aucun échantillon, sorties figées), ODR_G réglé à ");
+  out += num(l, c.odr_g_hz, 0) + " Hz, " + pm + num(l, c.fs_g_dps, 0) + tr(l, " dps (", " °/s (") +
+         num(l, c.sens_g_dps * 1e3, 3) + " mdps/LSB), " + perf_g + tr(l, ", low-pass ", ", filtre passe-bas ") +
+         num(l, c.lpf_g_hz, 1) + " Hz";
+  if (c.hp_g) out += tr(l, ", high-pass on", ", passe-haut activé");
+  out += tr(l, "\ninterface: ", "\ninterface : ");
+  out += "IF_INC " + std::to_string(c.if_inc ? 1 : 0) + ", BLE " + std::to_string(c.ble ? 1 : 0) + ", BDU " +
+         std::to_string(c.bdu ? 1 : 0) + "\n";
+  return out;
+}
+
+std::string describeDraw(const ChipSummary& s, Lang l) {
+  if (!s.known) return "";
+  const TriadDraw &g = s.gyro, &a = s.accel;
+  std::string out;
+  out += tr(l, "gyro turn-on bias (X, Y, Z): ", "biais à la mise sous tension du gyromètre (X ; Y ; Z) : ");
+  out += triple(l, g.bias[0] / kDeg, g.bias[1] / kDeg, g.bias[2] / kDeg, 3);
+  out += tr(l, " dps; sensitivity error ", " °/s — erreur de sensibilité : ");
+  out += triple(l, 100 * (g.gain(0, 0) - 1), 100 * (g.gain(1, 1) - 1), 100 * (g.gain(2, 2) - 1), 3) + " %\n";
+  out += tr(l, "accel turn-on bias (X, Y, Z): ",
+            "biais à la mise sous tension de l'accéléromètre (X ; Y ; Z) : ");
+  out += triple(l, a.bias[0] / kStandardGravity * 1e3, a.bias[1] / kStandardGravity * 1e3,
+              a.bias[2] / kStandardGravity * 1e3, 2);
+  out += tr(l, " mg; sensitivity error ", " mg — erreur de sensibilité : ");
+  out += triple(l, 100 * (a.gain(0, 0) - 1), 100 * (a.gain(1, 1) - 1), 100 * (a.gain(2, 2) - 1), 3) + " %\n";
+  out += tr(l, "gyro bias drift ", "dérive du biais du gyromètre : ");
+  out += triple(l, g.bias_tempco[0] / kDeg, g.bias_tempco[1] / kDeg, g.bias_tempco[2] / kDeg, 4);
+  out += tr(l, " dps/degC; accel bias drift ",
+            " °/s/°C — dérive du biais de l'accéléromètre : ");
+  out += triple(l, a.bias_tempco[0] / kStandardGravity * 1e3,
+              a.bias_tempco[1] / kStandardGravity * 1e3, a.bias_tempco[2] / kStandardGravity * 1e3, 3);
+  out += tr(l, " mg/degC\n", " mg/°C\n");
+  out += tr(l, "temperature sensor offset ", "décalage du capteur de température : ");
+  out += num(l, s.temp_offset_c, 2, true) + tr(l, " degC\n", " °C\n");
+  return out;
 }
 
 }  // namespace imubench

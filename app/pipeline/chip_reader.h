@@ -6,6 +6,7 @@
 
 #include "app/config/scenario.h"
 #include "app/pipeline/simulate.h"
+#include "app/util/lang.h"
 #include "estimators/lsm6ds3_driver.h"
 #include "sensors/lsm6ds3.h"
 #include "sensors/potentiometer.h"
@@ -37,5 +38,15 @@ class ChipReader {
 // sensors in power-down). last: the last data-ready read; dev: the firmware's driver if it booted (its burst counters),
 // else null.
 void summariseChip(const Lsm6ds3Chip& chip, const ImuRow& last, const Lsm6ds3* dev, SimStats& stats);
+
+// The chip's configuration, one line per setting, for the summary and the report, in the reader's language (register
+// names and values as written in both): "CTRL1_XL 0x64, ...\naccel: 416 Hz, +-16 g (0.488 mg/LSB), high-performance
+// mode, anti-alias 400 Hz\n..." or "...\naccéléromètre : 416 Hz, ±16 g (0,488 mg/LSB), mode haute performance, filtre
+// anti-repliement 400 Hz\n...". Empty when the summary is not known.
+std::string describeConfig(const ChipSummary& c, Lang lang);
+
+// This device's error-model draw, one line per term: "gyro turn-on bias (X, Y, Z): +0.123, ... dps; sensitivity error
+// ... %", the same for the accelerometer, their bias drifts, the temperature sensor's offset. Empty when not known.
+std::string describeDraw(const ChipSummary& c, Lang lang);
 
 }  // namespace imubench

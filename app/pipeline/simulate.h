@@ -37,10 +37,9 @@ struct SimStats {
   double wall_s = 0;
   std::chrono::steady_clock::time_point loop_start;  // when the first physics step began (model loaded, chip made)
   std::vector<std::string> warnings;
-  std::string chip_config;        // decoded from the registers the firmware wrote
+  ChipSummary chip;               // its registers as the firmware wrote them, decoded, and this device's error draw
   long long gyro_samples = 0, accel_samples = 0, gyro_clipped = 0, accel_clipped = 0;
   double calibration_end_s = -1;  // when the firmware's calibration finished (-1: never)
-  std::string chip_draw;          // this device's error-model draw, one line per term
   double gyro_fs_dps = 0, accel_fs_g = 0, odr_xl_hz = 0;
   float offsets_lsb[6] = {};      // its offsets: gyro X, Y, Z, accel X, Y, Z
   long long bursts_without_increment = 0;  // multi-byte reads the chip answered with IF_INC off (one register n times)
