@@ -366,6 +366,7 @@ check "--lang fr: summary names ROULIS and TANGAGE" bash -c "grep -q 'ROULIS' '$
 check "--lang fr: the metrics table in French" grep -q '^estimateur  *incl. RMS  *incl. max  *cap RMS$' "$tmp/fr.out"
 check "--lang fr: decimal comma" grep -qE '^madgwick  *[0-9]+,[0-9]{3}°' "$tmp/fr.out"
 check "--lang fr: étalonnage" grep -q 'étalonnage terminé à [0-9]*,[0-9]* s' "$tmp/fr.out"
+check "--lang fr: the chip configuration in French, decimal comma" bash -c "grep -qE '^accéléromètre : [0-9]+ Hz, ±[0-9]+ g \([0-9]+,[0-9]{3} mg/LSB\), .*filtre anti-repliement' '$tmp/fr.out' && grep -q '^gyromètre : ' '$tmp/fr.out' && ! grep -q 'anti-alias' '$tmp/fr.out'"
 check "--lang fr: CSV files unchanged" bash -c "head -1 '$tmp/fr1/estimates.csv' | grep -q '^t_s,' && ! grep -q '[0-9],[0-9]*°' '$tmp/fr1/estimates.csv'"
 "$bin" run "$tmp/tiny.yaml" --out "$tmp/fr2" --no-video --set outputs.lang=en >"$tmp/en.out" 2>&1
 check "outputs.lang=en: English summary" bash -c "grep -q '^estimator  *tilt RMS  *tilt max  *heading RMS$' '$tmp/en.out' && ! grep -q ROULIS '$tmp/en.out'"

@@ -202,8 +202,8 @@ void PlotContext::rawPlot(std::vector<Plot>& plots) const {
       int peak = 0;
       for (int k = 0; k < 3; ++k) {
         const size_t i = static_cast<size_t>(3 * sensor + k);
-        const std::string axis = std::string(sensor ? "a" : "g") + "xyz"[k];
-        curves.push_back({&ps.raw[i], L == Lang::fr ? axis + " brut" : "raw " + axis, style(kAxisColour[k], 0, 1.2)});
+        const std::string name = tr(L, "raw ", "") + std::string(sensor ? "a" : "g") + "xyz"[k] + tr(L, "", " brut");
+        curves.push_back({&ps.raw[i], name, style(kAxisColour[k], 0, 1.2)});
         peak = std::max({peak, std::abs(static_cast<int>(ps.raw_min[i])), std::abs(static_cast<int>(ps.raw_max[i]))});
       }
       PanelOptions o{false, 20, {}, {}};

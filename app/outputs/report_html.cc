@@ -169,9 +169,9 @@ void sensorCharts(Lang L, const PlotSeries& ps, std::vector<Chart>& charts) {
       Chart raw{sensor ? tr(L, "accelerometer: raw registers (int16)", "accéléromètre : registres bruts (int16)")
                        : tr(L, "gyroscope: raw registers (int16)", "gyromètre : registres bruts (int16)"),
                 "LSB", false, {}};
-      for (int k = 0; k < 3; ++k)
-        raw.series.push_back({std::string("raw ") + (sensor ? "a" : "g") + "xyz"[k], axis_colour[k], "[]", 1.2, -1,
-                              &ps.raw[static_cast<size_t>(3 * sensor + k)]});
+      for (int k = 0; k < 3; ++k)  // "raw gx", "gx brut"
+        raw.series.push_back({tr(L, "raw ", "") + std::string(sensor ? "a" : "g") + "xyz"[k] + tr(L, "", " brut"),
+                              axis_colour[k], "[]", 1.2, -1, &ps.raw[static_cast<size_t>(3 * sensor + k)]});
       charts.push_back(raw);
     }
   }
