@@ -204,7 +204,7 @@ TEST(VideoHud, FrenchUsesTheCoursesTermsAndTheDecimalComma) {
   EXPECT_EQ(o.header.cells[2], "LACET");
   ASSERT_GE(o.rows.size(), 3u);
   EXPECT_EQ(o.rows[1].label, "accéléromètre");
-  EXPECT_EQ(o.rows[2].label, "gyromètre");
+  EXPECT_EQ(o.rows[2].label, "gyromètre (Euler)");  // the English panel says "gyro (Euler)"
   EXPECT_EQ(asciiForFont(o.rows[1].label), "accelerometre");  // what MuJoCo's ASCII font draws
   EXPECT_EQ(asciiForFont("ÉTALONNAGE ±90°, çà"), "ETALONNAGE +-90deg, ca");
   Euler locked;
