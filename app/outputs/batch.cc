@@ -158,7 +158,7 @@ bool plotSweep(RunDir& dir, const SweepGrid& g, const SweepOptions& o, const std
                std::string& error) {
   std::ostringstream p;
   p << "set datafile separator ','\nset terminal pngcairo size 1000,600 font 'DejaVu Sans,10' noenhanced\n"
-    << "set output 'sweep.png'\nset grid\nset offsets graph 0.04, graph 0.04, graph 0.06, graph 0.06\nset yrange [0<*:*]\nset xlabel "
+    << (lang == Lang::fr ? "set decimalsign ','\n" : "") << "set output 'sweep.png'\nset grid\nset offsets graph 0.04, graph 0.04, graph 0.06, graph 0.06\nset yrange [0<*:*]\nset xlabel "
     << gnuplotQuoted(g.key) << "\nset ylabel " << gnuplotQuoted(g.estimator + " " + o.metric) << "\nset title "
     << gnuplotQuoted(name + tr(lang, ": ", " : ") + std::to_string(o.seeds) +
                      tr(lang, " seed(s) per value, mean and min..max", " graine(s) par valeur, moyenne et min..max"))

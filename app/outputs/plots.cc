@@ -353,6 +353,8 @@ PlotResult drawPlots(const std::string& dir, const Scenario& s, const PlotSeries
   const PlotContext c(s, ps, st, allan);
   const Lang L = s.lang;
   std::ostringstream pre;
+  // French: the decimal comma on the axes too, and the empty panel's word (gnuplot.cc's panel reads NODATA).
+  if (L == Lang::fr) pre << "set decimalsign ','\nNODATA = " << gnuplotQuoted("pas de données") << "\n";
   pre << "set encoding utf8\nset grid\nset key outside right top\nset xlabel " << gnuplotQuoted(tr(L, "time [s]", "temps [s]"))
       << "\nset xrange [0:" << s.duration_s << "]\nset lmargin 11\nset rmargin 22\n";
   const std::string preamble = pre.str();
