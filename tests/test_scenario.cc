@@ -438,6 +438,15 @@ TEST(RunDir, ForceRemovesOnlyTheDirectoryAcceptedAtStart) {
   std::ofstream(out + "/old.txt") << "old";
   EXPECT_THROW(RunDir(out, true), OutputError);  // not imubench's: no marker
   EXPECT_TRUE(std::filesystem::exists(out + "/old.txt"));
+  // A run from before the marker (files only, with scenario.yaml and metrics.json) is imubench's; with a folder inside
+  // it is not.
+  std::ofstream(out + "/scenario.yaml") << "name: x\n";
+  std::ofstream(out + "/metrics.json") << "{}\n";
+  std::filesystem::create_directory(out + "/mine");
+  EXPECT_THROW(RunDir(out, true), OutputError);
+  std::filesystem::remove(out + "/mine");
+  EXPECT_NO_THROW(RunDir(out, true));
+  std::filesystem::remove(out + "/metrics.json");
   std::ofstream(out + "/" + kOutputMarker) << "";
   {
     RunDir dir(out, true);

@@ -43,6 +43,20 @@ void onSignal(int sig) { g_signal = sig; }
 
 const char kPartial[] = ".partial-";
 
+// A run directory written before the marker existed: files only (no folder), among them scenario.yaml and metrics.json,
+// as every imubench run wrote them. A folder of the user's, the catalogue, a repository or runs/ itself is none.
+bool isUnmarkedRun(const fs::path& dir) {
+  std::error_code ec;
+  bool scenario = false, metrics = false;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    if (fs::symlink_status(it->path(), ec).type() != fs::file_type::regular) return false;
+    const std::string n = it->path().filename().string();
+    scenario = scenario || n == "scenario.yaml";
+    metrics = metrics || n == "metrics.json";
+  }
+  return !ec && scenario && metrics;
+}
+
 // Whether `dir` holds the current directory (then replacing it would pull the ground from under the user's shell).
 bool holdsCurrentDirectory(const fs::path& dir) {
   std::error_code ec;
@@ -116,7 +130,7 @@ RunDir::RunDir(const std::string& final_path, bool force) {
     if (empty) {
       target_ = Target::Empty;
     } else if (force) {
-      if (!fs::exists(p / kOutputMarker, ec))
+      if (!fs::exists(p / kOutputMarker, ec) && !isUnmarkedRun(p))
         throw OutputError(final_ + ": exists, is not empty and is not a directory imubench wrote (it has no " +
                           kOutputMarker + "): --force replaces only imubench's own output; choose another --out or " +
                           "empty it yourself");

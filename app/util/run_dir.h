@@ -5,7 +5,8 @@
 //     run to the same --out, a user's mkdir) is left untouched and the commit fails with OutputError naming it;
 //   - it was an empty directory at start: a plain rename, which replaces a directory only while it is empty;
 //   - it was non-empty and --force: only a directory imubench wrote (it holds the marker file kOutputMarker, which every
-//     RunDir writes) and that does not hold the current directory; exchanged atomically (RENAME_EXCHANGE), and the old one removed only if it is the
+//     RunDir writes, or is a run from before the marker: files only, scenario.yaml and metrics.json among them) and
+//     that does not hold the current directory; exchanged atomically (RENAME_EXCHANGE), and the old one removed only if it is the
 //     very directory (device and inode) accepted at start; otherwise it is swapped back and the commit fails.
 //   Where the file system lacks these flags (EINVAL: NFS), plain renames, which never replace a non-empty directory.
 // Refused at start (OutputError, exit 2): a target that is not a directory, a non-empty one without --force or (with
