@@ -60,7 +60,8 @@ Verb addReplayVerb(CLI::App& app) {
   replay->add_option("--input", a->in, "CSV with t_s, gyro_x_dps, gyro_y_dps, gyro_z_dps, acc_x_g, acc_y_g, acc_z_g")
       ->required();
   replay->add_option("--rate", a->rate, "Sample rate of the log [Hz] (dt = 1 / rate)")->required()->check(CLI::Range(0.1, 100000.0));
-  replay->add_option("--estimators", a->estimators, "Comma-separated estimators (default: all)")->check(estimatorList());
+  replay->add_option("--estimators", a->estimators, "Comma-separated estimators (default: all)")
+      ->check(estimatorList());
   replay->add_option("--set", a->sets, "An estimator parameter: estimators.NAME.KEY=value");
   replay->add_option("--out", a->out, "Output directory")->required();
   replay->add_flag("--force", a->force, "Replace an existing non-empty output directory");

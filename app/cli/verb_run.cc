@@ -51,10 +51,10 @@ int cmdRun(const std::string& file, const std::string& out, bool force, bool no_
                  "  imu.csv        %zu lignes (%lld échantillons du gyromètre, %lld de l'accéléromètre lus dans les "
                  "registres)\n"),
               r.imu_rows, r.stats.gyro_samples, r.stats.accel_samples);
-  const std::string cal =
-      r.stats.calibration_end_s >= 0
-          ? tr(L, "calibration done at ", "étalonnage terminé à ") + num(r.stats.calibration_end_s, 3) + " s"
-          : tr(L, "calibration not finished: the run ended first", "étalonnage non terminé : la simulation a fini avant");
+  const std::string cal = r.stats.calibration_end_s >= 0 ? tr(L, "calibration done at ", "étalonnage terminé à ") +
+                                                               num(r.stats.calibration_end_s, 3) + " s"
+                                                         : tr(L, "calibration not finished: the run ended first",
+                                                              "étalonnage non terminé : la simulation a fini avant");
   std::printf(tr(L, "  estimates.csv  %zu rows (%zu estimators; firmware loop %s Hz on %s, %s)\n",
                  "  estimates.csv  %zu lignes (%zu estimateurs ; boucle du firmware à %s Hz sur %s, %s)\n"),
               r.estimate_rows, s.estimators.size(), num(s.loop_hz, 0).c_str(), loopClockName(s.clock), cal.c_str());
@@ -100,7 +100,8 @@ Verb addRunVerb(CLI::App& app) {
   run->add_option("--seed", a->seed, "Override the scenario's seed (same as --set seed=N)");
   run->add_option("--duration", a->duration, "Override duration_s (same as --set duration_s=S)");
   run->add_option("--set", a->sets, "Override a scenario key: key.path=value (list items by index: motion.1.for_s=3)");
-  run->add_option("--estimators", a->estimators, "Comma-separated estimators to run (default: the scenario's)")->check(estimatorList());
+  run->add_option("--estimators", a->estimators, "Comma-separated estimators to run (default: the scenario's)")
+      ->check(estimatorList());
   run->add_flag("--force", a->force, "Replace an existing non-empty run directory");
   run->add_flag("--no-video", a->no_video, "Skip the video (no GL context is made)");
   run->add_option("--lang", a->lang, "en or fr: the report, HUD, plots and summary (same as --set outputs.lang=...; default "

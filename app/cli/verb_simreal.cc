@@ -22,7 +22,8 @@ Verb addSimRealVerb(CLI::App& app) {
       "simreal", "Sim vs real: every recording of a folder replayed and its trajectory run through the bench, side by side");
   simreal->add_option("dir", sr.dir, "Folder of recordings (.csv/.csv.gz with t_s, gyro, acc, true_q_*, true_pos_*, movement)")
       ->required();
-  simreal->add_option("--estimators", sr.estimators, "Comma-separated estimators (default: all)")->check(estimatorList());
+  simreal->add_option("--estimators", sr.estimators, "Comma-separated estimators (default: all)")
+      ->check(estimatorList());
   simreal->add_option("--set", sr.sets, "estimators.NAME.KEY=value, or a key of the simulated runs (chip.errors.*, physics.*)");
   simreal->add_option("--kinds", sr.kinds, "CSV of file,kind (default: DIR/kinds.csv if present)");
   simreal->add_option("--cutoff", sr.cutoff_hz, "Smoothing of the recorded trajectory [Hz]")->check(CLI::Range(0.0, 1000.0));

@@ -115,7 +115,8 @@ void selectEstimators(YAML::Node root, const std::string& list, Ctx& c) {
     std::string name = list.substr(from, comma == std::string::npos ? std::string::npos : comma - from);
     const auto a = name.find_first_not_of(" \t"), b = name.find_last_not_of(" \t");
     name = a == std::string::npos ? "" : name.substr(a, b - a + 1);
-    if (name.empty() || list.find_first_not_of(" \t,") == std::string::npos) throw ScenarioError(label + ": an empty estimator name (expected names separated by commas)");
+    if (name.empty() || list.find_first_not_of(" \t,") == std::string::npos)
+      throw ScenarioError(label + ": an empty estimator name (expected names separated by commas)");
     if (!seen.insert(name).second) throw ScenarioError(label + ": estimator '" + name + "' listed twice");
     YAML::Node params;
     if (old.IsMap())

@@ -87,7 +87,8 @@ void checkKeys(const Ctx& c, const YAML::Node& map, const std::string& path, con
     const std::string kp = joinPath(path, key);
     if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
       const std::string hint = suggestion(key, allowed);
-      fail(c, it->first, kp, "unknown key" + (hint.empty() ? " " : "; " + hint) + "(expected one of: " + joinNames(allowed) + ")");
+      fail(c, it->first, kp,
+           "unknown key" + (hint.empty() ? " " : "; " + hint) + "(expected one of: " + joinNames(allowed) + ")");
     }
     if (!seen.insert(key).second) fail(c, it->first, kp, "duplicate key");
   }

@@ -58,7 +58,8 @@ void panel(std::ostream& g, Script& sc, const std::vector<Curve>& curves, const 
   g << "set title " << gnuplotQuoted(title) << "\nset ylabel " << gnuplotQuoted(ylabel) << "\n";
   bool explicit_tics = false;  // a log panel's own tic list, reset after its plot for whatever the script draws next
   if (!(lo <= hi)) {  // nothing to draw: an empty frame with a word
-    g << "unset logscale y\nset yrange [-1:1]\nset label 1 (exists('NODATA') ? NODATA : 'no data') at graph 0.5, 0.5 center\nplot NaN notitle\n"
+    g << "unset logscale y\nset yrange [-1:1]\nset label 1 (exists('NODATA') ? NODATA : 'no data') at graph 0.5, 0.5 "
+         "center\nplot NaN notitle\n"
          "unset label 1\n";
     return;
   }

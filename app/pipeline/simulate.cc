@@ -110,7 +110,8 @@ SimStats simulate(const Scenario& s, const SimHooks& hooks) {
     stats.warnings.emplace_back(msg);
   }
   if (s.firmware_mode == FirmwareMode::host && !s.presses.empty())  // host mode's firmware has no buttons
-    stats.warnings.emplace_back("firmware.press: the buttons are the sketch's (firmware.mode: pil); host mode ignores them");
+    stats.warnings.emplace_back(
+        "firmware.press: the buttons are the sketch's (firmware.mode: pil); host mode ignores them");
   for (size_t k = 0; k < s.motion.size(); ++k) {  // a hand's translation that its reach cannot carry
     if (s.motion[k].kind != MotionKind::hand) continue;
     const HandTranslationInfo h = handTranslationInfo(s.motion[k].hand);
