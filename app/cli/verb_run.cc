@@ -1,4 +1,5 @@
 // imubench run: a scenario through the whole pipeline into its run directory, and the summary printed.
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -82,8 +83,10 @@ int cmdRun(const std::string& file, const std::string& out, bool force, bool no_
     if (!e.scored())
       std::printf(tr(L, "%-14s not scored: %s\n", "%-14s non évalué : %s\n"), e.name.c_str(), e.unscored.c_str());
     else
-      std::printf("%-14s %9s° %9s° %11s°\n", e.name.c_str(), num(e.tilt_rms_deg, 3).c_str(),
-                  num(e.tilt_max_deg, 3).c_str(), num(e.heading_rms_deg, 3).c_str());
+      // No heading: a dash in the column, without the unit (its 3 bytes take one column: padded to 13 bytes).
+      std::printf(std::isfinite(e.heading_rms_deg) ? "%-14s %9s° %9s° %11s°\n" : "%-14s %9s° %9s° %13s\n",
+                  e.name.c_str(), num(e.tilt_rms_deg, 3).c_str(), num(e.tilt_max_deg, 3).c_str(),
+                  num(e.heading_rms_deg, 3).c_str());
   std::printf(tr(L, "chip configuration (decoded from the registers the firmware wrote):\n%s",
                  "configuration de la puce (décodée des registres écrits par le firmware) :\n%s"),
               describeConfig(r.stats.chip, L).c_str());
