@@ -8,12 +8,25 @@
 #ifndef IMUBENCH_RIG_POTS_H
 #define IMUBENCH_RIG_POTS_H
 
+/* The sketch's calibration points: the ADC counts it reads at -90 and +90 deg. */
+enum {
+    RIG_POT_ROLL_AT_MINUS_90 = 876,
+    RIG_POT_ROLL_AT_PLUS_90 = 158,
+    RIG_POT_PITCH_AT_MINUS_90 = 161,
+    RIG_POT_PITCH_AT_PLUS_90 = 885
+};
+
+/* The line through (at_minus_90, -90 deg) and (at_plus_90, +90 deg). */
+static inline float rigPotLineDeg(int counts, int at_minus_90, int at_plus_90) {
+    return 90.0f * (2.0f * (float)counts - (float)(at_plus_90 + at_minus_90)) / (float)(at_plus_90 - at_minus_90);
+}
+
 static inline float rigPotRollDeg(int counts) {
-    return 90.0f * (2.0f * (float)counts - (float)(158 + 876)) / (float)(158 - 876);
+    return rigPotLineDeg(counts, RIG_POT_ROLL_AT_MINUS_90, RIG_POT_ROLL_AT_PLUS_90);
 }
 
 static inline float rigPotPitchDeg(int counts) {
-    return 90.0f * (2.0f * (float)counts - (float)(161 + 885)) / (float)(885 - 161);
+    return rigPotLineDeg(counts, RIG_POT_PITCH_AT_MINUS_90, RIG_POT_PITCH_AT_PLUS_90);
 }
 
 #endif

@@ -3,10 +3,12 @@
 // estimator's own angles (§8, §10.4, §11.4).
 #include <cmath>
 #include <cstdint>
+#include <string>
 
 #include "app/outputs/course_tables.h"
 #include "app/pipeline/firmware_loop.h"
 #include "estimators/lsm6ds3_driver.h"
+#include "estimators/rig_pots.h"
 #include "sim/attitude.h"
 
 namespace imubench {
@@ -219,7 +221,9 @@ void CourseTables::potentiometerTable(const SimStats&, std::vector<CourseTableDa
                 tr(l, "mean error [°]", "erreur moyenne [°]"), tr(l, "RMS error [°]", "erreur RMS [°]"),
                 tr(l, "max abs. error [°]", "erreur max en valeur absolue [°]")};
     const char* names[2] = {"ROULIS (A0)", "TANGAGE (A1)"};
-    const char* points[2] = {"876 / 158", "161 / 885"};
+    const std::string points[2] = {
+        std::to_string(RIG_POT_ROLL_AT_MINUS_90) + " / " + std::to_string(RIG_POT_ROLL_AT_PLUS_90),
+        std::to_string(RIG_POT_PITCH_AT_MINUS_90) + " / " + std::to_string(RIG_POT_PITCH_AT_PLUS_90)};
     for (int k = 0; k < 2; ++k)
       t.rows.push_back({TableCell::txt(names[k]), TableCell::txt(points[k]), TableCell::num(pot_sum_[k] / pot_n_, 2),
                         TableCell::num(std::sqrt(pot_sum2_[k] / pot_n_), 2), TableCell::num(pot_max_[k], 2)});

@@ -106,9 +106,6 @@ static Kalman kalman;
 static uint8_t shown = 0; /* 0 complementary, 1 Madgwick, 2 Kalman */
 static uint32_t t0;
 
-/* The rig's potentiometers: -90/0/+90 deg read about 875/520/157 (roll, A0) and 153/530/880 (pitch, A1). */
-static float potRoll(int counts) { return rigPotRollDeg(counts); }
-static float potPitch(int counts) { return rigPotPitchDeg(counts); }
 
 static void startCalibration() {
     ImuCalibrationSettings cal = imuCalibrationDefaultSettings;
@@ -192,9 +189,9 @@ void loop() {
     printQuaternion(kalmanQuaternion(&kalman));
     Serial.println();
     Serial.print(F("real "));
-    Serial.print(potRoll(analogRead(A0)), 0);
+    Serial.print(rigPotRollDeg(analogRead(A0)), 0); /* rig_pots.h: the rig sketch's two-point line */
     Serial.print(' ');
-    Serial.print(potPitch(analogRead(A1)), 0);
+    Serial.print(rigPotPitchDeg(analogRead(A1)), 0);
     Serial.print(F(" | acc "));
     Serial.print(accRoll, 1);
     Serial.print(' ');
