@@ -212,6 +212,12 @@ motion:
 firmware: { calibration_samples: 10 }
 '
 printf '%s' "$tiny" >"$tmp/tiny.yaml"
+# PIL: the sketch calibrates itself, so imu.csv's calibrated columns stay empty (never zeros), even with 0 samples; a
+# host-only key is named as ignored.
+"$bin" run "$src/scenarios/pil_rig_sweep.yaml" --duration 1 --no-video --set firmware.calibration_samples=0 \
+  --set firmware.gyro_sensitivity_mdps_lsb=61.04 --out "$tmp/pil0" >/dev/null 2>"$tmp/err"
+check "pil: no calibrated values of the host's in imu.csv" bash -c "[ \"\$(sed -n 3p '$tmp/pil0/imu.csv' | cut -d, -f20-25)\" = ',,,,,' ]"
+check "pil: firmware.gyro_sensitivity_mdps_lsb named as ignored" grep -q "ignored: .*firmware.gyro_sensitivity_mdps_lsb" "$tmp/err"
 # A key of the other firmware mode is said, not silently dropped.
 "$bin" run "$tmp/tiny.yaml" --set 'firmware.press={pin: 4, at_s: 0.1, hold_s: 0.1}' --out "$tmp/press" --no-video >/dev/null 2>"$tmp/err"
 check "host mode says it ignores firmware.press" grep -q "warning: firmware.press: the buttons are the sketch's" "$tmp/err"

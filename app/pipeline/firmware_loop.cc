@@ -135,8 +135,8 @@ void FirmwareLoop::step(double t, const TruthSample& truth) {
 }
 
 void FirmwareLoop::applyCalibration(ImuRow& row) const {
-  row.calibrated = cal_.done;
-  if (!cal_.done) return;
+  row.calibrated = host_ && booted_ && cal_.done;  // pil: the sketch's own calibration, not seen here
+  if (!row.calibrated) return;
   float gl[3], al[3];
   imuCalibrationApply(&cal_, row.raw_g, row.raw_a, gl, al);
   for (int k = 0; k < 3; ++k) row.cal_g_dps[k] = gl[k] * dev_.gyroDpsPerLsb, row.cal_a_g[k] = al[k] * dev_.accelGPerLsb;

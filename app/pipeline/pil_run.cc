@@ -296,6 +296,7 @@ void PilFirmware::finish(SimStats& stats) {
   note(s_.clock != LoopClock::millis, "firmware.clock");
   note(s_.loop_cost_us != 0, "firmware.loop_cost_us");
   note(s_.firmware_preset != "rig_sketch", "firmware.preset");
+  note(s_.gyro_sensitivity_mdps_lsb != 0, "firmware.gyro_sensitivity_mdps_lsb");
   for (const auto& p : registerPresets())
     if (p.first == "rig_sketch") note(s_.registers != p.second, "firmware.registers");
   if (!ignored.empty())
