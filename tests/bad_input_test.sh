@@ -158,5 +158,6 @@ scenario "$good"; case_ "sweep over the seed" "--param seed=1:3:3: the seeds are
 scenario "$good"; case_ "a sweep's typo blames the parameter's key" "key 'estimators.complementary.cutof_hz': unknown key; did you mean 'cutoff_hz'?" -- "$bin" sweep "$tmp/s.yaml" --param estimators.complementary.cutof_hz=0.1:1:2 --out "$tmp/out"
 scenario "$good"; case_ "an unknown key without a suggestion" "key 'outputs.zzzz': unknown key (expected one of:" -- run --set outputs.zzzz=3
 
+scenario "$good"; case_ "sweep of a heading metric on an estimator without one" "--metric heading_rms_deg: accel_tilt has no heading" -- "$bin" sweep "$tmp/s.yaml" --param estimators.accel_tilt.choice=1:3:3 --metric heading_rms_deg --out "$tmp/out"
 echo "bad input: $passes passed, $fails failed"
 test $fails -eq 0

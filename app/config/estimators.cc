@@ -301,4 +301,9 @@ EstimatorSpec defaultSpec(const EstimatorInfo& info) {
   return s;
 }
 
+bool estimatorHasHeading(const std::string& name) {
+  const EstimatorInfo* e = findEstimator(name);
+  return e == nullptr || e->has_heading;
+}
+
 }  // namespace imubench

@@ -56,6 +56,9 @@ struct EstimatorInfo {
 
 const std::vector<EstimatorInfo>& estimatorCatalogue();
 const EstimatorInfo* findEstimator(const std::string& name);
+// Whether the estimator gives a heading (false for accel_tilt and quat_acc: gravity alone says nothing of yaw);
+// an unknown name counts as having one.
+bool estimatorHasHeading(const std::string& name);
 EstimatorSpec defaultSpec(const EstimatorInfo& info);
 
 }  // namespace imubench

@@ -216,6 +216,9 @@ int runSweep(const SweepOptions& o) {
     if (v == 0) {
       name = s.name;
       if (g.estimator.empty()) g.estimator = s.estimators.front().name;
+      if ((o.metric == "heading_rms_deg" || o.metric == "total_rms_deg") && !estimatorHasHeading(g.estimator))
+        throw ScenarioError("--metric " + o.metric + ": " + g.estimator +
+                            " has no heading (gravity alone says nothing about yaw); sweep tilt_rms_deg or another estimator");
     }
   }
   RunDir dir(o.out.empty() ? "runs/sweep-" + name + "-" + stamp() : o.out, o.force);

@@ -255,8 +255,7 @@ void CourseTables::ownAnglesTable(const SimStats&, std::vector<CourseTableData>&
       const ImuOwnAngles& o = last_.own[k];
       const ImuQuaternion& q = last_.q[k];
       const Euler e = eulerFromQuat(Eigen::Quaterniond(q.w, q.x, q.y, q.z));
-      const EstimatorInfo* info = findEstimator(s_.estimators[k].name);
-      const bool heading = !info || info->has_heading;
+      const bool heading = estimatorHasHeading(s_.estimators[k].name);
       t.rows.push_back({TableCell::txt("`" + s_.estimators[k].name + "`"), TableCell::txt(ownParameterisation(l, s_.estimators[k])),
                         TableCell::num(o.roll, 2), TableCell::num(o.pitch, 2),
                         o.hasYaw ? TableCell::num(o.yaw, 2) : TableCell::none(), TableCell::num(e.roll / kDeg, 2),

@@ -141,11 +141,6 @@ std::vector<AllanAccumulator::Point> AllanAccumulator::result(double fs_hz) cons
   return out;
 }
 
-bool estimatorHasHeading(const std::string& name) {
-  const EstimatorInfo* e = findEstimator(name);
-  return e == nullptr || e->has_heading;  // the registry says (accel_tilt and quat_acc have none)
-}
-
 namespace {
 int columnsFor(const Scenario& s, int cols) {
   if (cols > 0) return cols;

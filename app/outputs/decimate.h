@@ -145,7 +145,4 @@ class PlotSeries {
   double joint_deg_[2] = {};  // the last truth's roll and pitch joints
 };
 
-// Whether an estimator has a heading of its own (accel_tilt and quat_acc only see gravity).
-bool estimatorHasHeading(const std::string& name);
-
 }  // namespace imubench

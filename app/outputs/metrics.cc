@@ -27,10 +27,7 @@ AttitudeError attitudeError(const Eigen::Quaterniond& est, const Eigen::Quaterni
 }
 
 MetricsAccumulator::MetricsAccumulator(const std::vector<std::string>& names) : names_(names), sums_(names.size()) {
-  for (const auto& n : names) {
-    const EstimatorInfo* info = findEstimator(n);
-    has_heading_.push_back(!info || info->has_heading);
-  }
+  for (const auto& n : names) has_heading_.push_back(estimatorHasHeading(n));
 }
 
 void MetricsAccumulator::add(double t, const std::vector<ImuQuaternion>& est, const Eigen::Quaterniond& truth,

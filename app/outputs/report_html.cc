@@ -126,7 +126,7 @@ void angleCharts(Lang L, const PlotSeries& ps, const PageEstimators& pe, std::ve
   const std::string truth = tr(L, "truth", "vérité");
   const char* angle_name[3] = {tr(L, "roll", "ROULIS"), tr(L, "pitch", "TANGAGE"), tr(L, "yaw", "LACET")};
   for (int a = 0; a < 3; ++a) {
-    Chart c{angle_name[a], std::string(angle_name[a]) + (a == 2 ? tr(L, ", unwrapped [°]", ", déroulé [°]") : " [°]"), false, {}};
+    Chart c{angle_name[a], std::string(angle_name[a]) + (a == 2 && !ps.own_view ? tr(L, ", unwrapped [°]", ", déroulé [°]") : " [°]"), false, {}};
     for (size_t k = 0; k < est.size(); ++k)
       if (a != 2 || est[k]->has_heading)
         c.series.push_back({est[k]->name, estimatorColour(est[k]->name), est_dash[k], 1.4, static_cast<int>(k),
