@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "sensors/random.h"
@@ -186,9 +187,9 @@ Translation translation(const HandMotionSpec& s) {
 // The motion evaluated where it is asked for (no sampling: vibration and taps are exact at any physics step).
 class HandMotion : public PoseSource {
  public:
-  explicit HandMotion(const HandMotionSpec& s)
+  HandMotion(const HandMotionSpec& s, Translation t)
       : s_(s), rot_(tones(draws(s.motion_seed, "hand.rotation"), s.bandwidth_hz, 0.1, 1, s.rate_rms_dps * kPi / 180)),
-        pos_(translation(s).tones) {
+        pos_(std::move(t.tones)) {
     // Rests: 1 s at each end, and rest_s every rest_every_s.
     rests_ = {{-1, 1}, {s.duration_s - 1, s.duration_s + 1}};
     if (s.rest_every_s > 0)
@@ -258,7 +259,11 @@ class HandMotion : public PoseSource {
 
 }  // namespace
 
-std::shared_ptr<const PoseSource> makeHandMotion(const HandMotionSpec& s) { return std::make_shared<const HandMotion>(s); }
+std::shared_ptr<const PoseSource> makeHandMotion(const HandMotionSpec& s, HandTranslationInfo* info) {
+  Translation t = translation(s);
+  if (info) *info = t.info;
+  return std::make_shared<const HandMotion>(s, std::move(t));
+}
 
 HandTranslationInfo handTranslationInfo(const HandMotionSpec& s) { return translation(s).info; }
 

@@ -28,17 +28,6 @@ struct HandMotionSpec {
 // the elbow and wrist, a few tens of centimetres (the board 1 m above the floor never reaches it).
 constexpr double kHandReachM = 0.25;
 
-// The motion as a pose source, starting flat at (0, 0, 1) m (the driver moves it to where the hand is), evaluated
-// analytically at any time, so the vibration and the taps are exact at any physics step.
-//
-// Rotation: q(t) = exp(e(t) r(t)), r a rotation vector whose components are sums of 12 sinusoids (random frequencies in
-// [0.1, 1] x bandwidth, random phases, amplitudes 1/f so every frequency carries the same rate), scaled so that the rate
-// of r has the requested RMS norm; translation likewise with amplitudes 1/f^2 (the same acceleration per frequency),
-// scaled to the requested RMS acceleration norm, its band [lo, 1] x bandwidth with lo = 0.1 raised as far as needed
-// for every coordinate to stay within kHandReachM of the start (see HandTranslationInfo). e(t) is 0 at rest and 1 in
-// motion, with 0.5 s quintic transitions, so a rest is still and the motion starts and ends there.
-std::shared_ptr<const PoseSource> makeHandMotion(const HandMotionSpec& spec);
-
 // What the translation became to stay within reach. A displacement bounded by R that oscillates at f has at most
 // (2 pi f)^2 R of acceleration, so a large acc_rms_g cannot be carried by the band's low end: its lowest frequency rises
 // from 0.1 x bandwidth until the peak of each coordinate (over the segment, of the 12 tones together, less the taps' and
@@ -52,6 +41,17 @@ struct HandTranslationInfo {
 };
 HandTranslationInfo handTranslationInfo(const HandMotionSpec& spec);
 
-std::shared_ptr<const PoseSource> makeHandMotion(const HandMotionSpec& spec);
+// The motion as a pose source, starting flat at (0, 0, 1) m (the driver moves it to where the hand is), evaluated
+// analytically at any time, so the vibration and the taps are exact at any physics step.
+//
+// Rotation: q(t) = exp(e(t) r(t)), r a rotation vector whose components are sums of 12 sinusoids (random frequencies in
+// [0.1, 1] x bandwidth, random phases, amplitudes 1/f so every frequency carries the same rate), scaled so that the rate
+// of r has the requested RMS norm; translation likewise with amplitudes 1/f^2 (the same acceleration per frequency),
+// scaled to the requested RMS acceleration norm, its band [lo, 1] x bandwidth with lo = 0.1 raised as far as needed
+// for every coordinate to stay within kHandReachM of the start (see HandTranslationInfo). e(t) is 0 at rest and 1 in
+// motion, with 0.5 s quintic transitions, so a rest is still and the motion starts and ends there. `info`, if given,
+// receives what the translation became (the same as handTranslationInfo, without designing it twice).
+std::shared_ptr<const PoseSource> makeHandMotion(const HandMotionSpec& spec, HandTranslationInfo* info = nullptr);
+
 
 }  // namespace imubench

@@ -173,7 +173,7 @@ MotionSpec parseHandMotion(const Ctx& c, const YAML::Node& n, const std::string&
   if (s.rest_every_s > 0 && s.rest_every_s <= s.rest_s + 1)
     fail(c, h["rest_every_s"] ? h["rest_every_s"] : h, joinPath(kp, "rest_every_s"),
          "a rest every rest_every_s must leave time to move: more than rest_s + 1 s");
-  m.track = makeHandMotion(s);
+  m.track = makeHandMotion(s, &m.hand_info);
   m.from_s = 0;
   return m;
 }

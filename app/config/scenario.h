@@ -65,6 +65,7 @@ struct MotionSpec {
   std::vector<std::string> free;      // free
   TrajectorySpec trajectory;          // trajectory: the pose file, read into `track`
   HandMotionSpec hand;                // hand: the synthetic motion, made into `track`
+  HandTranslationInfo hand_info;      // hand: what its translation became within the hand's reach
   double from_s = 0;                  // trajectory: where in the file the segment starts (its own t_s)
   std::shared_ptr<const PoseSource> track;
 };

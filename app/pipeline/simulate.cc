@@ -114,7 +114,7 @@ SimStats simulate(const Scenario& s, const SimHooks& hooks) {
         "firmware.press: the buttons are the sketch's (firmware.mode: pil); host mode ignores them");
   for (size_t k = 0; k < s.motion.size(); ++k) {  // a hand's translation that its reach cannot carry
     if (s.motion[k].kind != MotionKind::hand) continue;
-    const HandTranslationInfo h = handTranslationInfo(s.motion[k].hand);
+    const HandTranslationInfo& h = s.motion[k].hand_info;  // made when the scenario was read
     if (h.acc_rms_g < s.motion[k].hand.acc_rms_g * (1 - 1e-6)) {
       char msg[240];
       std::snprintf(msg, sizeof(msg),
