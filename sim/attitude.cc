@@ -44,9 +44,10 @@ double tiltError(const Eigen::Quaterniond& q_est, const Eigen::Quaterniond& q_tr
   return std::atan2(a.cross(b).norm(), a.dot(b));
 }
 
+double rotationAngle(const Eigen::Quaterniond& d) { return 2.0 * std::atan2(d.vec().norm(), d.w()); }
+
 double totalError(const Eigen::Quaterniond& q_est, const Eigen::Quaterniond& q_true) {
-  const Eigen::Quaterniond d = canonical(q_est.normalized() * q_true.normalized().conjugate());
-  return 2.0 * std::atan2(d.vec().norm(), d.w());
+  return rotationAngle(canonical(q_est.normalized() * q_true.normalized().conjugate()));
 }
 
 }  // namespace imubench

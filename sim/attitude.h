@@ -30,6 +30,8 @@ Euler eulerFromQuat(const Eigen::Quaterniond& q);
 // Angle [rad] between the gravity directions the two attitudes put in the body frame (convention-free tilt error).
 double tiltError(const Eigen::Quaterniond& q_est, const Eigen::Quaterniond& q_true);
 
+// The angle [rad] a unit quaternion with w >= 0 turns by: 2 atan2(|v|, w).
+double rotationAngle(const Eigen::Quaterniond& d);
 // Geodesic angle [rad] of q_est * q_true^-1 (total attitude error).
 double totalError(const Eigen::Quaterniond& q_est, const Eigen::Quaterniond& q_true);
 

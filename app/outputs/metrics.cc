@@ -17,7 +17,7 @@ AttitudeError attitudeError(const Eigen::Quaterniond& est, const Eigen::Quaterni
   e.tilt = tiltError(est, truth) / kDeg;
   // d = q_est * q_true^-1 (w >= 0): its twist about world Z is the heading error.
   const Eigen::Quaterniond d = canonical(est.normalized() * truth.normalized().conjugate());
-  e.total = totalError(est, truth) / kDeg;
+  e.total = rotationAngle(d) / kDeg;  // totalError(est, truth), from the d already made
   e.heading = std::remainder(2.0 * std::atan2(d.z(), d.w()), 2 * kPi) / kDeg;
   const Euler a = eulerFromQuat(est);
   e.roll = std::remainder(a.roll - b.roll, 2 * kPi) / kDeg;
