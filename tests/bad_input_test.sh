@@ -159,5 +159,6 @@ scenario "$good"; case_ "a sweep's typo blames the parameter's key" "key 'estima
 scenario "$good"; case_ "an unknown key without a suggestion" "key 'outputs.zzzz': unknown key (expected one of:" -- run --set outputs.zzzz=3
 
 scenario "$good"; case_ "sweep of a heading metric on an estimator without one" "--metric heading_rms_deg: accel_tilt has no heading" -- "$bin" sweep "$tmp/s.yaml" --param estimators.accel_tilt.choice=1:3:3 --metric heading_rms_deg --out "$tmp/out"
+scenario "$good"; case_ "a --set inside another --set's value" "--set estimators.madgwick.beta=2: key 'estimators.madgwick.beta' is also given by --set estimators.madgwick={beta: 1}" -- run --set 'estimators.madgwick={beta: 1}' --set estimators.madgwick.beta=2
 echo "bad input: $passes passed, $fails failed"
 test $fails -eq 0

@@ -70,8 +70,9 @@ void checkCommandLine(const Ctx& c) {
       selection = &s;
       continue;
     }
+    auto within = [](const std::string& a, const std::string& b) { return a == b || a.rfind(b + ".", 0) == 0; };
     for (const Ctx::Override* o : seen)
-      if (o->path == s.path)
+      if (within(o->path, s.path) || within(s.path, o->path))
         throw ScenarioError(s.label + ": key '" + s.path + "' is also given by " + o->label +
                             " (--seed and --duration are --set seed=, --set duration_s=): give it once");
     seen.push_back(&s);
