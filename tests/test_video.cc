@@ -227,3 +227,18 @@ TEST(VideoHud, FrenchUsesTheCoursesTermsAndTheDecimalComma) {
   EXPECT_EQ(ve.overlay(t).header.cells[0], "roll");
   EXPECT_EQ(ve.overlay(t).title, "t = 5.00 s");
 }
+
+TEST(VideoHud, AHalfTurnReadsPlus180AsTheConventionSays) {
+  // yaw in (-180, 180]: a half turn (atan2 may give -pi) and a hair above -180 both read +180.0, as in truth.csv.
+  const Scenario en = loadScenario(imubenchHome() + "/scenarios/spin_36dps.yaml", {"outputs.lang=en"});
+  VideoRecorder v(en, "/nonexistent/video.mp4");
+  TruthSample t;
+  for (double yaw_deg : {180.0, -180.0, -179.99}) {
+    Euler e;
+    e.yaw = yaw_deg * kDeg;
+    t.q = quatFromEuler(e);
+    const Overlay o = v.overlay(t);
+    ASSERT_FALSE(o.rows.empty());
+    EXPECT_EQ(o.rows[0].cells[2], "+180.0") << yaw_deg;
+  }
+}

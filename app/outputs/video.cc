@@ -138,7 +138,10 @@ void VideoRecorder::open(World& w) {
 
 namespace {
 // "+59.9" / "+59,9", "-0.0" never (number() drops the sign of a zero).
+// An angle in the convention's (-180, 180] at one decimal: what would print as -180.0 (atan2 of -pi) is +180.0, as in
+// the CSVs (CsvWriter::angle).
 std::string signedAngle(Lang lang, double deg) {
+  if (std::isfinite(deg) && std::nearbyint(deg * 10) <= -1800) deg += 360;
   std::string v = number(lang, deg, 1);
   return v[0] == '-' ? v : "+" + v;
 }
