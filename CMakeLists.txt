@@ -113,6 +113,8 @@ add_library(imubench_app STATIC
   app/config/hand_motion.cc
   app/pipeline/estimator_bank.cc
   app/pipeline/pil_run.cc
+  app/pipeline/sketch_build.cc
+  app/pipeline/serial_table.cc
   app/pipeline/chip_reader.cc
   app/pipeline/firmware_loop.cc
   app/pipeline/simulate.cc
@@ -137,13 +139,14 @@ add_library(imubench_app STATIC
   app/outputs/simreal_scoring.cc
   app/outputs/sinks.cc
   app/outputs/video.cc
+  app/outputs/sketch_score.cc
   app/outputs/run.cc)
 find_package(Threads REQUIRED)
 target_link_libraries(imubench_app PUBLIC PkgConfig::XLSXWRITER Threads::Threads imubench_avr imubench_sim imubench_render imubench_sensors imubench_firmware yaml-cpp
                       nlohmann_json::nlohmann_json ZLIB::ZLIB)
 target_compile_definitions(imubench_app PUBLIC IMUBENCH_HOME="${IMUBENCH_HOME}")
 # Where a PIL run finds the sketch's ELF (tests/firmware builds it); IMUBENCH_BUILD_DIR overrides it at run time.
-set_source_files_properties(app/pipeline/pil_run.cc PROPERTIES COMPILE_DEFINITIONS IMUBENCH_PIL_BUILD_DIR="${CMAKE_BINARY_DIR}")
+set_source_files_properties(app/pipeline/pil_run.cc app/pipeline/sketch_build.cc PROPERTIES COMPILE_DEFINITIONS IMUBENCH_PIL_BUILD_DIR="${CMAKE_BINARY_DIR}")
 
 add_executable(imubench app/cli/main.cc
   app/cli/verb_run.cc app/cli/verb_replay.cc app/cli/verb_score.cc app/cli/verb_simreal.cc app/cli/verb_bench.cc
@@ -159,3 +162,4 @@ set_target_properties(imubench PROPERTIES OUTPUT_NAME imubench RUNTIME_OUTPUT_DI
 
 enable_testing()
 add_subdirectory(tests)
+add_subdirectory(libraries/tests)  # the clean-room Arduino libraries a student's sketch includes (libraries/)

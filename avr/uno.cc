@@ -96,6 +96,7 @@ struct Uno::Impl {
     if (!in_loop) st.loop_first_cycle = avr->cycle;
     in_loop = true;
     ++st.loop_calls;
+    st.loop_last_cycle = avr->cycle;
     loop_entry = avr->cycle;
     starts_at_entry = st.twi_starts;
   }
@@ -128,6 +129,8 @@ struct Uno::Impl {
       } else {
         impl->selected = nullptr;
         ++u->stats_.twi_nacks;
+        const uint8_t a7 = static_cast<uint8_t>((m.u.twi.addr >> 1) & 0x7F);
+        u->stats_.nacked[a7 >> 6] |= uint64_t{1} << (a7 & 63);
         impl->reply(TWI_COND_ACK, 0);  // SDA stays high: NACK (clears an ACK left from the previous byte)
       }
     } else if (msg & TWI_COND_WRITE) {
@@ -166,6 +169,7 @@ struct Uno::Impl {
       const int st = avr_run(avr);  // one instruction (and the timers due)
       // Called from main() (not a return from an interrupt taken at loop()'s first instruction).
       if (avr->pc == loop_pc && loop_pc && from >= main_pc && from < main_pc + 256) loopEntered();
+      if (avr->pc == 0 && from != 0) ++self->stats_.resets;
       if (st == cpu_Done || st == cpu_Crashed || st == cpu_Stopped) {
         char msg[160];
         std::snprintf(msg, sizeof(msg), ": the AVR %s at cycle %llu (PC 0x%04X)",
@@ -269,5 +273,12 @@ void Uno::advanceTo(uint64_t cycle) {
 uint64_t Uno::cycle() const { return impl_->avr->cycle; }
 
 uint8_t Uno::data(uint16_t address) const { return impl_->avr->data[address]; }
+
+double Uno::baud() const {
+  const uint8_t* d = impl_->avr->data;
+  if (!(d[0xC1] & 0x08)) return 0;  // UCSR0B.TXEN0: the transmitter is off
+  const unsigned ubrr = static_cast<unsigned>(d[0xC4]) | (static_cast<unsigned>(d[0xC5] & 0x0F) << 8);
+  return kUnoHz / ((d[0xC0] & 0x02 ? 8.0 : 16.0) * (ubrr + 1));  // ATmega328p §20.3.1 (U2X0 in UCSR0A)
+}
 
 }  // namespace imubench::avr

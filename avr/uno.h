@@ -38,6 +38,10 @@ struct UnoStats {
   // the cycles spent in the calls that used the I2C bus (the passes that did work; a call that only checks millis()
   // and returns, or sits in delay(), is idle). CPU load = busy / (now - first).
   uint64_t loop_calls = 0, loop_first_cycle = 0, loop_busy_cycles = 0;
+  uint64_t loop_last_cycle = 0;  // the cycle of the last call of loop()
+  // Jumps to address 0 after the start (a `jmp 0`, a null function pointer, a stack that ran wild): setup() runs again.
+  uint64_t resets = 0;
+  uint64_t nacked[2] = {0, 0};  // bit a: a START to 7-bit address a was not acknowledged
 };
 
 class Uno {
@@ -53,7 +57,8 @@ class Uno {
   // An Arduino digital pin (0..13) driven high or low from `cycle` on (now if cycle <= the current cycle).
   void setDigitalPin(int pin, bool high, uint64_t cycle = 0);
 
-  // Runs until the cycle counter reaches `cycle`. Throws std::runtime_error if the AVR crashed or stopped.
+  // Runs until the cycle counter reaches `cycle`. Throws std::runtime_error if the AVR crashed or stopped (a PC outside
+  // the flash, a sleep with interrupts off); the Uno stays stopped at that cycle.
   void advanceTo(uint64_t cycle);
   uint64_t cycle() const;
   double seconds() const { return static_cast<double>(cycle()) / kUnoHz; }
@@ -66,6 +71,8 @@ class Uno {
   const UnoStats& stats() const { return stats_; }
   // A byte of the AVR's data space (SRAM, I/O) for tests.
   uint8_t data(uint16_t address) const;
+  // UART0's baud rate as the sketch configured it (UBRR0, U2X0); 0 before Serial.begin().
+  double baud() const;
 
   struct Impl;
 

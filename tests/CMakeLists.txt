@@ -17,7 +17,8 @@ add_executable(imubench_tests
   test_replay_truth.cc
   test_pil.cc
   test_course.cc
-
+  test_serial_table.cc
+  test_sketch.cc
   test_outputs.cc)
 target_link_libraries(imubench_tests PRIVATE imubench_app imubench_avr GTest::gtest_main)
 # The sketches test_pil.cc runs on the emulated Uno.

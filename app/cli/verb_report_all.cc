@@ -16,6 +16,8 @@ Verb addReportAllVerb(CLI::App& app) {
   report_all->add_option("--out", cat->out, "Also write the Markdown table to this file");
   report_all->add_option("--runs", cat->runs, "Also keep every run's directory (no video) here, with index.html");  // issue 16
   report_all->add_flag("--force", cat->force, "Replace an existing non-empty --runs directory");  // issue 16
+  report_all->add_option("--sketch", cat->sketch, "Every run runs this Arduino sketch (.ino or folder) on the emulated Uno "
+                                           "(--set firmware.sketch=PATH); it is compiled once");
   report_all->add_option("--lang", cat->lang, "en or fr: every run's outputs.lang (default: the scenario's)");
   return {report_all, [cat] { return runCatalogue(*cat); }};
 }

@@ -18,10 +18,45 @@ namespace imubench {
 namespace {
 
 struct RunArgs {
-  std::string file, out, seed, duration, estimators, lang;
+  std::string file, out, seed, duration, estimators, lang, sketch;
   std::vector<std::string> sets;
   bool force = false, no_video = false;
 };
+
+// A student's sketch: what it printed and how its mapped angles compare with the truth.
+void sketchSummary(const Scenario& s, const RunResult& r) {
+  const Lang L = s.lang;
+  auto num = [L](double v, int d) { return std::isfinite(v) ? number(L, v, d) : std::string("—"); };
+  const SimStats& st = r.stats;
+  std::printf(tr(L, "  sketch         %s: %lld bytes of flash, %lld of RAM%s\n",
+                 "  programme      %s : %lld octets de flash, %lld de RAM%s\n"),
+              st.sketch_name.c_str(), st.sketch_flash_bytes, st.sketch_ram_bytes,
+              st.sketch_cached ? tr(L, " (already built)", " (déjà compilé)") : "");
+  std::printf(tr(L, "  serial.txt     %lld bytes, %zu lines (%zu with values: serial.csv)\n",
+                 "  serial.txt     %lld octets, %zu lignes (%zu avec des valeurs : serial.csv)\n"),
+              st.pil_uart_bytes, r.sketch.lines, r.sketch.value_lines);
+  std::set<std::string> others;
+  for (const auto& e : std::filesystem::directory_iterator(r.dir)) {
+    const std::string n = e.path().filename().string();
+    if (n[0] != '.' && n != "scenario.yaml" && n != "truth.csv" && n != "imu.csv" && n != "serial.txt") others.insert(n);
+  }
+  std::string list;
+  for (const auto& n : others) list += (list.empty() ? "" : ", ") + n;
+  std::printf("  %s\n", list.c_str());
+  if (st.pil_period_s > 0)
+    std::printf(tr(L, "loop: one chip read every %s ms (%s Hz)\n", "boucle : une lecture de la puce toutes les %s ms (%s Hz)\n"),
+                num(st.pil_period_s * 1e3, 2).c_str(), num(1 / st.pil_period_s, 1).c_str());
+  if (!r.sketch.mapped) {
+    std::printf(tr(L, "no printed label is mapped to an angle: add outputs.serial.angles to score it\n",
+                   "aucune étiquette affichée n'est associée à un angle : ajoutez outputs.serial.angles pour l'évaluer\n"));
+    return;
+  }
+  std::printf("%-8s %-16s %8s %10s %10s %12s\n", tr(L, "angle", "angle"), tr(L, "label", "étiquette"),
+              tr(L, "lines", "lignes"), tr(L, "RMS", "RMS"), tr(L, "max", "max"), tr(L, "at rest RMS", "RMS au repos"));
+  for (const auto& a : r.sketch.angles)
+    std::printf("%-8s %-16s %8zu %9s° %9s° %11s°\n", a.axis.c_str(), a.label.c_str(), a.samples, num(a.rms_deg, 2).c_str(),
+                num(a.max_deg, 2).c_str(), num(a.still_rms_deg, 2).c_str());
+}
 
 int cmdRun(const std::string& file, const std::string& out, bool force, bool no_video, const std::vector<std::string>& sets_in,
            const std::string& seed, const std::string& duration, const std::string& estimators) {
@@ -56,6 +91,7 @@ int cmdRun(const std::string& file, const std::string& out, bool force, bool no_
                                                                num(r.stats.calibration_end_s, 3) + " s"
                                                          : tr(L, "calibration not finished: the run ended first",
                                                               "étalonnage non terminé : la simulation a fini avant");
+  if (!s.sketch.empty()) return sketchSummary(s, r), 0;
   std::printf(tr(L, "  estimates.csv  %zu rows (%zu estimators; firmware loop %s Hz on %s, %s)\n",
                  "  estimates.csv  %zu lignes (%zu estimateurs ; boucle du firmware à %s Hz sur %s, %s)\n"),
               r.estimate_rows, s.estimators.size(), num(s.loop_hz, 0).c_str(), loopClockName(s.clock), cal.c_str());
@@ -105,12 +141,15 @@ Verb addRunVerb(CLI::App& app) {
   run->add_option("--set", a->sets, "Override a scenario key: key.path=value (list items by index: motion.1.for_s=3)");
   run->add_option("--estimators", a->estimators, "Comma-separated estimators to run (default: the scenario's)")
       ->check(estimatorList());
+  run->add_option("--sketch", a->sketch, "Run your own Arduino sketch (.ino or sketch folder) on the emulated Uno (same as "
+                                         "--set firmware.sketch=PATH; implies firmware.mode: pil)");
   run->add_flag("--force", a->force, "Replace an existing non-empty run directory");
   run->add_flag("--no-video", a->no_video, "Skip the video (no GL context is made)");
   run->add_option("--lang", a->lang, "en or fr: the report, HUD, plots and summary (same as --set outputs.lang=...; default "
                                      "the scenario's, else LC_ALL/LC_MESSAGES/LANG)");
   return {run, [a] {
             if (!a->lang.empty()) a->sets.push_back("outputs.lang=" + a->lang);
+            if (!a->sketch.empty()) a->sets.push_back(sketchSet(a->sketch));
             return cmdRun(a->file, a->out, a->force, a->no_video, a->sets, a->seed, a->duration, a->estimators);
           }};
 }

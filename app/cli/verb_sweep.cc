@@ -16,6 +16,8 @@ Verb addSweepVerb(CLI::App& app) {
   sweep->add_option("--metric", sw->metric, "tilt_rms_deg (default), tilt_max_deg, heading_rms_deg, total_rms_deg, final_tilt_deg");
   sweep->add_option("--out", sw->out, "Output directory (default runs/sweep-<name>-<UTC timestamp>)");
   sweep->add_flag("--force", sw->force, "Replace an existing non-empty output directory");
+  sweep->add_option("--sketch", sw->sketch, "Every run runs this Arduino sketch (.ino or folder) on the emulated Uno "
+                                           "(--set firmware.sketch=PATH); it is compiled once");
   sweep->add_option("--lang", sw->lang, "en or fr: every run's outputs.lang (default: the scenario's)");
   return {sweep, [sw] { return runSweep(*sw); }};
 }

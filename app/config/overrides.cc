@@ -131,4 +131,10 @@ void selectEstimators(YAML::Node root, const std::string& list, Ctx& c) {
   c.sets.push_back({"estimators", label, false});
 }
 
+std::string sketchSet(const std::string& path) {
+  std::string q;
+  for (char c : path) q += c == '\'' ? std::string("''") : std::string(1, c);
+  return "firmware.sketch='" + q + "'";
+}
+
 }  // namespace imubench

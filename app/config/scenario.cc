@@ -134,10 +134,17 @@ Scenario parse(const std::string& text, const std::string& source, const std::ve
   s.source = source;
   parseRoot(c, root, s);
   if (!s.lang_given) s.lang = langFromEnvironment();
-  if (s.firmware_mode == FirmwareMode::pil)  // the sketch's ELF runs its own filters (app/pipeline/pil_run.h): those are the estimates
+  // The example sketch's ELF runs its own filters (app/pipeline/pil_run.h): those are the estimates. A student's sketch
+  // has none of the bench's: what it prints is scored (outputs.serial.angles).
+  if (s.firmware_mode == FirmwareMode::pil && s.sketch.empty())
     s.estimators = {defaultSpec(*findEstimator("complementary")), defaultSpec(*findEstimator("madgwick")),
                     defaultSpec(*findEstimator("kalman"))};
-  if (s.firmware_mode == FirmwareMode::pil && s.video.ghost != "none" && s.video.ghost != "madgwick" && s.video.ghost != "kalman")
+  if (!s.sketch.empty()) {
+    s.estimators.clear();
+    s.video.ghost = "none";
+  }
+  if (s.firmware_mode == FirmwareMode::pil && s.sketch.empty() && s.video.ghost != "none" && s.video.ghost != "madgwick" &&
+      s.video.ghost != "kalman")
     s.video.ghost = "complementary";
   return s;
 }

@@ -99,6 +99,12 @@ struct Scenario {
   std::vector<std::string> plot_estimators;  // key: outputs.plots.estimators (issue 15): the plotted ones (empty: all)
   bool report = true;   // report.md
   bool own_angles = false;  // key: outputs.angles (issue 15): course (false) | own: the angles the report and plots show
+  // outputs.serial.angles: which labels the sketch prints are which angles, in which convention (README "Your own sketch").
+  struct SerialAngles {
+    std::string roll, pitch, yaw;  // printed labels ("" = not mapped)
+    std::string convention = "course";  // course | zyx | madgwick | choice1 | choice2 | choice3
+    bool any() const { return !roll.empty() || !pitch.empty() || !yaw.empty(); }
+  } serial_angles;
   struct Video {
     bool enabled = true;
     int width = 640, height = 480, fps = 30;
@@ -127,6 +133,10 @@ struct Scenario {
   double loop_cost_us = 0;              // CPU time of one loop pass (Serial prints...): the next check waits for it
   FirmwareMode firmware_mode = FirmwareMode::host;  // host: the library compiled for the host | pil: the sketch's ELF on simavr
   int serial_every = 25;                // pil: the sketch prints every Nth estimator pass (1..255)
+  // firmware.sketch: a student's sketch (an .ino or a sketch folder) run instead of the example (implies mode: pil);
+  // the path as resolved (relative to the scenario file's folder, or to the current folder for --set / --sketch).
+  std::string sketch;
+  std::vector<std::string> libraries;  // firmware.libraries: more Arduino library folders for the sketch's build
   struct Press { int pin = 4; double at_s = 0, hold_s = 0.3; };
   std::vector<Press> presses;           // pil: push buttons (D4 recalibrates, D5 picks the filter shown)
   // estimators: which run, with every parameter (defaults filled in).
@@ -165,6 +175,9 @@ std::string readScenarioFile(const std::string& path);
 enum class NumberParse { Ok, Bad, Range };
 NumberParse parseInteger(const std::string& text, long long& out);
 NumberParse parseNumber(const std::string& text, double& out);
+
+// --sketch PATH as the --set it stands for: firmware.sketch='PATH' (YAML single quotes: any path is one string).
+std::string sketchSet(const std::string& path);
 
 // The resolved scenario (every default filled in, the seed recorded), as YAML that loadScenario reads back unchanged.
 std::string toYaml(const Scenario& s);

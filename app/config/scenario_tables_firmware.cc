@@ -1,6 +1,9 @@
 // The scenario schema's chip and firmware sections (app/config/schema.h): the chip's address, clock and error model; the
 // firmware's registers (reserved bits and ODR codes checked), loop, calibration, mode and push buttons.
+#include <sys/stat.h>
+
 #include <cstdio>
+#include <filesystem>
 
 #include "app/config/scenario_parse.h"
 #include "sensors/chip_errors.h"
@@ -136,6 +139,48 @@ void emitPresses(YAML::Emitter& e, const S& s) {
   e << YAML::EndSeq;
 }
 
+// A path the scenario names: relative to the scenario file's folder, or to the current folder when a --set (--sketch)
+// gave it (a node a --set made has no mark); made absolute so that the run's scenario.yaml reads back anywhere.
+std::string scenarioPath(const Ctx& c, const YAML::Node& n, const std::string& path) {
+  const std::string v = asString(c, n, path);
+  if (v.empty()) fail(c, n, path, "expected a path, got an empty string");
+  std::filesystem::path p(v);
+  if (p.is_relative() && n.Mark().line >= 0) p = std::filesystem::path(c.file).parent_path() / p;
+  std::error_code ec;
+  const std::filesystem::path a = std::filesystem::absolute(p, ec).lexically_normal();
+  return ec ? p.lexically_normal().string() : a.string();
+}
+
+// firmware.sketch: an .ino file or a sketch folder (the build checks the rest: app/pipeline/sketch_build.h).
+void parseSketch(const Ctx& c, const YAML::Node& n, const std::string& path, S& s) {
+  if (n.IsScalar() && n.Scalar().empty()) return void(s.sketch.clear());  // "": the example sketch
+  const std::string p = scenarioPath(c, n, path);
+  struct stat st {};
+  if (::stat(p.c_str(), &st) != 0)
+    fail(c, n, path, "no such sketch: " + p + " (expected an .ino file or a sketch folder)");
+  if (S_ISREG(st.st_mode) ? p.size() < 4 || p.compare(p.size() - 4, 4, ".ino") != 0 : !S_ISDIR(st.st_mode))
+    fail(c, n, path, p + ": expected an .ino file or a sketch folder (NAME/NAME.ino)");
+  s.sketch = p;
+  s.firmware_mode = FirmwareMode::pil;
+}
+
+// firmware.libraries: [DIR, ...]: Arduino library folders (a library, or a folder of them like ~/Arduino/libraries).
+void parseLibraries(const Ctx& c, const YAML::Node& n, const std::string& path, S& s) {
+  std::vector<YAML::Node> items;
+  if (n.IsSequence())
+    for (const auto& i : n) items.push_back(i);
+  else
+    items.push_back(n);
+  s.libraries.clear();
+  for (size_t k = 0; k < items.size(); ++k) {
+    const std::string ip = n.IsSequence() ? joinPath(path, std::to_string(k)) : path;
+    const std::string p = scenarioPath(c, items[k], ip);
+    struct stat st {};
+    if (::stat(p.c_str(), &st) != 0 || !S_ISDIR(st.st_mode)) fail(c, items[k], ip, p + ": not a folder");
+    s.libraries.push_back(p);
+  }
+}
+
 }  // namespace
 
 Field<S> chipSection() {
@@ -172,7 +217,11 @@ Field<S> firmwareSection() {
               "host: the library on the host; pil: the sketch's ELF on simavr"),
        integer("serial_every", &S::serial_every, 1, 255, "pil: the sketch prints every Nth pass"),
        custom<S>("press", "{ pin, at_s, hold_s } or a list of them", "pil: push buttons to ground", parsePresses,
-                 emitPresses)},
+                 emitPresses),
+       custom<S>("sketch", "path", "a student's sketch (.ino or sketch folder) instead of the example; implies mode: pil",
+                 parseSketch, [](YAML::Emitter& e, const S& s) { e << s.sketch; }),
+       custom<S>("libraries", "list of paths", "more Arduino library folders for the sketch's build", parseLibraries,
+                 [](YAML::Emitter& e, const S& s) { e << YAML::Flow << s.libraries; })},
       false, "what the firmware does");
 }
 

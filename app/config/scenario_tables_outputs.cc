@@ -1,5 +1,7 @@
 // The scenario schema's estimators and outputs sections (app/config/schema.h): the estimators run (app/config/estimators.h's
 // registry) and their parameters; what the run directory holds (CSV decimation, language, plots, report, angles, video).
+#include <algorithm>
+
 #include "app/config/scenario_parse.h"
 
 namespace imubench {
@@ -172,6 +174,45 @@ Field<S> langRow() {
   return f;
 }
 
+// outputs.serial: { angles: { roll: LABEL, pitch: LABEL, yaw: LABEL, convention: ... } }.
+void parseSerial(const Ctx& c, const YAML::Node& n, const std::string& path, S& s) {
+  requireMap(c, n, path);
+  checkKeys(c, n, path, {"angles"});
+  if (!n["angles"]) return;
+  const std::string ap = joinPath(path, "angles");
+  const YAML::Node a = requireMap(c, n["angles"], ap);
+  checkKeys(c, a, ap, {"roll", "pitch", "yaw", "convention"});
+  for (auto [key, member] : {std::pair{"roll", &S::SerialAngles::roll}, std::pair{"pitch", &S::SerialAngles::pitch},
+                             std::pair{"yaw", &S::SerialAngles::yaw}})
+    if (a[key]) {
+      s.serial_angles.*member = asString(c, a[key], joinPath(ap, key));
+      const std::string& l = s.serial_angles.*member;
+      if (l.empty() || l.front() == ' ' || l.back() == ' ' || l.front() == '\t' || l.back() == '\t')
+        fail(c, a[key], joinPath(ap, key), "a label as the sketch prints it, without spaces around it");
+    }
+  if (a["convention"]) {
+    const std::string v = asString(c, a["convention"], joinPath(ap, "convention"));
+    const std::vector<std::string> ok = {"course", "zyx", "madgwick", "choice1", "choice2", "choice3"};
+    if (std::find(ok.begin(), ok.end(), v) == ok.end())
+      fail(c, a["convention"], joinPath(ap, "convention"),
+           "unknown convention '" + v + "' (expected one of: " + joinNames(ok) + "); " + suggestion(v, ok));
+    s.serial_angles.convention = v;
+  }
+  if (!s.serial_angles.any()) fail(c, a, ap, "map at least one of roll, pitch, yaw to a printed label");
+}
+
+void emitSerial(YAML::Emitter& e, const S& s) {
+  if (!s.serial_angles.any()) {
+    e << YAML::Flow << YAML::BeginMap << YAML::EndMap;
+    return;
+  }
+  e << YAML::Flow << YAML::BeginMap << YAML::Key << "angles" << YAML::Value << YAML::BeginMap;
+  for (auto [key, v] : {std::pair{"roll", &s.serial_angles.roll}, std::pair{"pitch", &s.serial_angles.pitch},
+                        std::pair{"yaw", &s.serial_angles.yaw}})
+    if (!v->empty()) e << YAML::Key << key << YAML::Value << *v;
+  e << YAML::Key << "convention" << YAML::Value << s.serial_angles.convention << YAML::EndMap << YAML::EndMap;
+}
+
 }  // namespace
 
 Field<S> estimatorsRow() {
@@ -190,7 +231,9 @@ Field<S> outputsSection() {
        flag("report", &S::report, "report.md"),
        choice("angles", &S::own_angles, {"course", "own"},
               "the angles the report and plots show: the course convention, or each estimator's own"),
-       custom<S>("video", "false, or a mapping", "video.mp4", parseVideo, emitVideo)},
+       custom<S>("video", "false, or a mapping", "video.mp4", parseVideo, emitVideo),
+       custom<S>("serial", "{ angles: { roll, pitch, yaw: LABEL, convention } }",
+                 "the sketch's printed labels scored as angles (README \"Your own sketch\")", parseSerial, emitSerial)},
       false, "what the run directory holds");
 }
 

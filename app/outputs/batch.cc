@@ -207,6 +207,7 @@ int runSweep(const SweepOptions& o) {
     std::snprintf(sv, sizeof(sv), "%.10g", g.values[v]);
     std::vector<std::string> sets{g.key + "=" + sv, "seed=" + std::to_string(seed), "outputs.video=false"};
     if (!o.lang.empty()) sets.push_back("outputs.lang=" + o.lang);  // --lang (issue 15)
+    if (!o.sketch.empty()) sets.push_back(sketchSet(o.sketch));
     return parseScenario(text, o.scenario, sets, g.select);
   };
   std::string name;
@@ -262,10 +263,10 @@ int runCatalogue(const CatalogueOptions& o) {
   if (files.empty()) throw ScenarioError("--dir " + o.dir + ": no scenario files (*.yaml)");
   std::sort(files.begin(), files.end());
   std::vector<Scenario> scenarios;
-  for (const auto& f : files)  // --lang as outputs.lang (issue 15)
-    scenarios.push_back(loadScenario(f.string(), o.lang.empty() ? std::vector<std::string>{"outputs.video=false"}
-                                                                : std::vector<std::string>{"outputs.video=false",
-                                                                                           "outputs.lang=" + o.lang}));
+  std::vector<std::string> sets{"outputs.video=false"};
+  if (!o.lang.empty()) sets.push_back("outputs.lang=" + o.lang);  // --lang (issue 15)
+  if (!o.sketch.empty()) sets.push_back(sketchSet(o.sketch));
+  for (const auto& f : files) scenarios.push_back(loadScenario(f.string(), sets));
   std::vector<std::vector<EstimatorMetrics>> res(scenarios.size());
   std::atomic<size_t> done{0};
   // --runs: every run's own directory (its CSVs, PNGs, report.md, report.html) inside one directory made whole.

@@ -23,6 +23,7 @@ struct SweepOptions {
   std::string out;       // default runs/sweep-<scenario>-<UTC timestamp>
   bool force = false;
   std::string lang;      // --lang: every run's outputs.lang (empty: the scenario's)
+  std::string sketch;    // --sketch: every run's firmware.sketch (empty: the scenario's)
 };
 
 int runSweep(const SweepOptions& o);
@@ -34,6 +35,7 @@ struct CatalogueOptions {
   std::string lang;      // --lang: every run's outputs.lang (empty: the scenario's)
   std::string runs;      // a folder for every run's directory (no video) and index.html linking them (empty: none)
   bool force = false;    // replace an existing non-empty `runs`
+  std::string sketch;    // --sketch: every run's firmware.sketch (empty: the scenario's)
 };
 
 int runCatalogue(const CatalogueOptions& o);

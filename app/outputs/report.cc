@@ -158,7 +158,7 @@ void closingSections(std::ostringstream& r, const Scenario& s, const SimStats& s
 }  // namespace
 
 std::string metricsJson(const Scenario& s, const std::vector<EstimatorMetrics>& m,
-                        const std::vector<std::string>& warnings) {
+                        const std::vector<std::string>& warnings, const nlohmann::ordered_json& sketch) {
   nlohmann::ordered_json j;
   j["scenario"] = s.name;
   j["seed"] = s.seed;
@@ -186,6 +186,7 @@ std::string metricsJson(const Scenario& s, const std::vector<EstimatorMetrics>& 
     if (!e.scored()) o["not_scored"] = e.unscored;
     j["estimators"][e.name] = o;
   }
+  if (!sketch.is_null()) j["sketch"] = sketch;
   j["warnings"] = warnings;
   return j.dump(2) + "\n";
 }

@@ -3,6 +3,8 @@
 // (app/outputs/course_tables.h), the plots, the warnings; in English or French (outputs.lang).
 #pragma once
 
+#include <nlohmann/json.hpp>
+
 #include <string>
 #include <vector>
 
@@ -24,7 +26,9 @@ struct ReportExtras {
 std::string reportMarkdown(const Scenario& s, const SimStats& st, const std::vector<EstimatorMetrics>& m,
                            const ReportExtras& x);
 // Unscored figures are null; `warnings` are the run's (the printed ones, IF_INC off first).
+// `sketch`: a student's sketch's section (app/outputs/sketch_score.h), null when none ran.
 std::string metricsJson(const Scenario& s, const std::vector<EstimatorMetrics>& m,
-                        const std::vector<std::string>& warnings = {});
+                        const std::vector<std::string>& warnings = {},
+                        const nlohmann::ordered_json& sketch = nullptr);
 
 }  // namespace imubench

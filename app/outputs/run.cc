@@ -1,6 +1,7 @@
 #include "app/outputs/run.h"
 
 #include <chrono>
+#include <sstream>
 #include <cstdlib>
 #include <ctime>
 #include <fstream>
@@ -12,8 +13,10 @@
 #include "app/outputs/report.h"
 #include "app/outputs/report_html.h"
 #include "app/outputs/sinks.h"
+#include "app/outputs/sketch_score.h"
 #include "app/outputs/video.h"
 #include "app/pipeline/pil_run.h"
+#include "app/pipeline/serial_table.h"
 #include "app/util/process.h"
 #include "app/util/run_dir.h"
 #include "sim/world.h"
@@ -119,16 +122,36 @@ struct RunSinks {
   VideoRecorder video;
 };
 
+// PIL: serial.txt (every byte), serial.csv (the values of every printed line, README "Your own sketch") and lcd.csv
+// (the Grove LCD at each change).
+void writeSerialFiles(const RunDir& dir, const SimStats& st) {
+  writeText(dir.file("serial.txt"), st.serial);
+  const SerialTable table = serialTable(st);
+  std::ostringstream csv;
+  table.writeCsv(csv);
+  writeText(dir.file("serial.csv"), csv.str());
+  LcdLog lcd;
+  for (const auto& l : st.lcd_states) lcd.update(l.t, l.line0, l.line1, l.r, l.g, l.b);
+  std::ostringstream lc;
+  lcd.writeCsv(lc);
+  writeText(dir.file("lcd.csv"), lc.str());
+}
+
 // After the run: metrics.json, the PNGs, tables.xlsx, report.md and report.html.
 void writeRunReports(const RunDir& dir, const Scenario& s, const RunSinks& sinks, RunResult& res) {
-  writeText(dir.file("metrics.json"), metricsJson(s, res.metrics, res.stats.warnings));
+  const bool sketch = !s.sketch.empty();
+  if (sketch) res.sketch = scoreSketch(s, res.stats, serialTable(res.stats));
+  const SketchScore& sc = res.sketch;
+  writeText(dir.file("metrics.json"), metricsJson(s, res.metrics, res.stats.warnings,
+                                                  sketch ? sketchJson(s, res.stats, sc) : nlohmann::ordered_json()));
   ReportExtras extras;
   extras.has_video = res.video_frames > 0;
   if (s.plots) drawRunPlots(dir, s, sinks.series, extras, res.stats);
   extras.tables = sinks.table.tables(res.stats, res.metrics);
   writeTablesXlsx(dir.file("tables.xlsx"), extras.tables);
   if (!s.report) return;
-  const std::string md = reportMarkdown(s, res.stats, res.metrics, extras) + pilReport(res.stats);
+  const std::string md = reportMarkdown(s, res.stats, res.metrics, extras) + pilReport(res.stats) +
+                         (sketch ? sketchReport(s, res.stats, sc) : "");
   writeText(dir.file("report.md"), md);
   // report.html: the same sections (the course's tables among them: markdownToHtml renders every table of
   // report.md), the interactive plots, the video; hin.extra_sections_md takes any section report.md does not hold.
@@ -153,7 +176,7 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& o) {
   RunResult res;
   res.stats = simulate(s, sinks.hooks(s, s.video.enabled && o.video && ffmpeg));
   if (!ffmpeg) res.stats.warnings.push_back("no video: ffmpeg not found in PATH (install ffmpeg, or --no-video)");
-  if (res.stats.pil) writeText(dir.file("serial.txt"), res.stats.serial);
+  if (res.stats.pil) writeSerialFiles(dir, res.stats);
   sinks.close(res);
   res.stepping_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - res.stats.loop_start).count();
   res.metrics = sinks.errors.metrics();

@@ -7,6 +7,7 @@
 
 #include "app/outputs/metrics.h"
 #include "app/outputs/sinks.h"  // the CSV columns
+#include "app/outputs/sketch_score.h"
 #include "app/pipeline/simulate.h"
 
 namespace imubench {
@@ -27,6 +28,7 @@ struct RunResult {
   long long video_frames = 0;
   double render_fps = 0;  // frames rendered (and encoded) per second of wall time
   double stepping_wall_s = 0;  // from the first physics step until every CSV was written and closed (the bench)
+  SketchScore sketch;          // firmware.sketch: its printed angles against the truth
 };
 
 // Runs the scenario and writes every output of the contract (README "Output of imubench run") into a run directory

@@ -15,6 +15,7 @@
 
 #include "avr/devices.h"
 #include "avr/uno.h"
+#include "app/pipeline/sketch_build.h"
 #include "estimators/calibration.h"
 #include "sim/attitude.h"
 
@@ -28,16 +29,13 @@ std::vector<EstimatorSpec> pilEstimators() {
 
 Scenario pilScenario(const Scenario& s) {
   Scenario p = s;
-  if (p.firmware_mode == FirmwareMode::pil) p.estimators = pilEstimators();
+  if (p.firmware_mode == FirmwareMode::pil && p.sketch.empty()) p.estimators = pilEstimators();
   return p;
 }
 
 namespace {
 
-std::string buildDir() {
-  const char* env = std::getenv("IMUBENCH_BUILD_DIR");
-  return env && *env ? env : IMUBENCH_PIL_BUILD_DIR;
-}
+std::string buildDir() { return firmwareBuildDir(); }
 
 bool exists(const std::string& path) {
   struct stat st {};
@@ -67,6 +65,7 @@ bool run(const std::vector<std::string>& argv, const std::string& log) {
 }  // namespace
 
 std::string pilElf(const Scenario& s) {
+  if (!s.sketch.empty()) return buildSketch(s.sketch, s.libraries).elf;
   const std::string dir = buildDir() + "/firmware/arduino";
   const std::string prebuilt = dir + "/ImubenchRig" + (s.serial_every == 1 ? "_every1" : "") + ".elf";
   const int f_ech = static_cast<int>(std::lround(s.loop_hz));
@@ -134,7 +133,13 @@ PilFirmware::PilFirmware(const Scenario& s, Lsm6ds3Chip& chip, const SimHooks& h
       hooks_(hooks),
       pot_roll_(PotentiometerParams::rigRoll(), s.seed, "roll"),
       pot_pitch_(PotentiometerParams::rigPitch(), s.seed, "pitch") {
-  uno_ = std::make_unique<avr::Uno>(pilElf(s));
+  if (!s.sketch.empty()) {
+    const SketchBuild b = buildSketch(s.sketch, s.libraries);
+    sketch_ = b;
+    uno_ = std::make_unique<avr::Uno>(b.elf);
+  } else {
+    uno_ = std::make_unique<avr::Uno>(pilElf(s));
+  }
   bus_ = std::make_unique<avr::Lsm6ds3I2c>(chip.registers());
   lcd_ = std::make_unique<avr::GroveLcd>();
   uno_->attach(static_cast<uint8_t>(s.chip_address), bus_.get());
@@ -143,7 +148,9 @@ PilFirmware::PilFirmware(const Scenario& s, Lsm6ds3Chip& chip, const SimHooks& h
   uno_->on_line = [this](const std::string& l, uint64_t c) { onLine(l, c); };
   bus_->on_read = [this](uint8_t first, const uint8_t* bytes, int n) {
     const double t = s_.boot_s + uno_->seconds();
-    if (first == reg::OUTX_L_G && n == 6) pass_t_.push_back(t);
+    // A pass: its read of the gyro's X (and on), or of the accelerometer's when the sketch never reads the gyro.
+    if (first == reg::OUTX_L_G && n >= 2) pass_t_.push_back(t);
+    if (first == reg::OUTX_L_XL && n >= 2) accel_t_.push_back(t);
     if (hooks_.pil_read) hooks_.pil_read(first, bytes, n, t);
   };
   for (const auto& p : s.presses) {  // a button to ground: low while held (the sketch's INPUT_PULLUP reads high else)
@@ -161,8 +168,14 @@ PilFirmware::~PilFirmware() = default;
 void PilFirmware::step(const TruthSample& sample) {
   recent_.push_back(sample);
   while (recent_.size() > 2 && recent_.front().t < sample.t - 0.5) recent_.pop_front();
-  if (sample.t + 1e-12 > s_.boot_s)
-    uno_->advanceTo(static_cast<uint64_t>(std::llround((sample.t - s_.boot_s) * avr::kUnoHz)));
+  if (sample.t + 1e-12 > s_.boot_s && halted_.empty()) {
+    try {
+      uno_->advanceTo(static_cast<uint64_t>(std::llround((sample.t - s_.boot_s) * avr::kUnoHz)));
+    } catch (const std::runtime_error& e) {  // the sketch crashed the AVR: the run goes on without it (a warning)
+      halted_ = e.what();
+      halted_t_ = sample.t;
+    }
+  }
   if (s_.setup == SetupKind::rig) {  // the Grove rotary sensors: counts -> the mV that converts to them
     const double roll = pot_roll_.read(sample.joints[1] / kDeg), pitch = pot_pitch_.read(sample.joints[2] / kDeg);
     uno_->setAnalogMillivolts(0, (roll + 0.5) * 5000.0 / 1024.0);
@@ -174,6 +187,11 @@ void PilFirmware::step(const TruthSample& sample) {
     std::snprintf(rgb, sizeof(rgb), "\nrgb %d,%d,%d", lcd_->red(), lcd_->green(), lcd_->blue());
     lcd_text_ = lcd_->display() + rgb;
     if (hooks_.lcd) hooks_.lcd(lcd_text_);
+    SimStats::LcdState st{sample.t, lcd_->on() ? lcd_->line(0) : "", lcd_->on() ? lcd_->line(1) : "", lcd_->red(),
+                          lcd_->green(), lcd_->blue()};
+    if (lcd_states_.empty() || lcd_states_.back().line0 != st.line0 || lcd_states_.back().line1 != st.line1 ||
+        lcd_states_.back().r != st.r || lcd_states_.back().g != st.g || lcd_states_.back().b != st.b)
+      lcd_states_.push_back(st);
   }
 }
 
@@ -205,8 +223,14 @@ bool hexFloat(const std::string& f, float* out) {
 }
 }  // namespace
 
-void PilFirmware::onLine(const std::string& line, uint64_t) {
-  if (line.compare(0, 2, "E,") != 0) return;
+void PilFirmware::onLine(const std::string& line, uint64_t cycle) {
+  if (serial_lines_.size() < kMaxSerialLines) {
+    const double t = s_.boot_s + static_cast<double>(cycle) / avr::kUnoHz;
+    const TruthSample& tr = truthAt(t);
+    const bool still = tr.omega_body.norm() < 1.0 * kDeg && std::fabs(tr.f_body.norm() / kStandardGravity - 1) < 0.01;
+    serial_lines_.push_back({t, line, tr.q, still});
+  }
+  if (!s_.sketch.empty() || line.compare(0, 2, "E,") != 0) return;  // E lines: the example sketch's estimates
   std::vector<std::string> f;
   size_t a = 2;
   while (a <= line.size()) {
@@ -229,17 +253,21 @@ void PilFirmware::onLine(const std::string& line, uint64_t) {
       if (!hexFloat(f[2 + 4 * k + i], &q[i])) return void(++bad_lines_);
     row.q.push_back(ImuQuaternion{q[0], q[1], q[2], q[3]});
   }
-  // The truth at the pass's instant (the nearest physics step).
-  const TruthSample* best = &recent_.back();
-  for (const auto& t : recent_)
-    if (std::fabs(t.t - row.t) < std::fabs(best->t - row.t)) best = &t;
-  row.truth = *best;
+  row.truth = truthAt(row.t);
   if (first_estimate_t_ < 0) first_estimate_t_ = row.t;
   if (hooks_.estimate) hooks_.estimate(row);
 }
 
+// The truth at an instant of the AVR's: the nearest physics step of the last 0.5 s.
+const TruthSample& PilFirmware::truthAt(double t) const {
+  const TruthSample* best = &recent_.back();
+  for (const auto& r : recent_)
+    if (std::fabs(r.t - t) < std::fabs(best->t - t)) best = &r;
+  return *best;
+}
+
 std::string pilReport(const SimStats& st) {
-  if (!st.pil) return "";
+  if (!st.pil || st.pil_passes < 3) return "";  // no loop to measure (a sketch that never read the gyro)
   char b[1400];
   const double sim_s = static_cast<double>(st.pil_cycles) / avr::kUnoHz;
   std::snprintf(b, sizeof(b),
@@ -260,13 +288,71 @@ std::string pilReport(const SimStats& st) {
   return b;
 }
 
+// What went wrong with a student's sketch, as warnings: the run itself is complete (emulated time bounds it).
+void PilFirmware::sketchWarnings(SimStats& stats) const {
+  const avr::UnoStats& u = uno_->stats();
+  const double end = s_.boot_s + uno_->seconds();
+  auto w = [&](const std::string& m) { stats.warnings.push_back("sketch: " + m); };
+  auto at = [](double t) {
+    char b[32];
+    std::snprintf(b, sizeof(b), "%.3f s", t);
+    return std::string(b);
+  };
+  if (!halted_.empty())
+    w("the AVR stopped at " + at(halted_t_) + " (" + halted_.substr(halted_.rfind(": ") + 2) +
+      "): a jump outside the program, a stack that overflowed into the registers, or a sleep with interrupts off; the "
+      "run went on without it");
+  if (u.resets)
+    w("the program jumped back to address 0 " + std::to_string(u.resets) +
+      " time(s) (a null function pointer, a return through a corrupted stack, or jmp 0): setup() ran again each time");
+  if (u.loop_calls == 0)
+    w("loop() was never called: setup() did not return (a while loop, or a wait for something that never comes)");
+  else if (end - static_cast<double>(u.loop_last_cycle) / avr::kUnoHz - s_.boot_s > 2.0)
+    w("loop() was last called at " + at(s_.boot_s + static_cast<double>(u.loop_last_cycle) / avr::kUnoHz) +
+      " and never returned after (stuck in a loop, with interrupts off if millis() stopped too)");
+  if (u.uart_bytes == 0) w("the sketch printed nothing on the serial port (no Serial.begin(), or no print reached)");
+  const double baud = uno_->baud(), active = end - s_.boot_s;
+  if (baud > 0 && active > 1 && static_cast<double>(u.uart_bytes) > 0.9 * baud / 10 * active)
+    w("the serial port was full for the whole run (" + std::to_string(u.uart_bytes) + " bytes at " +
+      std::to_string(static_cast<long>(baud)) + " baud): every print waited for the UART, so the loop ran at the "
+      "serial port's pace");
+  if (serial_lines_.size() >= kMaxSerialLines)
+    w("more than " + std::to_string(kMaxSerialLines) + " lines printed: serial.csv keeps the first ones, serial.txt all");
+  std::string nacked;
+  for (int a = 0; a < 128; ++a)
+    if (u.nacked[a >> 6] >> (a & 63) & 1) {
+      char b[8];
+      std::snprintf(b, sizeof(b), "0x%02X", a);
+      nacked += (nacked.empty() ? "" : ", ") + std::string(b);
+    }
+  if (!nacked.empty()) {
+    char b[16];
+    std::snprintf(b, sizeof(b), "0x%02X", s_.chip_address);
+    w(std::to_string(u.twi_nacks) + " I2C transfer(s) to " + nacked + " were not acknowledged: nothing answers there " +
+      "(the LSM6DS3 is at " + b + ", the LCD at 0x3E and 0x62)");
+  }
+}
+
 void PilFirmware::finish(SimStats& stats) {
   stats.serial = uno_->serial();
+  stats.serial_lines = serial_lines_;
+  stats.lcd_states = lcd_states_;
+  if (!s_.sketch.empty()) {
+    stats.sketch_name = sketch_.name;
+    stats.sketch_flash_bytes = sketch_.flash_bytes;
+    stats.sketch_ram_bytes = sketch_.ram_bytes;
+    stats.sketch_cached = sketch_.cached;
+    stats.sketch_build_s = sketch_.seconds;
+    sketchWarnings(stats);
+  } else if (!halted_.empty()) {
+    stats.warnings.push_back("PIL: " + halted_);
+  }
   stats.pil = true;
   stats.pil_cycles = uno_->cycle();
   // The sketch's calibration (firmware.calibration_samples passes) ended at its last sample's read.
   const size_t cal_n = static_cast<size_t>(s_.calibration_samples);
   if (first_estimate_t_ >= 0 && pass_t_.size() >= cal_n) stats.calibration_end_s = cal_n ? pass_t_[cal_n - 1] : 0;
+  if (pass_t_.empty()) pass_t_.swap(accel_t_);
   // The loop after the calibration (its passes are the cheap ones): from the first pass that printed an estimate.
   if (first_estimate_t_ >= 0)
     pass_t_.erase(pass_t_.begin(), std::lower_bound(pass_t_.begin(), pass_t_.end(), first_estimate_t_ - 1e-4));
@@ -286,6 +372,10 @@ void PilFirmware::finish(SimStats& stats) {
     stats.pil_jitter_s = std::sqrt(std::max(0.0, sum2 / (n - 1) - m * m));
     stats.pil_period_min_s = lo;
     stats.pil_period_max_s = hi;
+  }
+  if (!s_.sketch.empty()) {
+    fillLoopStats(stats);
+    return;
   }
   // The ELF has its own configuration: say which of host mode's settings it ignores.
   std::string ignored;
@@ -311,6 +401,10 @@ void PilFirmware::finish(SimStats& stats) {
   if (bad_lines_) stats.warnings.push_back("PIL: " + std::to_string(bad_lines_) + " malformed E lines on the serial port");
   if (uno_->serial().find("not found") != std::string::npos)
     stats.warnings.push_back("PIL: the sketch did not find the LSM6DS3 (see serial.txt)");
+  fillLoopStats(stats);
+}
+
+void PilFirmware::fillLoopStats(SimStats& stats) const {
   stats.pil_uart_bytes = static_cast<long long>(uno_->stats().uart_bytes);
   const avr::UnoStats& u = uno_->stats();
   if (u.loop_calls > 1 && uno_->cycle() > u.loop_first_cycle)

@@ -14,6 +14,7 @@
 
 #include "app/pipeline/simulate.h"
 #include "app/config/scenario.h"
+#include "app/pipeline/sketch_build.h"
 #include "sensors/lsm6ds3.h"
 #include "sensors/potentiometer.h"
 
@@ -53,6 +54,15 @@ class PilFirmware {
 
  private:
   void onLine(const std::string& line, uint64_t cycle);
+  void sketchWarnings(SimStats& stats) const;
+  const TruthSample& truthAt(double t) const;
+  void fillLoopStats(SimStats& stats) const;
+  static constexpr size_t kMaxSerialLines = 1000000;  // serial.csv's rows at most (a flood is warned of)
+  SketchBuild sketch_;
+  std::vector<SimStats::SerialLine> serial_lines_;
+  std::vector<SimStats::LcdState> lcd_states_;
+  std::string halted_;  // why the AVR stopped (it crashed), empty while it runs
+  double halted_t_ = 0;
   const Scenario& s_;
   Lsm6ds3Chip& chip_;
   const SimHooks& hooks_;
@@ -64,7 +74,7 @@ class PilFirmware {
   std::string lcd_text_;
   long long lcd_writes_ = 0;
   // The loop as the chip sees it: the instants of the sketch's gyro burst reads (one per pass).
-  std::vector<double> pass_t_;
+  std::vector<double> pass_t_, accel_t_;
   long long bad_lines_ = 0;
   double first_estimate_t_ = -1;
   double busy_cycles_ = 0;

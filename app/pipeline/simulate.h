@@ -52,6 +52,26 @@ struct SimStats {
   double pil_period_s = 0, pil_jitter_s = 0, pil_period_min_s = 0, pil_period_max_s = 0;
   double pil_cpu_load = 0;  // share of the time in loop() calls that did work (used the I2C bus)
   long long pil_loop_calls = 0;
+  // Every line the sketch printed ('\n'-terminated; '\r' dropped), with the emulated time its last byte left the UART,
+  // and the Grove LCD at each change of its text or colour (serial.csv and lcd.csv).
+  struct SerialLine {
+    double t;
+    std::string text;
+    Eigen::Quaterniond q_true{1, 0, 0, 0};  // the truth at t (the nearest physics step)
+    bool still = false;                     // the board at rest then (|omega| < 1 dps, |f| within 1 % of g)
+  };
+  std::vector<SerialLine> serial_lines;
+  struct LcdState {
+    double t;
+    std::string line0, line1;
+    int r, g, b;
+  };
+  std::vector<LcdState> lcd_states;
+  // firmware.sketch: the student's sketch as built (app/pipeline/sketch_build.h).
+  std::string sketch_name;
+  long long sketch_flash_bytes = 0, sketch_ram_bytes = 0;
+  bool sketch_cached = false;
+  double sketch_build_s = 0;
 };
 
 // One pass of the firmware loop's estimators (after calibration): the time and every estimator's quaternion.

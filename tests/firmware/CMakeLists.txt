@@ -77,8 +77,12 @@ set(ARDUINO_DEFS -DARDUINO=10807 -DARDUINO_AVR_UNO -DARDUINO_ARCH_AVR -mmcu=atme
 set(ARDUINO_INC -I${CORE} -I${ARDUINO_AVR_DIR}/variants/standard -I${WIRE} -I${WIRE}/utility -I${PROJECT_SOURCE_DIR}/estimators)
 set(SKETCH ${PROJECT_SOURCE_DIR}/estimators/arduino/examples/ImubenchRig/ImubenchRig.ino)
 set(ARDUINO_OBJECTS)
+set(CORE_OBJECTS)  # the core alone (without Wire), for students' sketches
 foreach(src ${CORE_C} ${WIRE}/utility/twi.c)
   get_filename_component(stem ${src} NAME)
+  if(NOT stem STREQUAL "twi.c")
+    list(APPEND CORE_OBJECTS ${FW_OUT}/arduino/${stem}.o)
+  endif()
   add_custom_command(OUTPUT ${FW_OUT}/arduino/${stem}.o
     COMMAND ${AVR_GCC} ${ARDUINO_DEFS} -std=gnu11 -w ${ARDUINO_INC} -c ${src} -o ${FW_OUT}/arduino/${stem}.o
     DEPENDS ${src} VERBATIM)
@@ -88,6 +92,9 @@ endforeach()
 # double is the 32-bit float, whose DECIMAL_DIG is 9.
 foreach(src ${CORE_CPP} ${WIRE}/Wire.cpp)
   get_filename_component(stem ${src} NAME)
+  if(NOT stem STREQUAL "Wire.cpp")
+    list(APPEND CORE_OBJECTS ${FW_OUT}/arduino/${stem}.o)
+  endif()
   add_custom_command(OUTPUT ${FW_OUT}/arduino/${stem}.o
     COMMAND ${AVR_GXX} ${ARDUINO_DEFS} -std=gnu++11 -fno-exceptions -fno-threadsafe-statics -DDECIMAL_DIG=9 ${ARDUINO_INC}
             -c ${src} -o ${FW_OUT}/arduino/${stem}.o
@@ -98,6 +105,7 @@ add_custom_command(OUTPUT ${FW_OUT}/arduino/wiring_pulse.S.o
   COMMAND ${AVR_GCC} ${ARDUINO_DEFS} -x assembler-with-cpp ${ARDUINO_INC} -c ${CORE_S} -o ${FW_OUT}/arduino/wiring_pulse.S.o
   DEPENDS ${CORE_S} VERBATIM)
 list(APPEND ARDUINO_OBJECTS ${FW_OUT}/arduino/wiring_pulse.S.o)
+list(APPEND CORE_OBJECTS ${FW_OUT}/arduino/wiring_pulse.S.o)
 add_custom_command(OUTPUT ${FW_OUT}/arduino/ImubenchRig.elf
   COMMAND ${AVR_GXX} ${ARDUINO_DEFS} -std=c++14 -fno-exceptions -fno-rtti -fno-threadsafe-statics -Wall -Wextra
           -Wdouble-promotion -Werror ${ARDUINO_INC} -x c++ -include Arduino.h -c ${SKETCH} -o ${FW_OUT}/arduino/sketch.o
@@ -133,6 +141,21 @@ foreach(a ${AVR_OBJECTS} ${ARDUINO_OBJECTS})
 endforeach()
 string(APPEND PIL_RECIPE "\nS ${SKETCH}\n")
 file(GENERATE OUTPUT ${FW_OUT}/arduino/pil_recipe.txt CONTENT "${PIL_RECIPE}")
+
+# How `--sketch` builds a student's sketch (app/pipeline/sketch_build.cc): the tools, the Uno's flags, the core's include
+# folders and objects (Wire and the other core libraries are found and compiled from LIBS, as the IDE does).
+set(SKETCH_RECIPE "CC ${AVR_GCC}\nCXX ${AVR_GXX}\nSIZE ${AVR_SIZE}")
+foreach(a -mmcu=atmega328p -DF_CPU=16000000L -DARDUINO=10807 -DARDUINO_AVR_UNO -DARDUINO_ARCH_AVR -DDECIMAL_DIG=9)
+  string(APPEND SKETCH_RECIPE "\nFLAG ${a}")
+endforeach()
+foreach(d ${CORE} ${ARDUINO_AVR_DIR}/variants/standard)
+  string(APPEND SKETCH_RECIPE "\nINC ${d}")
+endforeach()
+foreach(o ${CORE_OBJECTS})
+  string(APPEND SKETCH_RECIPE "\nCORE ${o}")
+endforeach()
+string(APPEND SKETCH_RECIPE "\nLIBS ${ARDUINO_AVR_DIR}/libraries\n")
+file(GENERATE OUTPUT ${FW_OUT}/arduino/sketch_recipe.txt CONTENT "${SKETCH_RECIPE}")
 
 add_custom_target(firmware ALL DEPENDS ${FW_OUT}/arduino/ImubenchRig_every1.elf ${FW_OUT}/avr/cycle_bench.elf ${FW_OUT}/avr/cycle_bench_2.elf ${FW_OUT}/arm/libimubench.a
                   ${FW_OUT}/arduino/ImubenchRig.elf ${FW_OUT}/arduino/pil_probe.elf)
