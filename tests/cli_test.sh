@@ -390,5 +390,58 @@ check "report-all --lang xx: the message names outputs.lang" grep -q 'outputs.la
 check "list exits 0" test $? -eq 0
 check "list shows spin_36dps with its description" grep -q 'spin_36dps.yaml.*36 °/s' "$tmp/list"
 
+# grade: a class of three (a good sketch, one that does not compile on a known line, a folder without a sketch) on the
+# 45° wedge; its pitch reads atan2(sin 45°, cos 45°) = 45° (choice 1), ±2° for seed 1's uncalibrated bias.
+mkdir -p "$tmp/class/alice" "$tmp/class/bob" "$tmp/class/carol"
+cat >"$tmp/class/alice/alice.ino" <<'INO'
+#include "LSM6DS3.h"
+#include "Wire.h"
+
+LSM6DS3 myIMU(I2C_MODE, 0x6A);
+
+void setup() {
+  Serial.begin(115200);
+  myIMU.begin();
+  delay(50);  // the chip's first sample
+}
+
+void loop() {
+  float ax = myIMU.readFloatAccelX();
+  float ay = myIMU.readFloatAccelY();
+  float az = myIMU.readFloatAccelZ();
+  Serial.print("roulis:");
+  Serial.print(atan2(ay, sqrt(ax * ax + az * az)) * 180 / PI);
+  Serial.print(",tangage:");
+  Serial.println(atan2(-ax, az) * 180 / PI);
+  delay(100);
+}
+INO
+printf 'void setup() {\n  Serial.begin(9600);\n}\nvoid loop() {\n  Serial.println(angle);\n}\n' >"$tmp/class/bob/bob.ino"
+printf 'nothing here yet\n' >"$tmp/class/carol/README.txt"
+printf 'the class list\n' >"$tmp/class/notes.txt"
+gset=(--scenario "$src/scenarios/wedge_45.yaml" --set duration_s=4
+      --set 'outputs.serial={angles: {roll: roulis, pitch: tangage, convention: choice1}}')
+"$bin" grade "$tmp/class" "${gset[@]}" --out "$tmp/grade1" >"$tmp/grade.out" 2>"$tmp/err"
+check "grade: exit 0 with a sketch that does not build" test $? -eq 0
+check "grade: grade.csv's header" bash -c "head -1 '$tmp/grade1/grade.csv' | grep -qx 'student,compiled,error,flash_bytes,ram_bytes,lines,value_lines,labels,loop_hz,roll_label,roll_samples,roll_rms_deg,roll_max_deg,roll_still_rms_deg,pitch_label,pitch_samples,pitch_rms_deg,pitch_max_deg,pitch_still_rms_deg,warnings'"
+check "grade: three rows in name order" bash -c "[ \"\$(tail -n +2 '$tmp/grade1/grade.csv' | cut -d, -f1 | tr '\n' ' ')\" = 'alice bob carol ' ]"
+check "grade: alice compiled, pitch RMS under 2°" awk -F, '$1 == "alice" { ok = $2 == 1 && $4 > 0 && $6 > 10 && $8 == "roulis|tangage" && $15 == "tangage" && $16 > 10 && $17 != "" && $17 < 2 } END { exit !ok }' "$tmp/grade1/grade.csv"
+check "grade: bob did not compile, the error names bob.ino:5:" bash -c "grep '^bob,0,' '$tmp/grade1/grade.csv' | grep -q 'bob.ino:5:[0-9]*: error:'"
+check "grade: carol has no sketch" grep -q '^carol,0,no sketch' "$tmp/grade1/grade.csv"
+check "grade: alice's run directory with its report" bash -c "[ -s '$tmp/grade1/runs/alice/serial.txt' ] && [ -s '$tmp/grade1/runs/alice/metrics.json' ] && [ ! -e '$tmp/grade1/runs/bob' ]"
+check "grade: index.html links alice's report and shows bob's error" bash -c "grep -q 'href=\"runs/alice/report' '$tmp/grade1/index.html' && grep -q '<pre>.*bob.ino:5:' '$tmp/grade1/index.html'"
+check "grade: grade.md and grade.xlsx" bash -c "grep -q '^| alice | yes |' '$tmp/grade1/grade.md' && head -c 2 '$tmp/grade1/grade.xlsx' | grep -q PK"
+check "grade: the file in the class folder is a note" grep -q 'note: notes.txt: a file directly in the class folder, ignored' "$tmp/err"
+check "grade: the summary names the output" grep -q "grade directory: $tmp/grade1 " "$tmp/grade.out"
+"$bin" grade "$tmp/class" "${gset[@]}" --jobs 1 --out "$tmp/grade2" >/dev/null 2>&1
+check "grade: same class, same grade.csv and grade.md bytes (any --jobs)" bash -c "cmp -s '$tmp/grade1/grade.csv' '$tmp/grade2/grade.csv' && cmp -s '$tmp/grade1/grade.md' '$tmp/grade2/grade.md'"
+"$bin" grade "$tmp/class" "${gset[@]}" --out "$tmp/grade1" >/dev/null 2>"$tmp/err"
+check "grade: an existing OUT refused without --force (exit 2)" test $? -eq 2
+"$bin" grade "$tmp/noclass" "${gset[@]}" --out "$tmp/grade3" >/dev/null 2>"$tmp/err"
+check "grade: a missing DIR is exit 2 and no OUT" bash -c "[ $? -eq 2 ] && [ ! -e '$tmp/grade3' ] && grep -q 'noclass: no such folder' '$tmp/err'"
+"$bin" grade "$tmp/class" "${gset[@]}" --set duration_s=abc --out "$tmp/grade4" >/dev/null 2>"$tmp/err"
+check "grade: a bad --set is exit 2 naming it, and no OUT" bash -c "[ $? -eq 2 ] && [ ! -e '$tmp/grade4' ] && grep -q duration_s '$tmp/err'"
+check "grade: no partial directory left" test -z "$(ls -A "$tmp" | grep partial)"
+
 echo "cli: $passes passed, $fails failed"
 test $fails -eq 0

@@ -208,3 +208,130 @@ TEST(SketchRun, AccelerometerAnglesOnTheWedgeMatchPhysics) {
   // loop(): 50 ms of delay plus the reads and prints; a line every 55-70 ms at 115200 baud
   ASSERT_GT(r.res.stats.pil_period_s, 0);
 }
+
+// --- the corpus (sketches/): the course's own programs and students' ---------------------------------------------
+
+namespace {
+
+std::string corpus(const std::string& rel) { return home() + "/sketches/" + rel; }
+
+// The value of `label` in the lines that follow the header line `section` (the course prints X_raw twice: under
+// " -- Accéléromètre : --" and under " -- Gyromètre : --").
+std::vector<double> inSection(const SimStats& st, const std::string& section, const std::string& label, double t0) {
+  std::vector<double> out;
+  bool in = false;
+  for (const auto& l : st.serial_lines) {
+    if (l.text.find(" -- ") == 0) in = l.text.find(section) != std::string::npos;
+    if (!in || l.t < t0) continue;
+    for (const auto& v : parseSerialLine(l.text))
+      if (v.label == label) out.push_back(v.value);
+  }
+  return out;
+}
+
+}  // namespace
+
+// Every sketch of the corpus compiles unchanged (the course's, with their A FAIRE filled, and the students').
+TEST(SketchCorpus, EveryCourseAndStudentSketchBuildsForTheUno) {
+  for (const char* group : {"course", "students"}) {
+    size_t n = 0;
+    for (const auto& e : fs::directory_iterator(corpus(group))) {
+      if (!e.is_directory()) continue;
+      ++n;
+      SketchBuild b;
+      EXPECT_NO_THROW(b = buildSketch(e.path().string(), {})) << e.path();
+      EXPECT_LE(b.flash_bytes, 32256) << e.path();
+      EXPECT_LE(b.ram_bytes, 2048) << e.path();
+    }
+    EXPECT_GE(n, 10u) << group;
+  }
+}
+
+// §6.3's second program on the 45 deg wedge with an ideal chip: f = g (-sin 45, 0, cos 45) -> X_raw = -0.7071 g /
+// 0.488 mg per LSB (the library's +-16 g) = -1449, X_réel (the library's float) = -0.71 and X_calc (the course's own
+// raw * 488 / 10^6) the same to the printed 2 decimals; Z alike with +cos 45; nothing on Y and on the gyro.
+TEST(SketchCorpus, Section6_3ProgramOnTheWedgeReadsMinusSin45) {
+  const SketchRun r = runSketch("wedge_45.yaml", corpus("course/s06_3_programme2_calcul"),
+                                {"chip.errors={ideal: true}", "duration_s=6"}, "s63");
+  const auto xraw = inSection(r.res.stats, "Acc", "X_raw", 2), xreel = inSection(r.res.stats, "Acc", "X_réel", 2),
+             xcalc = inSection(r.res.stats, "Acc", "X_calc", 2), zraw = inSection(r.res.stats, "Acc", "Z_raw", 2),
+             graw = inSection(r.res.stats, "Gyr", "X_raw", 2);
+  ASSERT_GE(xraw.size(), 5u);
+  ASSERT_EQ(xraw.size(), xcalc.size());
+  const double lsb = 0.061e-3 * 16 / 2;  // g per LSB at +-16 g (datasheet 0.488 mg)
+  for (size_t k = 0; k < xraw.size(); ++k) {
+    EXPECT_NEAR(xraw[k] * lsb, -std::sin(45 * kDeg), lsb) << k;
+    EXPECT_NEAR(xreel[k], -0.71, 0.005 + 1e-9) << k;
+    EXPECT_NEAR(xcalc[k], xreel[k], 0.01 + 1e-9) << k;
+    EXPECT_NEAR(zraw[k] * lsb, std::cos(45 * kDeg), lsb) << k;
+    EXPECT_EQ(graw[k], 0) << k;
+  }
+}
+
+// §9.4.1's integration on the 36 deg/s turn (the course's calibration needs the 4 s at rest first): on an ideal chip
+// LACET Gyr ends at the 180 deg turned (within its integer-millisecond dt and the 0-decimal print); ROULIS and
+// TANGAGE stay 0.
+TEST(SketchCorpus, Section9_4IntegrationTurnsHalfATurn) {
+  const SketchRun r = runSketch(
+      "spin_36dps.yaml", corpus("course/s09_4_integration_gyro"),
+      {"chip.errors={ideal: true}", "motion.0.hold_s=4", "duration_s=13",
+       "outputs.serial={angles: {roll: ROULIS Gyr, pitch: TANGAGE Gyr, yaw: LACET Gyr}}"},
+      "s94");
+  const auto lacet = after(r.table, "LACET Gyr", 10.5), roulis = after(r.table, "ROULIS Gyr", 4);
+  ASSERT_FALSE(lacet.empty());
+  EXPECT_NEAR(lacet.back(), 180, 4);
+  for (double v : roulis) EXPECT_NEAR(v, 0, 0.5);
+  ASSERT_EQ(r.res.sketch.angles.size(), 3u);
+  EXPECT_LT(r.res.sketch.angles[2].still_max_deg, 4.0);  // yaw, in the course convention, at rest after the turn
+}
+
+// §11.4's Madgwick, begun at f_ech = 100 Hz, is updated only when 10 ms have passed on a loop whose reads and prints
+// take longer: it integrates each update as 1/100 s, so its yaw turns less than the 180 deg the gyro sum (which uses the
+// measured T_ech) follows — the course's lesson that begin() must match the loop.
+TEST(SketchCorpus, Section11_4MadgwickBegunFasterThanItsLoopUnderTurns) {
+  const SketchRun r = runSketch("spin_36dps.yaml", corpus("course/s11_4_madgwick"),
+                                {"chip.errors={ideal: true}", "motion.0.hold_s=4", "duration_s=13"}, "s114");
+  const auto madg = after(r.table, "LACET Madgwick", 0), gyr = after(r.table, "LACET Gyr", 0);
+  ASSERT_GE(madg.size(), 8u);
+  // both start at rest from their start values: 0 for the sum, getYaw()'s 180 for Madgwick's identity start
+  const double turn_madg = madg.back() - 180, turn_gyr = gyr.back();
+  EXPECT_NEAR(turn_gyr, 180, 5);
+  EXPECT_GT(turn_madg, 0.3 * 180);
+  EXPECT_LT(turn_madg, 0.9 * 180);
+}
+
+// The bad sketches end in a complete run, exit 0, with a warning that says what happened.
+TEST(SketchCorpus, BadSketchesNeverHurtTheBench) {
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"hang_in_setup", "loop() was never called"},
+      {"never_prints", "printed nothing"},
+      {"floods_uart", "serial port was full"},
+      {"wrong_address", "0x6B were not acknowledged"},
+      {"jump_to_zero", "jumped back to address 0"},
+      {"stack_overflow", "the AVR stopped"},
+      {"cli_while1", "never returned"},
+  };
+  for (const auto& [name, warning] : cases) {
+    const SketchRun r = runSketch("static_flat.yaml", corpus("bad/" + name), {"duration_s=4"}, "bad_" + name);
+    EXPECT_TRUE(fs::exists(r.res.dir + "/serial.csv")) << name;
+    bool found = false;
+    for (const auto& w : r.res.stats.warnings) found |= w.find(warning) != std::string::npos;
+    EXPECT_TRUE(found) << name << ": no warning with '" << warning << "'";
+  }
+}
+
+// A sketch that cannot be built stops the run before anything is written (exit 2 from the CLI: a ScenarioError).
+TEST(SketchCorpus, ACompileErrorIsTheStudentsLineAndNothingIsWritten) {
+  const fs::path out = tempDir("cerr") / "run";
+  const Scenario s = loadScenario(home() + "/scenarios/static_flat.yaml", {sketchSet(corpus("bad/compile_error"))});
+  RunOptions o;
+  o.out = out.string();
+  o.video = false;
+  try {
+    runScenario(s, o);
+    FAIL() << "built";
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("compile_error.ino:20:18: error:"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(out));
+}

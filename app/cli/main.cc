@@ -1,5 +1,5 @@
 // imubench: the command-line interface. Verbs (one file each, app/cli/verb_*.cc): run, replay, score, simreal, bench,
-// sweep, report-all, resolve, schema, list.
+// sweep, report-all, grade, resolve, schema, list.
 // Exit codes: 0 done, 2 bad input (scenario, --set, output directory, usage), 1 a failure inside the run, 128 + signal
 // when stopped by SIGINT/SIGTERM.
 #include <CLI/CLI.hpp>
@@ -42,8 +42,8 @@ int main(int argc, char** argv) {
   CLI::App app{"imubench: a physics-simulated virtual LSM6DS3 testbench for the inertial-sensor course"};
   app.require_subcommand(1);
   const std::vector<Verb> verbs = {addRunVerb(app),    addReplayVerb(app),    addScoreVerb(app),   addSimRealVerb(app),
-                                   addBenchVerb(app),  addSweepVerb(app),     addReportAllVerb(app), addResolveVerb(app),
-                                   addSchemaVerb(app), addListVerb(app)};
+                                   addBenchVerb(app),  addSweepVerb(app),     addReportAllVerb(app), addGradeVerb(app),
+                                   addResolveVerb(app), addSchemaVerb(app), addListVerb(app)};
   if (argc > 1 && argv[1][0] != '-') {
     bool known = false;
     std::string names;

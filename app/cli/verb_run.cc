@@ -44,7 +44,8 @@ void sketchSummary(const Scenario& s, const RunResult& r) {
   for (const auto& n : others) list += (list.empty() ? "" : ", ") + n;
   std::printf("  %s\n", list.c_str());
   if (st.pil_period_s > 0)
-    std::printf(tr(L, "loop: one chip read every %s ms (%s Hz)\n", "boucle : une lecture de la puce toutes les %s ms (%s Hz)\n"),
+    std::printf(tr(L, "loop: a pass that read the chip every %s ms (%s Hz)\n",
+                   "boucle : un passage qui lit la puce toutes les %s ms (%s Hz)\n"),
                 num(st.pil_period_s * 1e3, 2).c_str(), num(1 / st.pil_period_s, 1).c_str());
   if (!r.sketch.mapped) {
     std::printf(tr(L, "no printed label is mapped to an angle: add outputs.serial.angles to score it\n",

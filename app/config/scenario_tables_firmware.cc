@@ -140,12 +140,15 @@ void emitPresses(YAML::Emitter& e, const S& s) {
 }
 
 // A path the scenario names: relative to the scenario file's folder, or to the current folder when a --set (--sketch)
-// gave it (a node a --set made has no mark); made absolute so that the run's scenario.yaml reads back anywhere.
+// gave it; made absolute so that the run's scenario.yaml reads back anywhere.
 std::string scenarioPath(const Ctx& c, const YAML::Node& n, const std::string& path) {
   const std::string v = asString(c, n, path);
   if (v.empty()) fail(c, n, path, "expected a path, got an empty string");
   std::filesystem::path p(v);
-  if (p.is_relative() && n.Mark().line >= 0) p = std::filesystem::path(c.file).parent_path() / p;
+  bool from_set = false;  // a --set's own value: relative to the current folder
+  for (const auto& o : c.sets)
+    from_set |= o.own_values && (path == o.path || path.rfind(o.path + ".", 0) == 0);
+  if (p.is_relative() && !from_set) p = std::filesystem::path(c.file).parent_path() / p;
   std::error_code ec;
   const std::filesystem::path a = std::filesystem::absolute(p, ec).lexically_normal();
   return ec ? p.lexically_normal().string() : a.string();

@@ -17,6 +17,7 @@
 #include "app/outputs/video.h"
 #include "app/pipeline/pil_run.h"
 #include "app/pipeline/serial_table.h"
+#include "app/pipeline/sketch_build.h"
 #include "app/util/process.h"
 #include "app/util/run_dir.h"
 #include "sim/world.h"
@@ -168,6 +169,7 @@ void writeRunReports(const RunDir& dir, const Scenario& s, const RunSinks& sinks
 RunResult runScenario(const Scenario& scenario, const RunOptions& o) {
   const Scenario s = pilScenario(scenario);  // pil: the estimators are the sketch's
   checkAgainstModel(s, s.video.enabled && o.video);
+  if (!s.sketch.empty()) buildSketch(s.sketch, s.libraries);  // a build error: exit 2 before anything is written
   RunDir dir(o.out.empty() ? defaultOut(s) : o.out, o.force);
   writeText(dir.file("scenario.yaml"), toYaml(s));
   RunSinks sinks(s, dir);

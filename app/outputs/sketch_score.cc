@@ -156,6 +156,15 @@ std::string sketchReport(const Scenario& s, const SimStats& st, const SketchScor
     << tr(L, " with values) on the serial port: serial.txt, serial.csv", " avec des valeurs) sur le port série : "
                                                                         "serial.txt, serial.csv")
     << (st.lcd_states.empty() ? "" : tr(L, "; the LCD: lcd.csv", " ; l'écran LCD : lcd.csv")) << ".\n\n";
+  if (st.pil_period_s > 0)
+    r << tr(L, "Its loop: a pass that read the chip every ", "Sa boucle : un passage qui lit la puce toutes les ")
+      << num(st.pil_period_s * 1e3, 2) << " ms (" << num(1 / st.pil_period_s, 1) << " Hz), "
+      << tr(L, "as its code costs on the 16 MHz ATmega328p (the reads at the I2C rate, the prints at the baud rate, "
+               "its delays).\n\n",
+            "ce que coûte son code sur l'ATmega328p à 16 MHz (les lectures au débit de l'I2C, les affichages au débit "
+            "du port série, ses delay).\n\n");
+  for (const auto& w : st.warnings)
+    if (w.rfind("sketch: ", 0) == 0) r << "- **" << tr(L, "Warning", "Avertissement") << "**: " << w.substr(8) << "\n";
   if (!sc.labels.empty()) {
     r << tr(L, "Labels read from its lines: ", "Étiquettes lues dans ses lignes : ");
     for (size_t k = 0; k < sc.labels.size(); ++k) r << (k ? ", " : "") << "`" << sc.labels[k] << "`";

@@ -267,7 +267,8 @@ const TruthSample& PilFirmware::truthAt(double t) const {
 }
 
 std::string pilReport(const SimStats& st) {
-  if (!st.pil || st.pil_passes < 3) return "";  // no loop to measure (a sketch that never read the gyro)
+  // The example sketch's loop; a student's is in its own section (app/outputs/sketch_score.h).
+  if (!st.pil || st.pil_passes < 3 || !st.sketch_name.empty()) return "";
   char b[1400];
   const double sim_s = static_cast<double>(st.pil_cycles) / avr::kUnoHz;
   std::snprintf(b, sizeof(b),
@@ -374,6 +375,12 @@ void PilFirmware::finish(SimStats& stats) {
     stats.pil_period_max_s = hi;
   }
   if (!s_.sketch.empty()) {
+    // A student's loop: its passes are the calls of loop() that used the I2C bus (a call that only checks millis()
+    // and returns is not one); one pass may read the chip several times.
+    const avr::UnoStats& u = uno_->stats();
+    if (u.loop_busy_calls >= 3)
+      stats.pil_period_s = static_cast<double>(u.loop_busy_last - u.loop_busy_first) / avr::kUnoHz /
+                           static_cast<double>(u.loop_busy_calls - 1);
     fillLoopStats(stats);
     return;
   }
