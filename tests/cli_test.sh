@@ -429,7 +429,7 @@ check "grade: alice compiled, pitch RMS under 2°" awk -F, '$1 == "alice" { ok =
 check "grade: bob did not compile, the error names bob.ino:5:" bash -c "grep '^bob,0,' '$tmp/grade1/grade.csv' | grep -q 'bob.ino:5:[0-9]*: error:'"
 check "grade: carol has no sketch" grep -q '^carol,0,no sketch' "$tmp/grade1/grade.csv"
 check "grade: alice's run directory with its report" bash -c "[ -s '$tmp/grade1/runs/alice/serial.txt' ] && [ -s '$tmp/grade1/runs/alice/metrics.json' ] && [ ! -e '$tmp/grade1/runs/bob' ]"
-check "grade: index.html links alice's report and shows bob's error" bash -c "grep -q 'href=\"runs/alice/report' '$tmp/grade1/index.html' && grep -q '<pre>.*bob.ino:5:' '$tmp/grade1/index.html'"
+check "grade: index.html links alice's report and shows bob's error" bash -c "grep -q 'href=\"runs/alice/report' '$tmp/grade1/index.html' && grep -q '^<pre>bob: the sketch does not compile' '$tmp/grade1/index.html' && grep -q '^bob/bob.ino:5:[0-9]*: error:' '$tmp/grade1/index.html'"
 check "grade: grade.md and grade.xlsx" bash -c "grep -q '^| alice | yes |' '$tmp/grade1/grade.md' && head -c 2 '$tmp/grade1/grade.xlsx' | grep -q PK"
 check "grade: the file in the class folder is a note" grep -q 'note: notes.txt: a file directly in the class folder, ignored' "$tmp/err"
 check "grade: the summary names the output" grep -q "grade directory: $tmp/grade1 " "$tmp/grade.out"

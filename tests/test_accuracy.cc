@@ -6,9 +6,11 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <optional>
 
 #include "app/outputs/metrics.h"
 #include "app/outputs/run.h"
+#include "app/outputs/sketch_score.h"
 #include "sim/attitude.h"
 
 using namespace imubench;
@@ -21,6 +23,7 @@ struct Outcome {
   Eigen::Quaterniond final_truth{1, 0, 0, 0};
   int16_t max_raw[6] = {-32768, -32768, -32768, -32768, -32768, -32768};
   SimStats stats;
+  std::optional<SketchScore> sketch;  // firmware.sketch: a student's sketch runs no bench estimator
 };
 
 Outcome runScenarioFile(const std::string& name, const std::vector<std::string>& sets = {}) {
@@ -43,6 +46,7 @@ Outcome runScenarioFile(const std::string& name, const std::vector<std::string>&
   };
   o.stats = simulate(s, h);
   for (const auto& e : acc.result()) o.m[e.name] = e;
+  if (!s.sketch.empty()) o.sketch = scoreSketch(s, o.stats, serialTable(o.stats));
   return o;
 }
 
@@ -58,6 +62,14 @@ class EveryScenario : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(EveryScenario, NoEstimatorEverGivesNaN) {
   const Outcome o = runScenarioFile(GetParam());
+  if (o.sketch) {  // the sketch printed values, and every mapped angle was scored on finite numbers
+    EXPECT_GT(o.sketch->value_lines, 0u);
+    for (const auto& a : o.sketch->angles) {
+      EXPECT_GT(a.samples, 0u) << a.label;
+      EXPECT_TRUE(std::isfinite(a.rms_deg)) << a.label;
+    }
+    return;
+  }
   ASSERT_FALSE(o.m.empty());
   for (const auto& [name, m] : o.m) {
     EXPECT_EQ(m.nan_count, 0) << name;

@@ -335,3 +335,108 @@ TEST(SketchCorpus, ACompileErrorIsTheStudentsLineAndNothingIsWritten) {
   }
   EXPECT_FALSE(fs::exists(out));
 }
+
+// Students' sketches, each on a scenario that teaches its chapter, with an ideal chip (no device errors: what is left
+// is the noise, the 0.488 mg / 70 mdps LSBs, the print's decimals and the sketch's own method). Each bound is the
+// largest error that physics allows after `t0` (the sketch's calibration and its filter's convergence done):
+struct StudentCase {
+  const char* sketch;
+  const char* scenario;
+  std::vector<std::string> sets;
+  const char* mapping;
+  double t0, bound_deg;
+  const char* why;
+};
+
+class StudentSketch : public ::testing::TestWithParam<StudentCase> {};
+
+TEST_P(StudentSketch, PrintsWhatPhysicsSays) {
+  const StudentCase& c = GetParam();
+  std::vector<std::string> sets = c.sets;
+  sets.push_back("chip.errors={ideal: true}");
+  sets.push_back(std::string("outputs.serial={angles: ") + c.mapping + "}");
+  const SketchRun r = runSketch(c.scenario, corpus(std::string("students/") + c.sketch), sets, c.sketch);
+  ASSERT_FALSE(r.res.sketch.angles.empty());
+  for (const auto& a : r.res.sketch.angles) {
+    size_t n = 0;
+    double worst = 0;
+    for (size_t k = 0; k < a.t.size(); ++k)
+      if (a.t[k] > c.t0) {
+        ++n;
+        double e = std::fmod(std::fabs(a.printed[k] - a.truth[k]), 360.0);
+        worst = std::max(worst, std::min(e, 360 - e));
+      }
+    EXPECT_GE(n, 5u) << a.label;
+    EXPECT_LT(worst, c.bound_deg) << c.sketch << " " << a.label << ": " << c.why;
+  }
+}
+
+// On the 45 deg wedge f = g(-sin 45, 0, cos 45): roll 0, pitch 45 in choices 1-3 and in every Euler convention. Still,
+// an ideal chip's per-sample noise is 1.8 mg (0.1 deg); a 1-decimal print adds 0.05 deg.
+INSTANTIATE_TEST_SUITE_P(
+    Corpus, StudentSketch,
+    ::testing::Values(
+        StudentCase{"acc_choix1_atan2", "wedge_45.yaml", {"duration_s=6"}, "{roll: ROULIS Acc, pitch: TANGAGE Acc, convention: choice1}",
+                    1.5, 0.5, "choice 1 of gravity alone: noise and print only"},
+        StudentCase{"acc_traceur_choix2", "wedge_45.yaml", {"duration_s=6"}, "{roll: roulis, pitch: tangage, convention: choice2}",
+                    1.5, 0.5, "choice 2 of gravity alone"},
+        StudentCase{"acc_choix3_independants", "wedge_45.yaml", {"duration_s=6"}, "{roll: Roll, pitch: Pitch, convention: choice3}",
+                    1.5, 0.5, "choice 3 of gravity alone"},
+        StudentCase{"gyro_lacet_millis", "spin_36dps.yaml", {"motion.0.hold_s=3", "duration_s=12"},
+                    "{roll: roulis, pitch: tangage, yaw: lacet, convention: course}", 8.5, 2.0,
+                    "the sum of rate x measured dt: the millisecond truncation and the print only"},
+        StudentCase{"gyro_dt_fixe_micros", "spin_36dps.yaml", {"motion.0.hold_s=3", "duration_s=12"},
+                    "{roll: ROULIS Gyr, pitch: TANGAGE Gyr, yaw: LACET Gyr, convention: course}", 8.5, 2.0,
+                    "a micros() deadline keeps the fixed dt true"},
+        StudentCase{"madgwick_micros", "wedge_45.yaml", {"duration_s=14"}, "{roll: Roll, pitch: Pitch, convention: madgwick}",
+                    9.0, 1.0, "Madgwick's beta 0.1 turns 46 deg in about 4 s from identity, then holds gravity"},
+        StudentCase{"madgwick_traceur_millis", "spin_36dps.yaml", {"motion.0.hold_s=3", "duration_s=12"},
+                    "{roll: roll, pitch: pitch, convention: zyx}", 3.5, 1.0, "flat and turning about Z: no tilt"},
+        StudentCase{"kalman_roulis_tangage", "wedge_45.yaml", {"duration_s=6"},
+                    "{roll: ROULIS Kalman, pitch: TANGAGE Kalman, convention: choice1}", 2.0, 0.6,
+                    "setAngle from the first measurement, then gravity at rest"},
+        StudentCase{"kalman_traceur_choix2", "wedge_45.yaml", {"duration_s=6"}, "{roll: kalRoll, pitch: kalPitch, convention: choice2}",
+                    2.0, 0.6, "the Kalman filter of a still choice-2 angle"},
+        StudentCase{"complementaire_recursif", "wedge_45.yaml", {"duration_s=8"},
+                    "{roll: ROULIS Fus, pitch: TANGAGE Fus, convention: course}", 4.0, 0.6,
+                    "a recursive filter of time constant 0.32 s has converged after 2 s"},
+        StudentCase{"lcd_roulis_tangage", "wedge_45.yaml", {"duration_s=6"}, "{roll: roulis, pitch: tangage, convention: choice1}",
+                    1.5, 0.5, "the LCD sketch's serial line: choice 1, mean of 8 readings"},
+        StudentCase{"lcd_madgwick_couleur", "wedge_45.yaml", {"duration_s=14"}, "{roll: Roll, pitch: Pitch, convention: madgwick}",
+                    9.0, 1.0, "Madgwick at 100 Hz has converged"},
+        StudentCase{"potentiometres_vs_acc", "verification_table.yaml", {"duration_s=20"},
+                    "{roll: ROULIS réel, pitch: TANGAGE réel, convention: course}", 1.0, 4.0,
+                    "the rig's pots through a two-point line: the Grove sensor's offset and non-linearity (README, "
+                    "-90/0/+90 deg = 875/520/157 counts) leave under 2.5 deg, the 10-bit ADC 0.3"}),
+    [](const ::testing::TestParamInfo<StudentCase>& i) { return std::string(i.param.sketch); });
+
+// §10.3's mistake: a fixed dt of 10 ms paced by delay(10) while the pass itself costs more: the sum integrates each
+// pass as 10 ms of a longer period, so the half turn reads 180 x 10 ms / period < 180 deg.
+TEST(SketchCorpus, AFixedDtPacedByDelayUnderIntegratesTheTurn) {
+  const SketchRun r = runSketch("spin_36dps.yaml", corpus("students/gyro_dt_fixe_delay"),
+                                {"chip.errors={ideal: true}", "motion.0.hold_s=3", "duration_s=12"}, "dtdelay");
+  const auto lacet = after(r.table, "lacet", 9);
+  ASSERT_FALSE(lacet.empty());
+  ASSERT_GT(r.res.stats.pil_period_s, 0.010);
+  EXPECT_NEAR(lacet.back(), 180 * 0.010 / r.res.stats.pil_period_s, 3.0);
+  EXPECT_LT(lacet.back(), 176);
+}
+
+// The LCD sketch on the 45 deg wedge: the Grove LCD shows its two lines and turns red above 30 deg of tilt (the
+// sketch's rule), as the emulated controller decoded them (lcd.csv).
+TEST(SketchCorpus, TheLcdShowsTheTiltInRedOnTheWedge) {
+  const SketchRun r = runSketch("wedge_45.yaml", corpus("students/lcd_roulis_tangage"),
+                                {"chip.errors={ideal: true}", "duration_s=5"}, "lcd");
+  ASSERT_FALSE(r.res.stats.lcd_states.empty());
+  const auto& last = r.res.stats.lcd_states.back();
+  EXPECT_EQ(last.line0.rfind("Roulis", 0), 0u) << last.line0;
+  EXPECT_EQ(last.line1.rfind("Tangage", 0), 0u) << last.line1;
+  EXPECT_NE(last.line1.find("45.0"), std::string::npos) << last.line1;
+  EXPECT_EQ(last.r, 255);
+  EXPECT_EQ(last.g, 0);
+  EXPECT_EQ(last.b, 0);
+  std::ifstream lcd(r.res.dir + "/lcd.csv");
+  std::string header;
+  std::getline(lcd, header);
+  EXPECT_EQ(header, "t_s,line0,line1,r,g,b");
+}
