@@ -92,7 +92,11 @@ struct Uno::Impl {
 
   void loopEntered() {
     UnoStats& st = self->stats_;
-    if (in_loop && st.twi_starts != starts_at_entry) st.loop_busy_cycles += avr->cycle - loop_entry;
+    if (in_loop && st.twi_starts != starts_at_entry) {
+      st.loop_busy_cycles += avr->cycle - loop_entry;
+      if (st.loop_busy_calls++ == 0) st.loop_busy_first = loop_entry;
+      st.loop_busy_last = loop_entry;
+    }
     if (!in_loop) st.loop_first_cycle = avr->cycle;
     in_loop = true;
     ++st.loop_calls;

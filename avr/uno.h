@@ -39,6 +39,7 @@ struct UnoStats {
   // and returns, or sits in delay(), is idle). CPU load = busy / (now - first).
   uint64_t loop_calls = 0, loop_first_cycle = 0, loop_busy_cycles = 0;
   uint64_t loop_last_cycle = 0;  // the cycle of the last call of loop()
+  uint64_t loop_busy_calls = 0, loop_busy_first = 0, loop_busy_last = 0;  // the calls that used the bus, their span
   // Jumps to address 0 after the start (a `jmp 0`, a null function pointer, a stack that ran wild): setup() runs again.
   uint64_t resets = 0;
   uint64_t nacked[2] = {0, 0};  // bit a: a START to 7-bit address a was not acknowledged

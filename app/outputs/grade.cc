@@ -99,8 +99,17 @@ std::string firstBuildError(const std::string& message, const std::string& strip
     replaceAll(l, strip, "");
     lines.push_back(l);
   }
+  // The compiler's error (collect2's "ld returned 1" only says that the link failed: the linker's reason comes first,
+  // or the bench's own line on the memory that does not fit).
   for (const auto& l : lines)
-    if (l.find(": error:") != std::string::npos || l.find(": fatal error:") != std::string::npos) return l;
+    if ((l.find(": error:") != std::string::npos || l.find(": fatal error:") != std::string::npos) &&
+        l.rfind("collect2:", 0) != 0)
+      return l;
+  for (const auto& l : lines)
+    if (l.find("undefined reference to") != std::string::npos || l.find("multiple definition of") != std::string::npos)
+      return l;
+  for (const auto& l : lines)
+    if (l.find(": error:") != std::string::npos) return l;
   for (size_t i = 1; i < lines.size(); ++i)
     if (!lines[i].empty()) return lines[i];
   return lines.empty() ? std::string() : lines.front();

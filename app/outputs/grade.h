@@ -39,8 +39,10 @@ struct GradeStudent {
 std::vector<GradeStudent> listClass(const std::string& dir, std::vector<std::string>& notes);
 
 // The compiler's first error line of a build failure's message: the first line holding ": error:" (or ": fatal
-// error:", a missing header), else the first line after the message's own; `strip` (a folder with its trailing '/')
-// removed wherever it occurs, so the line names DIR-relative paths (alice/alice.ino:12:5: error: ...).
+// error:", a missing header) other than collect2's "ld returned 1 exit status"; else the linker's first "undefined
+// reference to" / "multiple definition of"; else collect2's line; else the first line after the message's own.
+// `strip` (a folder with its trailing '/') is removed wherever it occurs, so the line names DIR-relative paths
+// (alice/alice.ino:12:5: error: ...).
 std::string firstBuildError(const std::string& message, const std::string& strip);
 
 // The whole verb: exit code 0 when the class was graded (even if sketches failed to build). Throws ScenarioError

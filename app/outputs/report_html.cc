@@ -2,6 +2,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <deque>
+
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -192,6 +194,50 @@ void quaternionCharts(Lang L, const PlotSeries& ps, const PageEstimators& pe, st
   }
 }
 
+// A student's sketch: each mapped angle as printed against the truth in the mapping's convention, at the instants of
+// its lines, on the page's time grid (`store` owns the series).
+void sketchCharts(Lang L, const Scenario& s, const PlotSeries& ps, const SketchScore& sc,
+                  std::deque<DecimatedSeries>& store, std::vector<Chart>& charts) {
+  const int cols = ps.truth_angle[0].series().columns();
+  for (const auto& a : sc.angles) {
+    const char* name = a.axis == "roll" ? tr(L, "roll", "roulis") : a.axis == "pitch" ? tr(L, "pitch", "tangage")
+                                                                                      : tr(L, "yaw", "lacet");
+    DecimatedSeries& printed = store.emplace_back(s.duration_s, cols);
+    DecimatedSeries& truth = store.emplace_back(s.duration_s, cols);
+    for (size_t k = 0; k < a.t.size(); ++k) {
+      printed.add(a.t[k], a.printed[k]);
+      truth.add(a.t[k], a.truth[k]);
+    }
+    Chart c{std::string(tr(L, "your sketch: ", "votre programme : ")) + name + " (" + a.label + ", " + sc.convention + ")",
+            tr(L, "angle [deg]", "angle [°]"), false, {}};
+    c.series.push_back({tr(L, "printed: ", "affiché : ") + a.label, "#d62728", "[]", 1.6, -1, &printed});
+    c.series.push_back({std::string(tr(L, "truth (", "vérité (")) + sc.convention + ")", "#000000", "[6,4]", 2.2, -1, &truth});
+    charts.push_back(c);
+  }
+}
+
+// RUN.serial and RUN.lcd: the lines the sketch printed (the first kPaneLines) and the LCD's states, with their times.
+constexpr size_t kPaneLines = 20000;
+std::string pilData(const SimStats& st) {
+  std::ostringstream d;
+  d << "RUN.serial=[";
+  const size_t n = std::min(st.serial_lines.size(), kPaneLines);
+  for (size_t k = 0; k < n; ++k) {
+    char b[32];
+    std::snprintf(b, sizeof(b), "%s[%.6f,", k ? "," : "", st.serial_lines[k].t);
+    d << b << jsString(st.serial_lines[k].text) << "]";
+  }
+  d << "];\nRUN.serialMore=" << (st.serial_lines.size() - n) << ";\nRUN.lcd=[";
+  for (size_t k = 0; k < st.lcd_states.size(); ++k) {
+    const auto& l = st.lcd_states[k];
+    char b[32];
+    std::snprintf(b, sizeof(b), "%s[%.6f,", k ? "," : "", l.t);
+    d << b << jsString(l.line0) << "," << jsString(l.line1) << "," << l.r << "," << l.g << "," << l.b << "]";
+  }
+  d << "];\n";
+  return d.str();
+}
+
 // RUN: the data (the time grid, the estimators, every chart's series).
 std::string runData(const Scenario& s, const PlotSeries& ps, bool has_video, const PageEstimators& pe,
                     const std::vector<Chart>& charts) {
@@ -241,7 +287,20 @@ void pageTop(Lang L, bool has_video, const PageEstimators& pe, std::ostringstrea
           "Glisser pour zoomer (toutes les courbes suivent), Maj+glisser pour déplacer, double-clic pour revenir. Les "
           "valeurs sous le curseur s'affichent à côté de chaque courbe. Un clic sur une courbe y place la vidéo ; la "
           "ligne rouge suit la vidéo.")
-    << "</p></div>\n</div>\n<h2>" << tr(L, "Plots", "Courbes") << "</h2>\n";
+    << "</p></div>\n</div>\n";
+}
+
+// Beside the video: the serial monitor and the LCD as the sketch left them at the cursor's time.
+void pilPanes(Lang L, const SimStats& st, std::ostringstream& h) {
+  h << "<div id=\"pil\"><div><h2>" << tr(L, "Serial monitor", "Moniteur série") << "</h2><pre id=\"serial\"></pre><p class=\"help\">"
+    << tr(L, "The lines the sketch had printed at the video's time (or where you clicked a plot); all of them in "
+             "serial.txt, their values in serial.csv.",
+          "Les lignes que le programme avait affichées à l'instant de la vidéo (ou là où vous avez cliqué une courbe) ; "
+          "toutes dans serial.txt, leurs valeurs dans serial.csv.")
+    << "</p></div>\n";
+  if (!st.lcd_states.empty())
+    h << "<div><h2>" << tr(L, "LCD", "Écran LCD") << "</h2><pre id=\"lcd\"></pre></div>\n";
+  h << "</div>\n";
 }
 
 }  // namespace
@@ -256,6 +315,12 @@ bool reportHtml(const Scenario& s, const PlotSeries& ps, const ReportHtmlInputs&
   angleCharts(L, ps, pe, charts);
   sensorCharts(L, ps, charts);
   quaternionCharts(L, ps, pe, charts);
+  std::deque<DecimatedSeries> sketch_series;
+  if (in.sketch && in.sketch->mapped) {  // first: they are what a student's run is about
+    std::vector<Chart> own;
+    sketchCharts(L, s, ps, *in.sketch, sketch_series, own);
+    charts.insert(charts.begin(), own.begin(), own.end());
+  }
   // The page: report.md's summary, the video and the plots, report.md's sections, the scenario, the scripts.
   std::string head_md = in.report_md, rest_md;
   const size_t sec = in.report_md.find("\n## ");
@@ -268,6 +333,8 @@ bool reportHtml(const Scenario& s, const PlotSeries& ps, const ReportHtmlInputs&
     << " — imubench</title>\n<style>" << libcss << "</style>\n<style>" << report_page::kStyle << "</style>\n</head>\n<body>\n";
   h << markdownToHtml(head_md);
   pageTop(L, in.has_video, pe, h);
+  if (in.pil) pilPanes(L, *in.pil, h);
+  h << "<h2>" << tr(L, "Plots", "Courbes") << "</h2>\n";
   for (size_t c = 0; c < charts.size(); ++c)
     h << "<div class=\"chart\"><div class=\"plot\" id=\"c" << c << "\"></div><div class=\"legend\" id=\"l" << c
       << "\"></div></div>\n";
@@ -275,7 +342,8 @@ bool reportHtml(const Scenario& s, const PlotSeries& ps, const ReportHtmlInputs&
   for (const auto& md : in.extra_sections_md) h << markdownToHtml(md);
   h << "<h2>" << tr(L, "Scenario (as resolved)", "Scénario (tel que résolu)") << "</h2>\n<details><summary>scenario.yaml</summary><pre>"
     << htmlEscape(in.scenario_yaml) << "</pre></details>\n<pre id=\"selftest\"></pre>\n";
-  h << "<script>" << lib << "</script>\n<script>\n" << runData(s, ps, in.has_video, pe, charts) << "</script>\n<script>"
+  h << "<script>" << lib << "</script>\n<script>\n" << runData(s, ps, in.has_video, pe, charts)
+    << (in.pil ? pilData(*in.pil) : std::string("RUN.serial=null;RUN.lcd=null;\n")) << "</script>\n<script>"
     << report_page::kScript << "</script>\n</body>\n</html>\n";
   html = h.str();
   return true;

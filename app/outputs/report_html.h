@@ -19,6 +19,7 @@
 #include "app/outputs/markdown_html.h"  // markdownToHtml: the pages' Markdown
 #include "app/outputs/metrics.h"
 #include "app/outputs/report.h"
+#include "app/outputs/sketch_score.h"
 #include "app/pipeline/simulate.h"
 
 namespace imubench {
@@ -32,6 +33,10 @@ struct ReportHtmlInputs {
   bool has_video = false;     // video.mp4 is beside the page
   // More sections (Markdown) after report.md's: the place for tables a run has that report.md does not show.
   std::vector<std::string> extra_sections_md;
+  // PIL: what the sketch printed (the serial monitor pane, following the video) and the LCD; a student's sketch's
+  // mapped angles, plotted as printed against the truth.
+  const SimStats* pil = nullptr;
+  const SketchScore* sketch = nullptr;
 };
 
 // The page; false with `error` set when dygraphs is not installed (the run then has no report.html and a warning).

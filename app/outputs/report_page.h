@@ -19,6 +19,9 @@ pre{background:#f6f6f6;padding:8px 10px;overflow:auto;font-size:.88em}code{backg
 .legend{width:230px;flex:none;font-size:.8em}.legend .dygraph-legend-line{border-bottom-width:3px}
 .cursor{position:absolute;top:0;bottom:22px;width:0;border-left:1.5px solid #c00;pointer-events:none;display:none}
 .help{color:#555;font-size:.9em}#selftest{white-space:pre;font:12px monospace}
+#pil{display:flex;gap:18px;flex-wrap:wrap}#pil>div:first-child{flex:1 1 520px;min-width:0}
+#serial{height:260px;overflow:auto;white-space:pre;font:12px/1.35 monospace;background:#111;color:#ddd}
+#lcd{font:18px/1.3 monospace;padding:8px 12px;white-space:pre;border-radius:4px;min-width:17ch}
 )CSS";
 
 // The page's script: RUN (the data) is defined before it.
@@ -34,7 +37,18 @@ var estOn=RUN.est.map(function(){return true;});
 function rows(ch){var n=RUN.t.length,out=new Array(n);for(var i=0;i<n;i++){var r=[RUN.t[i]];for(var j=0;j<ch.series.length;j++)r.push(ch.series[j].v[i]);out[i]=r;}return out;}
 function placeCursor(k){var g=graphs[k],c=cursors[k];if(!g)return;if(cursorT===null){c.style.display='none';return;}
 var a=g.getArea(),x=g.toDomXCoord(cursorT);if(x<a.x||x>a.x+a.w){c.style.display='none';return;}c.style.left=x+'px';c.style.display='block';}
-function placeCursors(){for(var k=0;k<N;k++)placeCursor(k);}
+function placeCursors(){for(var k=0;k<N;k++)placeCursor(k);showPil(cursorT);}
+// The serial monitor and the LCD at time t (the whole output when no time is set): the lines printed by then.
+var serialEl=document.getElementById('serial'),lcdEl=document.getElementById('lcd'),shownSerial=-1;
+function upTo(a,t){var lo=0,hi=a.length;while(lo<hi){var m=(lo+hi)>>1;if(a[m][0]<=t)lo=m+1;else hi=m;}return lo;}
+function showPil(t){if(RUN.serial&&serialEl){var n=t===null?RUN.serial.length:upTo(RUN.serial,t);
+    if(n!==shownSerial){shownSerial=n;var from=Math.max(0,n-400),s='';for(var i=from;i<n;i++)s+=RUN.serial[i][1]+'\n';
+      if(t===null&&RUN.serialMore)s+='… '+RUN.serialMore+' more lines in serial.txt\n';
+      serialEl.textContent=s;serialEl.scrollTop=serialEl.scrollHeight;}}
+  if(RUN.lcd&&lcdEl){var k=t===null?RUN.lcd.length:upTo(RUN.lcd,t);var l=k>0?RUN.lcd[k-1]:null;
+    lcdEl.textContent=l?(l[1]+'\n'+l[2]):'\n';lcdEl.style.background=l?'rgb('+l[3]+','+l[4]+','+l[5]+')':'#222';
+    lcdEl.style.color=l&&(l[3]+l[4]+l[5])>380?'#111':'#eee';}}
+showPil(null);
 // Every plot shows the same time window: a zoom or pan of one moves the others.
 function sync(src){if(syncing)return;syncing=true;win=src.xAxisRange();
 for(var k=0;k<N;k++){var g=graphs[k];if(!g||g===src)continue;var o=g.xAxisRange();if(o[0]!==win[0]||o[1]!==win[1])g.updateOptions({dateWindow:win});}
@@ -85,9 +99,13 @@ graphs.forEach(function(g,k){var p=ink(g),box=document.getElementById('c'+k);
   check(p.w===ew&&p.h===eh&&p.w>100&&p.h>100,'plot '+k+' ('+RUN.charts[k].title+'): canvas '+p.w+'x'+p.h+', box '+ew+'x'+eh);
   check(p.n>0.01*p.w*p.h,'plot '+k+': '+p.n+' inked pixels of '+(p.w*p.h));});
 check(graphs.length===N&&N>=9,N+' plots');
+if(RUN.serial){var T2=RUN.serial.length?RUN.serial[Math.floor(RUN.serial.length/2)][0]:0;cursorT=T2;placeCursors();
+  var lines=serialEl.textContent.split('\n').filter(function(x){return x.length;}).length,want=Math.min(400,upTo(RUN.serial,T2));
+  check(lines===want||want===0,'the serial monitor at '+T2+' s shows the '+want+' last lines printed by then ('+lines+')');
+  cursorT=null;placeCursors();}
 if(RUN.est.length>0){var before=ink(graphs[0]).hash;setEstimator(0,false);var hidden=ink(graphs[0]).hash;setEstimator(0,true);
   var again=ink(graphs[0]).hash;check(before!==hidden,'hiding '+RUN.est[0].name+' changes plot 0');check(again===before,'showing it again restores plot 0');}
-else check(false,'no estimator to toggle');
+else check(!!RUN.serial,'no estimator to toggle');
 out.push('first_draw_ms '+Math.round(firstMs)+' (from navigation start; the first plot in '+Math.round(firstMs-t0)+' ms of script, all '+N+' plots '+Math.round(allMs+firstMs-t0)+' ms)');
 function finish(){check(errors.length===0,'no script error'+(errors.length?': '+errors.join(' | '):''));
   var el=document.getElementById('selftest');el.textContent='SELFTEST '+(bad?'FAIL':'PASS')+'\n'+out.join('\n');document.title='SELFTEST '+(bad?'FAIL':'PASS');}

@@ -156,7 +156,8 @@ void writeRunReports(const RunDir& dir, const Scenario& s, const RunSinks& sinks
   writeText(dir.file("report.md"), md);
   // report.html: the same sections (the course's tables among them: markdownToHtml renders every table of
   // report.md), the interactive plots, the video; hin.extra_sections_md takes any section report.md does not hold.
-  ReportHtmlInputs hin{md, toYaml(s), extras.has_video, {}};
+  ReportHtmlInputs hin{md, toYaml(s), extras.has_video, {}, res.stats.pil ? &res.stats : nullptr,
+                       sketch ? &res.sketch : nullptr};
   std::string html, error;
   if (reportHtml(s, sinks.series, hin, html, error))
     writeText(dir.file("report.html"), html);

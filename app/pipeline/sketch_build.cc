@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -446,7 +447,9 @@ void buildOnce(const fs::path& final_dir, Fill fill) {
   std::error_code ec;
   if (fs::exists(final_dir / ".done", ec)) return;
   fs::create_directories(final_dir.parent_path(), ec);
-  const fs::path tmp = final_dir.string() + ".tmp" + std::to_string(::getpid());
+  // Private to this call: the process and a counter (threads of one process build at once: grade, sweep --jobs).
+  static std::atomic<unsigned> calls{0};
+  const fs::path tmp = final_dir.string() + ".tmp" + std::to_string(::getpid()) + "-" + std::to_string(calls++);
   fs::remove_all(tmp, ec);
   fs::create_directories(tmp);
   try {
