@@ -110,6 +110,25 @@ std::string GroveLcd::line(int row) const {
   return s;
 }
 
+// The HD44780's character ROM A00 (the Grove LCD's, datasheet Table 4) in UTF-8 where it differs from ASCII: the
+// degree sign a sketch writes as 0xDF among them; its katakana and the 8 custom characters are shown as '?'.
+std::string GroveLcd::lineUtf8(int row) const {
+  static const std::pair<unsigned char, const char*> rom[] = {
+      {0x5C, "¥"}, {0x7E, "→"}, {0x7F, "←"}, {0xA5, "・"}, {0xDF, "°"}, {0xE0, "α"}, {0xE2, "β"}, {0xE3, "ε"},
+      {0xE4, "µ"}, {0xE5, "σ"}, {0xE6, "ρ"}, {0xF2, "θ"}, {0xF3, "∞"}, {0xF4, "Ω"}, {0xF6, "Σ"}, {0xF7, "π"},
+      {0xFD, "÷"}, {0xFF, "█"}};
+  std::string out;
+  for (int k = 0; k < 16; ++k) {
+    const unsigned char c = static_cast<unsigned char>(ddram_[static_cast<size_t>((row ? 0x40 : 0) + k)]);
+    const char* u = nullptr;
+    for (const auto& [code, text] : rom)
+      if (code == c) u = text;
+    if (u) out += u;
+    else out += c < 0x20 || c > 0x7E ? '?' : static_cast<char>(c);
+  }
+  return out;
+}
+
 std::string GroveLcd::display() const { return display_on_ ? line(0) + "\n" + line(1) : std::string(); }
 
 }  // namespace imubench::avr

@@ -59,5 +59,22 @@ timeout 90 "$chrome" --headless --no-sandbox --disable-gpu --no-first-run --mute
   --user-data-dir="$out/profile" --window-size=1400,1600 --virtual-time-budget=10000 \
   --screenshot="$out/report.png" "file://$out/run/report.html" >/dev/null 2>&1
 check "screenshot kept: $out/report.png" bash -c "[ \$(stat -c %s '$out/report.png' 2>/dev/null || echo 0) -gt 20000 ]"
+# A student's sketch (PIL): the serial monitor and the LCD beside the video, its printed angles against the truth.
+"$bin" run "$src/scenarios/wedge_45.yaml" --sketch "$src/sketches/students/lcd_roulis_tangage" --duration 3 \
+  --set outputs.video.fps=10 --set outputs.video.width=160 --set outputs.video.height=120 \
+  --set 'outputs.serial={angles: {roll: roulis, pitch: tangage, convention: choice1}}' --out "$out/sketch" --force \
+  >/dev/null 2>"$out/sketch.err"
+check "the sketch run exits 0" test $? -eq 0
+browse "file://$out/sketch/report.html#selftest" "$out/sketch_dom.html" "$out/sketch_chromium.log"
+verdict="$(sed -n '/<pre id="selftest">/,/<\/pre>/p' "$out/sketch_dom.html" | sed 's/<[^>]*>//g')"
+printf '%s\n' "$verdict" | sed 's/^/    /'
+check "the sketch page's self-test passed" grep -q '^SELFTEST PASS' <<<"$verdict"
+check "the serial monitor follows the time" grep -q '^ok   the serial monitor at ' <<<"$verdict"
+check "its printed angles are plotted" grep -q 'your sketch: pitch (tangage, choice1)' "$out/sketch/report.html"
+check "the LCD pane is there" grep -q '<pre id="lcd">' "$out/sketch/report.html"
+timeout 90 "$chrome" --headless --no-sandbox --disable-gpu --no-first-run --mute-audio --hide-scrollbars \
+  --user-data-dir="$out/profile" --window-size=1400,1400 --virtual-time-budget=10000 \
+  --screenshot="$out/sketch.png" "file://$out/sketch/report.html" >/dev/null 2>&1
+check "screenshot kept: $out/sketch.png" bash -c "[ \$(stat -c %s '$out/sketch.png' 2>/dev/null || echo 0) -gt 20000 ]"
 rm -rf "$out/profile"
 exit $fail

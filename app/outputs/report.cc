@@ -43,7 +43,9 @@ void summarySection(std::ostringstream& r, const Scenario& s, const SimStats& st
         << ")";
     }
   r << ".\n\n";
-  if (x.has_video)
+  if (x.has_video && s.video.ghost == "none")
+    r << tr(l, "Video: [video.mp4](video.mp4).\n\n", "Vidéo : [video.mp4](video.mp4).\n\n");
+  else if (x.has_video)
     r << tr(l, "Video: [video.mp4](video.mp4) (the translucent board is `", "Vidéo : [video.mp4](video.mp4) (la carte translucide est l'attitude de `")
       << s.video.ghost << tr(l, "`'s attitude).\n\n", "`).\n\n");
   r << tr(l, "Spreadsheet: [tables.xlsx](tables.xlsx) (the course tables below).\n\n",

@@ -280,7 +280,10 @@ void pageTop(Lang L, bool has_video, const PageEstimators& pe, std::ostringstrea
   for (size_t k = 0; k < est.size(); ++k)
     h << "<label><input type=\"checkbox\" id=\"e" << k << "\" checked><span class=\"sw\" style=\"border-color:"
       << estimatorColour(est[k]->name) << "\"></span>" << htmlEscape(est[k]->name) << "</label>\n";
-  if (est.empty()) h << "<p>" << tr(L, "No estimate in this run.", "Aucune estimation dans cette exécution.") << "</p>\n";
+  if (est.empty())
+    h << "<p>" << tr(L, "No estimator of the bench's in this run (a student's sketch prints its own: below).",
+                     "Aucun estimateur du banc dans cette exécution (le programme d'un élève affiche les siens : ci-dessous).")
+      << "</p>\n";
   h << "</div><p class=\"help\">"
     << tr(L, "Drag to zoom (every plot follows), shift-drag to pan, double-click to reset. The values under the cursor "
              "are listed beside each plot. Click a plot to move the video there; the red line follows the video.",

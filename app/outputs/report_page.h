@@ -124,7 +124,8 @@ function cursorsAt(t){return graphs.filter(function(g,k){var c=cursors[k];
 function videoChecks(){var T=RUN.duration/2;video.currentTime=T;video.dispatchEvent(new Event('seeked'));
   var n=cursorsAt(T);check(n===N,'the video sought to '+T+' s: '+n+' of '+N+' plot cursors there');
   var k=N>1?1:0,g=graphs[k],T1=RUN.duration/4,el=g.mouseEventElement_;
-  var near=RUN.t.reduce(function(b,t){return Math.abs(t-T1)<Math.abs(b-T1)?t:b;},RUN.t[0]);
+  var ts=RUN.t.filter(function(t,i){return RUN.charts[k].series.some(function(s){return s.v[i]!==null;});});  // its points
+  var near=ts.reduce(function(b,t){return Math.abs(t-T1)<Math.abs(b-T1)?t:b;},ts[0]);
   el.scrollIntoView();var r=el.getBoundingClientRect(),a=g.getArea(),x=r.left+g.toDomXCoord(T1),y=r.top+a.y+a.h/2;
   var ev=function(type,target){target.dispatchEvent(new MouseEvent(type,{bubbles:true,cancelable:true,clientX:x,clientY:y,view:window}));};
   ev('mousemove',el);ev('mousedown',el);ev('mouseup',document);

@@ -170,7 +170,8 @@ void writeRunReports(const RunDir& dir, const Scenario& s, const RunSinks& sinks
 RunResult runScenario(const Scenario& scenario, const RunOptions& o) {
   const Scenario s = pilScenario(scenario);  // pil: the estimators are the sketch's
   checkAgainstModel(s, s.video.enabled && o.video);
-  if (!s.sketch.empty()) buildSketch(s.sketch, s.libraries);  // a build error: exit 2 before anything is written
+  // A build error: exit 2 before anything is written. The run's own build then finds it in the cache.
+  const SketchBuild built = s.sketch.empty() ? SketchBuild{} : buildSketch(s.sketch, s.libraries);
   RunDir dir(o.out.empty() ? defaultOut(s) : o.out, o.force);
   writeText(dir.file("scenario.yaml"), toYaml(s));
   RunSinks sinks(s, dir);
@@ -179,6 +180,10 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& o) {
   RunResult res;
   res.stats = simulate(s, sinks.hooks(s, s.video.enabled && o.video && ffmpeg));
   if (!ffmpeg) res.stats.warnings.push_back("no video: ffmpeg not found in PATH (install ffmpeg, or --no-video)");
+  if (!s.sketch.empty()) {  // the build as this run met it (cold or cached), not the simulation's second look
+    res.stats.sketch_cached = built.cached;
+    res.stats.sketch_build_s = built.seconds;
+  }
   if (res.stats.pil) writeSerialFiles(dir, res.stats);
   sinks.close(res);
   res.stepping_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - res.stats.loop_start).count();

@@ -187,7 +187,7 @@ void PilFirmware::step(const TruthSample& sample) {
     std::snprintf(rgb, sizeof(rgb), "\nrgb %d,%d,%d", lcd_->red(), lcd_->green(), lcd_->blue());
     lcd_text_ = lcd_->display() + rgb;
     if (hooks_.lcd) hooks_.lcd(lcd_text_);
-    SimStats::LcdState st{sample.t, lcd_->on() ? lcd_->line(0) : "", lcd_->on() ? lcd_->line(1) : "", lcd_->red(),
+    SimStats::LcdState st{sample.t, lcd_->on() ? lcd_->lineUtf8(0) : "", lcd_->on() ? lcd_->lineUtf8(1) : "", lcd_->red(),
                           lcd_->green(), lcd_->blue()};
     if (lcd_states_.empty() || lcd_states_.back().line0 != st.line0 || lcd_states_.back().line1 != st.line1 ||
         lcd_states_.back().r != st.r || lcd_states_.back().g != st.g || lcd_states_.back().b != st.b)
@@ -375,6 +375,24 @@ void PilFirmware::finish(SimStats& stats) {
     stats.pil_period_max_s = hi;
   }
   if (!s_.sketch.empty()) {
+    // The sketch configures and times itself: host mode's firmware settings do nothing here.
+    const Scenario host;
+    std::string ignored;
+    auto note = [&](bool differs, const char* key) {
+      if (differs) ignored += std::string(ignored.empty() ? "" : ", ") + key;
+    };
+    note(s_.loop_hz != host.loop_hz, "firmware.loop_hz");
+    note(s_.calibration_samples != host.calibration_samples, "firmware.calibration_samples");
+    note(s_.calibrate_accel != host.calibrate_accel, "firmware.calibrate_accel");
+    note(s_.clock != host.clock, "firmware.clock");
+    note(s_.loop_cost_us != host.loop_cost_us, "firmware.loop_cost_us");
+    note(s_.serial_every != host.serial_every, "firmware.serial_every");
+    note(s_.firmware_preset != host.firmware_preset, "firmware.preset");
+    note(s_.gyro_sensitivity_mdps_lsb != host.gyro_sensitivity_mdps_lsb, "firmware.gyro_sensitivity_mdps_lsb");
+    for (const auto& p : registerPresets())
+      if (p.first == s_.firmware_preset) note(s_.registers != p.second, "firmware.registers");
+    if (!ignored.empty())
+      stats.warnings.push_back("sketch: it configures the chip, calibrates and times its loop itself; ignored: " + ignored);
     // A student's loop: its passes are the calls of loop() that used the I2C bus (a call that only checks millis()
     // and returns is not one); one pass may read the chip several times.
     const avr::UnoStats& u = uno_->stats();
