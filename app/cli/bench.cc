@@ -324,9 +324,10 @@ nlohmann::ordered_json renderSection() {
 
 int runBench(const std::string& json_path, double long_s, const std::string& self_exe, const std::string& only) {
   if (!json_path.empty()) checkOutputFile(json_path, "--json");  // before minutes of benchmarking, not after
-  if (only == "end_to_end") {
+  if (only == "end_to_end" || only == "sketch") {
     nlohmann::ordered_json j;
-    j["end_to_end"] = endToEndSection(self_exe);
+    if (only == "sketch") j["sketch"] = sketchBenchSection();
+    else j["end_to_end"] = endToEndSection(self_exe);
     if (!json_path.empty()) {
       writeFile(json_path, j.dump(2) + "\n");
       std::printf("written: %s\n", json_path.c_str());
@@ -372,6 +373,7 @@ int runBench(const std::string& json_path, double long_s, const std::string& sel
   nlohmann::ordered_json e2e = endToEndSection(self_exe);
   nlohmann::ordered_json render = renderSection();
   nlohmann::ordered_json pil = pilBenchSection();
+  nlohmann::ordered_json sketch = sketchBenchSection();
   if (!json_path.empty()) {
     nlohmann::ordered_json j;
     j["avr"] = avr;
@@ -380,6 +382,7 @@ int runBench(const std::string& json_path, double long_s, const std::string& sel
     j["end_to_end"] = e2e;
     j["render"] = render;
     j["pil"] = pil;
+    j["sketch"] = sketch;
     writeFile(json_path, j.dump(2) + "\n");
     std::printf("written: %s\n", json_path.c_str());
   }

@@ -142,7 +142,11 @@ Scenario parse(const std::string& text, const std::string& source, const std::ve
   if (!s.sketch.empty()) {
     s.estimators.clear();
     s.video.ghost = "none";
+  } else if (s.estimators_none) {
+    throw ScenarioError(source + ": key 'estimators': none is for a student's sketch (firmware.sketch), which prints "
+                        "its own estimates; name the bench's estimators to run");
   }
+  s.estimators_none = false;
   if (s.firmware_mode == FirmwareMode::pil && s.sketch.empty() && s.video.ghost != "none" && s.video.ghost != "madgwick" &&
       s.video.ghost != "kalman")
     s.video.ghost = "complementary";

@@ -141,6 +141,7 @@ struct Scenario {
   std::vector<Press> presses;           // pil: push buttons (D4 recalibrates, D5 picks the filter shown)
   // estimators: which run, with every parameter (defaults filled in).
   std::vector<EstimatorSpec> estimators;
+  bool estimators_none = false;  // `estimators: none` was written (allowed with firmware.sketch only)
 
   double chipError(const std::string& key) const;
   // The virtual chip's parameters (chip.*: variant, clock error, chip.errors in SI).

@@ -42,6 +42,8 @@ EstimatorSpec parseEstimator(const Ctx& c, const YAML::Node& key, const YAML::No
 // estimators: a list of names (default parameters) or name -> parameters (app/config/estimators.cc's registry).
 void parseEstimators(const Ctx& c, const YAML::Node& n, const std::string& path, S& s) {
   s.estimators.clear();
+  // "none": no bench estimator (a student's sketch prints its own; its run's scenario.yaml says so).
+  if (n.IsScalar() && n.Scalar() == "none") return void(s.estimators_none = true);
   auto add = [&](EstimatorSpec spec, const YAML::Node& at, const std::string& ip) {
     for (const auto& e : s.estimators)
       if (e.name == spec.name) fail(c, at, ip, "estimator '" + spec.name + "' listed twice");
@@ -64,6 +66,10 @@ void parseEstimators(const Ctx& c, const YAML::Node& n, const std::string& path,
 }
 
 void emitEstimators(YAML::Emitter& e, const S& s) {
+  if (s.estimators.empty()) {
+    e << "none";
+    return;
+  }
   e << YAML::BeginMap;
   for (const auto& est : s.estimators) {
     e << YAML::Key << est.name << YAML::Value << YAML::Flow << YAML::BeginMap;
@@ -216,7 +222,8 @@ void emitSerial(YAML::Emitter& e, const S& s) {
 }  // namespace
 
 Field<S> estimatorsRow() {
-  return custom<S>("estimators", "list of names, or name -> parameters", "which estimators run (README \"Estimators\")",
+  return custom<S>("estimators", "list of names, or name -> parameters; none (a sketch)",
+                   "which estimators run (README \"Estimators\")",
                    parseEstimators, emitEstimators);
 }
 

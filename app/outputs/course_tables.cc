@@ -165,6 +165,32 @@ void CourseTables::addImu(const ImuRow& r) {
   }
 }
 
+void CourseTables::addSketch(const SketchScore& sc) {
+  const SketchAngleScore* ax[2] = {nullptr, nullptr};
+  for (const auto& a : sc.angles) {
+    if (a.axis == "roll") ax[0] = &a;
+    if (a.axis == "pitch") ax[1] = &a;
+  }
+  if (!ax[0] || !ax[1]) return;
+  sketch_angles_ = "`" + ax[0]->label + "` / `" + ax[1]->label + "` (" + sc.convention + ")";
+  if (sc.convention.compare(0, 6, "choice") == 0) choice_ = sc.convention[6] - '0';
+  for (auto& w : windows_) {  // each hold's last second: the means of the lines printed then
+    double sum[4] = {};
+    long long n[2] = {};
+    for (int k = 0; k < 2; ++k)
+      for (size_t i = 0; i < ax[k]->t.size(); ++i)
+        if (ax[k]->t[i] >= w.t0 && ax[k]->t[i] < w.t1 && std::isfinite(ax[k]->printed[i])) {
+          sum[k] += ax[k]->printed[i];
+          sum[k + 2] += ax[k]->truth_course[i];
+          ++n[k];
+        }
+    if (!n[0] || !n[1]) continue;
+    w.n_est = 1;
+    w.angles[0] = sum[0] / n[0], w.angles[1] = sum[1] / n[1];
+    w.angles[2] = sum[2] / n[0], w.angles[3] = sum[3] / n[1];
+  }
+}
+
 void CourseTables::addEstimate(const EstimateRow& r) {
   if (n_est_ > 0) {
     const double p = r.t - last_est_t_;

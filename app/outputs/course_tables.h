@@ -8,6 +8,8 @@
 // (writeTablesXlsx), and the HTML report can include the same rows.
 #pragma once
 
+#include "app/outputs/sketch_score.h"
+
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -57,6 +59,8 @@ class CourseTables {
   void addTruth(const TruthSample& t);  // every physics step (before the chip samples of that step)
   void addImu(const ImuRow& r);
   void addEstimate(const EstimateRow& r);
+  // A student's sketch: its printed roll and pitch (outputs.serial.angles) are the verification table's measured angles.
+  void addSketch(const SketchScore& sc);
   // Every table that has something to show, in the report's order.
   std::vector<CourseTableData> tables(const SimStats& st, const std::vector<EstimatorMetrics>& m) const;
 
@@ -105,6 +109,7 @@ class CourseTables {
   std::vector<Window> windows_;
   std::vector<Segment> segments_;
   size_t accel_tilt_ = SIZE_MAX;
+  std::string sketch_angles_;  // a sketch's mapped roll and pitch labels and convention ("": none)
   int choice_ = 1;
   TruthSample truth_;
   bool have_truth_ = false;

@@ -72,7 +72,7 @@ std::vector<CourseTables::Hold> CourseTables::holds(int& skipped) const {
     for (int k = 0; k < 3; ++k) h.acc[k] = h.from_cal ? w.cal_acc[k] / w.n_cal : w.acc[k] / w.n_imu;
     h.true_roll = w.angles[2] / w.n_est;
     h.true_pitch = w.angles[3] / w.n_est;
-    if (accel_tilt_ != SIZE_MAX) {
+    if (accel_tilt_ != SIZE_MAX || !sketch_angles_.empty()) {  // accel_tilt's, or the sketch's printed angles
       h.roll = w.angles[0] / w.n_est;
       h.pitch = w.angles[1] / w.n_est;
     } else {  // no accel_tilt in the run: the firmware's choice-1 formula on the mean accelerometer
@@ -95,14 +95,16 @@ std::vector<TableCell> CourseTables::verificationRow(const std::string& label, d
   double ea[3];
   expectedAccel(roll, pitch, ea);
   bool roll_undef = false, pitch_undef = false;
-  if (own && accel_tilt_ != SIZE_MAX) {
+  // Angles in a choice's own formula: accel_tilt's in the own view, or a sketch whose printed angles are a choice's.
+  const bool choice_view = (own && accel_tilt_ != SIZE_MAX) || sketch_angles_.find("(choice") != std::string::npos;
+  if (choice_view) {
     undefinedAngles(choice_, ea, roll_undef, pitch_undef);
   } else {
     pitch_undef = std::fabs(std::cos(roll * kDeg)) < std::sin(5 * kDeg);  // Rz Rx Ry: gimbal lock at roll +-90
   }
   // The expected angles in the view: the course's (roll, pitch), or the choice's formula on the expected reading.
   double er = roll, ep = pitch;
-  if (own && accel_tilt_ != SIZE_MAX) {
+  if (choice_view) {
     float r, p;
     accelTiltAngles(static_cast<uint8_t>(choice_),
                     ImuVector{static_cast<float>(ea[0]), static_cast<float>(ea[1]), static_cast<float>(ea[2])},
@@ -208,7 +210,9 @@ std::string CourseTables::verificationNote(const std::vector<Hold>& holds, int s
               : tr(l, "as the driver converted them (no calibration)", "tels que le pilote les convertit (sans étalonnage)");
   note += ". ";
   note += std::string(tr(l, "ROULIS/TANGAGE acc: ", "ROULIS/TANGAGE acc : ")) +
-          (accel_tilt_ != SIZE_MAX ? "`accel_tilt`, " + accelTiltChoiceName(l, choice_)
+          (!sketch_angles_.empty() ? tr(l, "what your sketch printed, ", "ce que votre programme a affiché, ") +
+                                         sketch_angles_
+           : accel_tilt_ != SIZE_MAX ? "`accel_tilt`, " + accelTiltChoiceName(l, choice_)
                                    : std::string(tr(l, "the choice-1 formula on the mean reading",
                                                     "la formule du choix n°1 sur la mesure moyenne"))) +
           ", " + tr(l, "view: ", "vue : ") + view + " (`outputs.angles`). ";

@@ -139,7 +139,7 @@ void writeSerialFiles(const RunDir& dir, const SimStats& st) {
 }
 
 // After the run: metrics.json, the PNGs, tables.xlsx, report.md and report.html.
-void writeRunReports(const RunDir& dir, const Scenario& s, const RunSinks& sinks, RunResult& res) {
+void writeRunReports(const RunDir& dir, const Scenario& s, RunSinks& sinks, RunResult& res) {
   const bool sketch = !s.sketch.empty();
   if (sketch) res.sketch = scoreSketch(s, res.stats, serialTable(res.stats));
   const SketchScore& sc = res.sketch;
@@ -148,6 +148,7 @@ void writeRunReports(const RunDir& dir, const Scenario& s, const RunSinks& sinks
   ReportExtras extras;
   extras.has_video = res.video_frames > 0;
   if (s.plots) drawRunPlots(dir, s, sinks.series, extras, res.stats);
+  if (sketch) sinks.table.addSketch(res.sketch);  // the student's printed angles in the course's tables
   extras.tables = sinks.table.tables(res.stats, res.metrics);
   writeTablesXlsx(dir.file("tables.xlsx"), extras.tables);
   if (!s.report) return;

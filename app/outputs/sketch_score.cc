@@ -77,6 +77,7 @@ SketchScore scoreSketch(const Scenario& s, const SimStats& st, const SerialTable
           a.t.push_back(line.t);
           a.printed.push_back(sv.value);
           a.truth.push_back(trueSketchAngle(line.q_true, sc.convention, axis));
+          a.truth_course.push_back(trueSketchAngle(line.q_true, "course", axis));
           a.still.push_back(line.still);
           break;
         }

@@ -26,6 +26,7 @@ struct SketchAngleScore {
   size_t samples = 0, still_samples = 0;
   double rms_deg = NAN, max_deg = NAN, still_rms_deg = NAN, still_max_deg = NAN, mean_deg = NAN;
   std::vector<double> t, printed, truth;  // every scored line: its instant, the printed value, the true one [deg]
+  std::vector<double> truth_course;       // the true angle in the course convention (the course's tables)
   std::vector<bool> still;                // and whether the board was at rest then
 };
 

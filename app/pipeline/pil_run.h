@@ -35,6 +35,8 @@ std::string pilElf(const Scenario& s);
 
 // `imubench bench`'s pil section (app/cli/pil_bench.cc): AVR MHz achieved, real-time factor, wall time against host mode.
 nlohmann::ordered_json pilBenchSection();
+// `imubench bench`'s sketch section (app/cli/pil_bench.cc): a course sketch's build, cold and cached, and its run's speed.
+nlohmann::ordered_json sketchBenchSection();
 
 // report.md's section on the loop as measured in PIL (empty in host mode).
 std::string pilReport(const SimStats& st);

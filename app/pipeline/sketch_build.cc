@@ -28,6 +28,11 @@ std::string firmwareBuildDir() {
   return env && *env ? env : IMUBENCH_PIL_BUILD_DIR;
 }
 
+std::string sketchCacheDir() {
+  const char* env = std::getenv("IMUBENCH_SKETCH_CACHE");
+  return env && *env ? env : firmwareBuildDir() + "/firmware/sketches";
+}
+
 namespace {
 
 constexpr long long kFlashBytes = 32256;  // the Uno's 32 KB less the 512-byte bootloader (boards.txt upload.maximum_size)
@@ -526,7 +531,7 @@ SketchBuild buildSketch(const std::string& path, const std::vector<std::string>&
 
   // Every library's objects, cached under the hash of its files, the headers of the libraries it may include, and
   // the recipe.
-  const fs::path cache = fs::path(firmwareBuildDir()) / "firmware" / "sketches";
+  const fs::path cache = sketchCacheDir();
   std::vector<fs::path> incs = {sk.dir};
   for (const Library* l : libs) incs.insert(incs.end(), l->include_dirs.begin(), l->include_dirs.end());
   std::vector<std::string> objects;

@@ -23,6 +23,9 @@ namespace imubench {
 // The build folder the firmware target filled (build/): $IMUBENCH_BUILD_DIR, else the one this binary was built in.
 std::string firmwareBuildDir();
 
+// Where built sketches and libraries are kept: $IMUBENCH_SKETCH_CACHE, else build/firmware/sketches.
+std::string sketchCacheDir();
+
 struct SketchBuild {
   std::string elf;                // the ELF to load
   std::string name;               // the sketch's name (its main .ino without the extension)
