@@ -442,6 +442,22 @@ check "grade: a missing DIR is exit 2 and no OUT" bash -c "[ $? -eq 2 ] && [ ! -
 "$bin" grade "$tmp/class" "${gset[@]}" --set duration_s=abc --out "$tmp/grade4" >/dev/null 2>"$tmp/err"
 check "grade: a bad --set is exit 2 naming it, and no OUT" bash -c "[ $? -eq 2 ] && [ ! -e '$tmp/grade4' ] && grep -q duration_s '$tmp/err'"
 check "grade: no partial directory left" test -z "$(ls -A "$tmp" | grep partial)"
+# grade: a class of ten (the corpus's students' sketches, one folder each as a student hands it in) on the wedge: every
+# one compiles and prints; the choice-1 one reads the wedge's pitch, 45° within seed 1's uncalibrated bias (±2°) but for
+# its first line, read before the chip's first sample (0°: a 45° error): RMS <= sqrt((45² + n·2²) / n).
+mkdir -p "$tmp/class10"
+for s in acc_choix1_atan2 acc_traceur_choix2 acc_choix3_independants gyro_lacet_millis gyro_dt_fixe_micros \
+         madgwick_micros kalman_roulis_tangage complementaire_recursif lcd_roulis_tangage potentiometres_vs_acc; do
+  cp -r "$src/sketches/students/$s" "$tmp/class10/$s"
+done
+"$bin" grade "$tmp/class10" --scenario "$src/scenarios/wedge_45.yaml" --set duration_s=4 \
+  --set 'outputs.serial={angles: {roll: ROULIS Acc, pitch: TANGAGE Acc, convention: choice1}}' --out "$tmp/grade10" \
+  >"$tmp/grade10.out" 2>"$tmp/err"
+check "grade: a class of ten, exit 0" test $? -eq 0
+check "grade: ten rows, every sketch compiled and printed" \
+  awk -F, 'NR > 1 { n++; if ($2 == 1 && $7 > 0) ok++ } END { exit !(n == 10 && ok == 10) }' "$tmp/grade10/grade.csv"
+check "grade: the choice-1 sketch reads the wedge's 45° pitch" \
+  awk -F, '$1 == "acc_choix1_atan2" { ok = $15 == "TANGAGE Acc" && $16 > 10 && $17 != "" && $17 < sqrt((2025 + $16 * 4) / $16) } END { exit !ok }' "$tmp/grade10/grade.csv"
 
 echo "cli: $passes passed, $fails failed"
 test $fails -eq 0
