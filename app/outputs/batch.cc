@@ -15,6 +15,7 @@
 
 #include "app/outputs/csv.h"
 #include "app/outputs/metrics.h"
+#include "app/outputs/sketch_score.h"
 #include "app/outputs/plots.h"
 #include "app/outputs/report_html.h"
 #include "app/util/lang.h"
@@ -33,8 +34,22 @@ std::vector<EstimatorMetrics> metricsOf(const Scenario& s) {
   SimHooks h;
   h.estimate = [&](const EstimateRow& r) { acc.add(r.t, r.q, r.truth.q); };
   const SimStats st = simulate(s, h);
+  if (!s.sketch.empty()) return {sketchMetrics(s, st)};
   std::vector<EstimatorMetrics> m = acc.result();
   if (!st.unscored.empty()) markUnscored(m, st.unscored);  // NaN: never the best value
+  return m;
+}
+
+EstimatorMetrics sketchMetrics(const Scenario& s, const SimStats& st) {
+  EstimatorMetrics m;
+  m.name = "sketch";
+  m.tilt_rms_deg = m.tilt_max_deg = m.total_rms_deg = m.heading_rms_deg = m.final_tilt_deg = NAN;
+  m.roll_rms_deg = m.pitch_rms_deg = m.yaw_rms_deg = NAN;  // an angle it does not map (or never printed): no score
+  const SketchScore sc = scoreSketch(s, st, serialTable(st));
+  for (const auto& a : sc.angles) {
+    (a.axis == "roll" ? m.roll_rms_deg : a.axis == "pitch" ? m.pitch_rms_deg : m.yaw_rms_deg) = a.rms_deg;
+    m.samples = std::max(m.samples, static_cast<long long>(a.samples));
+  }
   return m;
 }
 
@@ -46,7 +61,11 @@ double metricValue(const EstimatorMetrics& m, const std::string& key) {
   if (key == "heading_rms_deg") return m.heading_rms_deg;
   if (key == "total_rms_deg") return m.total_rms_deg;
   if (key == "final_tilt_deg") return m.final_tilt_deg;
-  throw ScenarioError("--metric " + key + ": expected tilt_rms_deg, tilt_max_deg, heading_rms_deg, total_rms_deg or final_tilt_deg");
+  if (key == "roll_rms_deg") return m.roll_rms_deg;
+  if (key == "pitch_rms_deg") return m.pitch_rms_deg;
+  if (key == "yaw_rms_deg") return m.yaw_rms_deg;
+  throw ScenarioError("--metric " + key + ": expected tilt_rms_deg, tilt_max_deg, heading_rms_deg, total_rms_deg, "
+                      "final_tilt_deg, or roll_rms_deg, pitch_rms_deg, yaw_rms_deg (a sketch's printed angles)");
 }
 
 
@@ -216,7 +235,19 @@ int runSweep(const SweepOptions& o) {
     const Scenario s = scenarioAt(v, 1);
     if (v == 0) {
       name = s.name;
-      if (g.estimator.empty()) g.estimator = s.estimators.front().name;
+      if (!s.sketch.empty()) {  // a student's sketch: its printed angles are what is scored
+        g.estimator = "sketch";
+        const std::string axis = o.metric.substr(0, o.metric.find('_'));
+        const std::string label = axis == "roll" ? s.serial_angles.roll : axis == "pitch" ? s.serial_angles.pitch
+                                : axis == "yaw"  ? s.serial_angles.yaw : "";
+        if (label.empty())
+          throw ScenarioError("--metric " + o.metric + ": a sketch's sweep scores one of its printed angles: --metric " +
+                              "roll_rms_deg, pitch_rms_deg or yaw_rms_deg, mapped by outputs.serial.angles");
+      }
+      if (g.estimator.empty()) {
+        if (s.estimators.empty()) throw ScenarioError(o.scenario + ": no estimator to sweep");
+        g.estimator = s.estimators.front().name;
+      }
       if ((o.metric == "heading_rms_deg" || o.metric == "total_rms_deg") && !estimatorHasHeading(g.estimator))
         throw ScenarioError("--metric " + o.metric + ": " + g.estimator +
                             " has no heading (gravity alone says nothing about yaw); sweep tilt_rms_deg or another estimator");
@@ -281,7 +312,8 @@ int runCatalogue(const CatalogueOptions& o) {
       RunOptions ro;
       ro.out = runs->file(run_names[i]);
       ro.video = false;
-      res[i] = runScenario(scenarios[i], ro).metrics;
+      const RunResult r = runScenario(scenarios[i], ro);
+      res[i] = scenarios[i].sketch.empty() ? r.metrics : std::vector<EstimatorMetrics>{sketchMetrics(scenarios[i], r.stats)};
     } else {
       res[i] = metricsOf(scenarios[i]);
     }
@@ -311,6 +343,25 @@ int runCatalogue(const CatalogueOptions& o) {
       if (!found) md << " - |";
     }
     md << "\n";
+  }
+  // The scenarios that run a student's sketch: its printed angles against the truth.
+  bool any_sketch = false;
+  for (const auto& sc : scenarios) any_sketch |= !sc.sketch.empty();
+  if (any_sketch) {
+    md << "\nA student's sketch (`firmware.sketch`): RMS error [°] of its printed angles (`outputs.serial.angles`).\n\n"
+       << "| scenario | sketch | roll | pitch | yaw |\n|---|---|---|---|---|\n";
+    for (size_t i = 0; i < scenarios.size(); ++i) {
+      if (scenarios[i].sketch.empty()) continue;
+      md << "| `" << scenarios[i].name << "` | `" << std::filesystem::path(scenarios[i].sketch).filename().string() << "` |";
+      for (const auto& m : res[i])
+        if (m.name == "sketch")
+          for (double v : {m.roll_rms_deg, m.pitch_rms_deg, m.yaw_rms_deg}) {
+            char b[32];
+            std::snprintf(b, sizeof(b), std::isfinite(v) ? " %.2f |" : " - |", v);
+            md << b;
+          }
+      md << "\n";
+    }
   }
   std::printf("%s", md.str().c_str());
   if (runs) {

@@ -8,11 +8,15 @@
 
 #include "app/config/scenario.h"
 #include "app/outputs/metrics.h"
+#include "app/pipeline/simulate.h"
 
 namespace imubench {
 
 // Runs a scenario without files (no video) and returns its metrics, NaN where the run is not scored (never best).
 std::vector<EstimatorMetrics> metricsOf(const Scenario& s);
+// A student's sketch's run as one "sketch" row: the RMS error of its printed roll, pitch and yaw (NaN where not mapped);
+// the convention-free figures (tilt, heading) are NaN.
+EstimatorMetrics sketchMetrics(const Scenario& s, const SimStats& st);
 
 struct SweepOptions {
   std::string scenario;
