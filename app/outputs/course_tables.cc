@@ -166,6 +166,7 @@ void CourseTables::addImu(const ImuRow& r) {
 }
 
 void CourseTables::addSketch(const SketchScore& sc) {
+  sketch_ = sc.angles;
   const SketchAngleScore* ax[2] = {nullptr, nullptr};
   for (const auto& a : sc.angles) {
     if (a.axis == "roll") ax[0] = &a;

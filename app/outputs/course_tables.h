@@ -110,6 +110,7 @@ class CourseTables {
   std::vector<Segment> segments_;
   size_t accel_tilt_ = SIZE_MAX;
   std::string sketch_angles_;  // a sketch's mapped roll and pitch labels and convention ("": none)
+  std::vector<SketchAngleScore> sketch_;  // a sketch's mapped angles as printed (the segments' columns)
   int choice_ = 1;
   TruthSample truth_;
   bool have_truth_ = false;

@@ -246,7 +246,14 @@ void CourseTables::segmentsTable(const SimStats&, std::vector<CourseTableData>& 
                 tr(l, "axis", "axe"), tr(l, "turned (gyro) [°]", "parcouru (gyromètre) [°]"),
                 tr(l, "turned (true) [°]", "parcouru (vrai) [°]"), tr(l, "ROULIS acc [°]", "ROULIS acc [°]"),
                 tr(l, "TANGAGE acc [°]", "TANGAGE acc [°]")};
-    const std::string before = tr(l, "before calibration", "avant l'étalonnage");
+    // A student's sketch: each printed angle at the segment's end and how much it changed over it (what the student
+    // reads on the serial monitor), beside the truth's. The bench's own calibration does not run then.
+    for (const auto& a : sketch_) {
+      t.header.push_back("`" + a.label + "` " + tr(l, "at the end [°]", "à la fin [°]"));
+      t.header.push_back("`" + a.label + "` " + tr(l, "change [°]", "variation [°]"));
+      t.header.push_back(tr(l, "true change [°]", "variation vraie [°]"));
+    }
+    const std::string before = sketch_.empty() ? tr(l, "before calibration", "avant l'étalonnage") : "";
     for (size_t i = 0; i < segments_.size(); ++i) {
       const Segment& g = segments_[i];
       std::vector<TableCell> row = {TableCell::num(static_cast<double>(i), 0), TableCell::txt(motionName(l, g.kind)),
@@ -276,6 +283,27 @@ void CourseTables::segmentsTable(const SimStats&, std::vector<CourseTableData>& 
         row.push_back(TableCell::none(before));
         row.push_back(TableCell::none(before));
       }
+      for (const auto& a : sketch_) {  // the last line printed before the segment's start and before its end
+        long first = -1, last = -1;
+        for (size_t k = 0; k < a.t.size(); ++k) {
+          if (a.t[k] <= g.t0) first = static_cast<long>(k);
+          if (a.t[k] <= g.t1) last = static_cast<long>(k);
+        }
+        const std::string none = tr(l, "no line yet", "aucune ligne encore");
+        if (last < 0) {
+          for (int c = 0; c < 3; ++c) row.push_back(TableCell::none(none));
+          continue;
+        }
+        row.push_back(TableCell::num(a.printed[static_cast<size_t>(last)], 2));
+        if (first < 0) {
+          row.push_back(TableCell::none(none));
+          row.push_back(TableCell::none(none));
+        } else {
+          auto wrap = [](double d) { return d - 360 * std::round(d / 360); };
+          row.push_back(TableCell::num(wrap(a.printed[static_cast<size_t>(last)] - a.printed[static_cast<size_t>(first)]), 2));
+          row.push_back(TableCell::num(wrap(a.truth[static_cast<size_t>(last)] - a.truth[static_cast<size_t>(first)]), 2));
+        }
+      }
       t.rows.push_back(row);
     }
     t.note = std::string(tr(l, "Means over each segment's steady part (without the motion's blend edges, ",
@@ -290,7 +318,21 @@ void CourseTables::segmentsTable(const SimStats&, std::vector<CourseTableData>& 
                 "parcouru : le gyromètre étalonné intégré sur tout le mouvement, raccords compris, autour de l'axe du "
                 "capteur qui a le plus tourné, comparé au vrai. ROULIS/TANGAGE acc : ") +
              accelTiltChoiceName(l, choice_) + tr(l, " on the segment's mean calibrated accelerometer (static only).",
-                                         " sur l'accéléromètre étalonné moyen du segment (statique seulement).");
+                                         " sur l'accéléromètre étalonné moyen du segment (statique seulement).") +
+             (sketch_.empty() ? std::string()
+                              : std::string(tr(l, " A student's sketch calibrates itself (the bench's firmware does not run): "
+                                                  "the calibrated gyro and accelerometer columns are empty (—).",
+                                               " Un programme d'élève s'étalonne lui-même (le firmware du banc ne tourne "
+                                               "pas) : les colonnes du gyromètre et de l'accéléromètre étalonnés sont "
+                                               "vides (—).")) +
+                                std::string(tr(l, " Your sketch: the value of each mapped label in the last line it "
+                                                  "printed before the segment's end, its change since the last line "
+                                                  "before the segment's start (wrapped to ±180°), and the true angle's "
+                                                  "change between the same two lines, in the mapping's convention.",
+                                               " Votre programme : la valeur de chaque étiquette associée dans la "
+                                               "dernière ligne affichée avant la fin du segment, sa variation depuis "
+                                               "la dernière ligne avant son début (ramenée à ±180°), et la variation de "
+                                               "l'angle vrai entre ces deux mêmes lignes, dans la convention choisie.")));
     out.push_back(t);
   }
 }
