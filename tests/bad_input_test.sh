@@ -160,5 +160,20 @@ scenario "$good"; case_ "an unknown key without a suggestion" "key 'outputs.zzzz
 
 scenario "$good"; case_ "sweep of a heading metric on an estimator without one" "--metric heading_rms_deg: accel_tilt has no heading" -- "$bin" sweep "$tmp/s.yaml" --param estimators.accel_tilt.choice=1:3:3 --metric heading_rms_deg --out "$tmp/out"
 scenario "$good"; case_ "a --set inside another --set's value" "--set estimators.madgwick.beta=2: key 'estimators.madgwick.beta' is also given by --set estimators.madgwick={beta: 1}" -- run --set 'estimators.madgwick={beta: 1}' --set estimators.madgwick.beta=2
+# A student's sketch: the path, its folder, the mapping of its labels (each at its key).
+case_ "--sketch to nothing" "key 'firmware.sketch': no such sketch: $tmp/none.ino" -- run --sketch "$tmp/none.ino"
+printf 'x\n' >"$tmp/notes.txt"
+case_ "--sketch of a text file" "notes.txt: expected an .ino file or a sketch folder" -- run --sketch "$tmp/notes.txt"
+mkdir -p "$tmp/eleve"; printf 'void setup() {}\nvoid loop() {}\n' >"$tmp/eleve/autre.ino"
+case_ "a sketch folder without NAME.ino" "eleve: a sketch folder holds a .ino named like the folder (eleve.ino)" -- run --sketch "$tmp/eleve"
+case_ "unknown serial convention" "key 'outputs.serial.angles.convention': unknown convention 'choix1'" -- \
+  run --sketch "$tmp/eleve/autre.ino" --set 'outputs.serial={angles: {roll: r, convention: choix1}}'
+case_ "unknown key in serial.angles" "key 'outputs.serial.angles.rol': unknown key; did you mean 'roll'?" -- \
+  run --sketch "$tmp/eleve/autre.ino" --set 'outputs.serial={angles: {rol: r}}'
+case_ "firmware.libraries not a folder" "key 'firmware.libraries.0': $tmp/nolib: not a folder" -- \
+  run --sketch "$tmp/eleve/autre.ino" --set "firmware.libraries=[$tmp/nolib]"
+scenario "$good"'estimators: none
+'; case_ "estimators: none without a sketch" "s.yaml: key 'estimators': none is for a student's sketch" -- run
+
 echo "bad input: $passes passed, $fails failed"
 test $fails -eq 0

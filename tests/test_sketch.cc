@@ -440,3 +440,32 @@ TEST(SketchCorpus, TheLcdShowsTheTiltInRedOnTheWedge) {
   std::getline(lcd, header);
   EXPECT_EQ(header, "t_s,line0,line1,r,g,b");
 }
+
+// The course's verification table (§8.5.1) of a sketch run is filled from what the student's program printed: on the
+// rig at +45 deg about X (the chip at the centre of rotation: gravity alone), the printed ROULIS Acc is 45 within the
+// sketch's 0-decimal print and the uncalibrated seed-1 bias it calibrated out.
+TEST(SketchCorpus, TheVerificationTableShowsTheStudentsPrintedAngles) {
+  const Scenario s = loadScenario(home() + "/scenarios/sketch_8_roulis_tangage.yaml",
+                                  {"outputs.video=false", "outputs.plots=false", "outputs.lang=en"});
+  RunOptions o;
+  o.out = (tempDir("vtable") / "run").string();
+  o.video = false;
+  const RunResult r = runScenario(s, o);
+  std::ifstream md(r.dir + "/report.md");
+  std::string line, row;
+  bool note = false;
+  while (std::getline(md, line)) {
+    if (line.rfind("| about X +45°", 0) == 0) row = line;
+    note |= line.find("what your sketch printed, `ROULIS Acc` / `TANGAGE Acc` (choice1)") != std::string::npos;
+  }
+  ASSERT_FALSE(row.empty());
+  EXPECT_TRUE(note);
+  std::vector<std::string> cells;
+  std::stringstream ss(row);
+  std::string c;
+  while (std::getline(ss, c, '|')) cells.push_back(c);
+  // | position | Ax exp | Ax | Ay exp | Ay | Az exp | Az | ROULIS exp | ROULIS acc | err | ...
+  ASSERT_GT(cells.size(), 10u);
+  EXPECT_NEAR(std::stod(cells[9]), 45.0, 0.6) << row;
+  EXPECT_NEAR(std::stod(cells[12]), 0.0, 0.6) << row;
+}
