@@ -105,8 +105,11 @@ void GroveLcd::data(uint8_t c) {
 
 std::string GroveLcd::line(int row) const {
   std::string s(ddram_.begin() + (row ? 0x40 : 0), ddram_.begin() + (row ? 0x40 : 0) + 16);
-  for (char& c : s)
-    if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) > 0x7E) c = '?';
+  for (char& c : s) {
+    const unsigned char u = static_cast<unsigned char>(c);
+    if (u == 0xDF) c = 'o';  // the ROM's degree sign, in an ASCII font
+    else if (u < 0x20 || u > 0x7E) c = '?';
+  }
   return s;
 }
 

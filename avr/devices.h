@@ -45,7 +45,7 @@ class GroveLcd {
  public:
   I2cDevice* text() { return &text_; }
   I2cDevice* rgb() { return &rgb_; }
-  std::string line(int row) const;        // 16 characters, ASCII ('?' for the others: the video's font)
+  std::string line(int row) const;        // 16 characters, ASCII (0xDF as 'o', '?' for the others: the video's font)
   std::string lineUtf8(int row) const;    // the same in UTF-8 from the controller's character ROM (0xDF is °)
   std::string display() const;            // both lines, '\n' between; empty when the display is off
   uint8_t red() const { return led_[4]; }

@@ -19,6 +19,7 @@ Verb addSweepVerb(CLI::App& app) {
   sweep->add_flag("--force", sw->force, "Replace an existing non-empty output directory");
   sweep->add_option("--sketch", sw->sketch, "Every run runs this Arduino sketch (.ino or folder) on the emulated Uno "
                                            "(--set firmware.sketch=PATH); it is compiled once");
+  sweep->add_option("--set", sw->sets, "Override a scenario key in every run: key.path=value (not the swept key)");
   sweep->add_option("--lang", sw->lang, "en or fr: every run's outputs.lang (default: the scenario's)");
   return {sweep, [sw] { return runSweep(*sw); }};
 }

@@ -132,9 +132,15 @@ void selectEstimators(YAML::Node root, const std::string& list, Ctx& c) {
 }
 
 std::string sketchSet(const std::string& path) {
-  std::string q;
-  for (char c : path) q += c == '\'' ? std::string("''") : std::string(1, c);
-  return "firmware.sketch='" + q + "'";
+  std::string q;  // a YAML double-quoted scalar: every byte kept, a line break too (refused at the key, not folded)
+  for (char c : path) {
+    if (c == '\\' || c == '"') q += '\\', q += c;
+    else if (c == '\n') q += "\\n";
+    else if (c == '\r') q += "\\r";
+    else if (c == '\t') q += "\\t";
+    else q += c;
+  }
+  return "firmware.sketch=\"" + q + "\"";
 }
 
 }  // namespace imubench

@@ -177,7 +177,7 @@ enum class NumberParse { Ok, Bad, Range };
 NumberParse parseInteger(const std::string& text, long long& out);
 NumberParse parseNumber(const std::string& text, double& out);
 
-// --sketch PATH as the --set it stands for: firmware.sketch='PATH' (YAML single quotes: any path is one string).
+// --sketch PATH as the --set it stands for: firmware.sketch="PATH" (YAML double quotes, escaped: any path is one string).
 std::string sketchSet(const std::string& path);
 
 // The resolved scenario (every default filled in, the seed recorded), as YAML that loadScenario reads back unchanged.

@@ -158,6 +158,8 @@ std::string scenarioPath(const Ctx& c, const YAML::Node& n, const std::string& p
 void parseSketch(const Ctx& c, const YAML::Node& n, const std::string& path, S& s) {
   if (n.IsScalar() && n.Scalar().empty()) return void(s.sketch.clear());  // "": the example sketch
   const std::string p = scenarioPath(c, n, path);
+  if (p.find_first_of("\n\r") != std::string::npos)
+    fail(c, n, path, "a sketch path with a line break is not supported (the compiler's #line could not name it)");
   struct stat st {};
   if (::stat(p.c_str(), &st) != 0)
     fail(c, n, path, "no such sketch: " + p + " (expected an .ino file or a sketch folder)");

@@ -224,7 +224,9 @@ int runSweep(const SweepOptions& o) {
   auto scenarioAt = [&](size_t v, int seed) {
     char sv[64];
     std::snprintf(sv, sizeof(sv), "%.10g", g.values[v]);
-    std::vector<std::string> sets{g.key + "=" + sv, "seed=" + std::to_string(seed), "outputs.video=false"};
+    std::vector<std::string> sets = o.sets;
+    for (const std::string& x : {g.key + "=" + sv, "seed=" + std::to_string(seed), std::string("outputs.video=false")})
+      sets.push_back(x);
     if (!o.lang.empty()) sets.push_back("outputs.lang=" + o.lang);  // --lang (issue 15)
     if (!o.sketch.empty()) sets.push_back(sketchSet(o.sketch));
     return parseScenario(text, o.scenario, sets, g.select);

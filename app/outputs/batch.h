@@ -28,6 +28,7 @@ struct SweepOptions {
   bool force = false;
   std::string lang;      // --lang: every run's outputs.lang (empty: the scenario's)
   std::string sketch;    // --sketch: every run's firmware.sketch (empty: the scenario's)
+  std::vector<std::string> sets;  // --set: every run's (before the grid's value)
 };
 
 int runSweep(const SweepOptions& o);

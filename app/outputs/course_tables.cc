@@ -236,6 +236,7 @@ std::vector<CourseTableData> CourseTables::tables(const SimStats& st, const std:
   std::vector<CourseTableData> out;
   verificationTable(st, out);
   segmentsTable(st, out);
+  if (!s_.sketch.empty()) return out;  // the rest are the bench's firmware's (its calibration, driver, loop, estimators)
   calibrationTable(st, out);
   sensitivityTable(st, out);
   loopRateTables(st, out);

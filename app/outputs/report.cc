@@ -21,8 +21,13 @@ void summarySection(std::ostringstream& r, const Scenario& s, const SimStats& st
   r << tr(l, "Setup `", "Montage `") << setupName(s.setup) << "`"
     << (s.setup == SetupKind::wedge ? " (" + std::to_string(s.wedge_deg) + "°)" : std::string()) << ", " << n(s.duration_s, 1)
     << " s, " << tr(l, "seed ", "graine ") << s.seed << tr(l, ", physics step ", ", pas de la physique ")
-    << n(s.timestep_s, 4) << " s, " << tr(l, "firmware loop ", "boucle du firmware ") << n(s.loop_hz, 0)
-    << tr(l, " Hz (f_ech) on ", " Hz (fréquence d'échantillonnage f_ech) sur ") << loopClockName(s.clock) << ".\n\n";
+    << n(s.timestep_s, 4) << " s, ";
+  if (!s.sketch.empty())  // a student's sketch times its own loop
+    r << tr(l, "firmware: your sketch `", "firmware : votre programme `") << st.sketch_name
+      << tr(l, "` on the emulated Arduino Uno", "` sur l'Arduino Uno émulé") << ".\n\n";
+  else
+    r << tr(l, "firmware loop ", "boucle du firmware ") << n(s.loop_hz, 0)
+      << tr(l, " Hz (f_ech) on ", " Hz (fréquence d'échantillonnage f_ech) sur ") << loopClockName(s.clock) << ".\n\n";
   // The view and the parameterisations the angles are shown in.
   r << tr(l, "Angles shown: ", "Angles affichés : ")
     << (s.own_angles ? tr(l, "each estimator's own (as its firmware prints them)",
@@ -198,8 +203,10 @@ std::string reportMarkdown(const Scenario& s, const SimStats& st, const std::vec
   std::ostringstream r;
   summarySection(r, s, st, x);
   chipSections(r, s, st);
-  calibrationSection(r, s, st);
-  metricsSection(r, s, m);
+  if (s.sketch.empty()) {  // the bench's firmware: its calibration and its estimators (a sketch's: its own section)
+    calibrationSection(r, s, st);
+    metricsSection(r, s, m);
+  }
   closingSections(r, s, st, x);
   return r.str();
 }

@@ -141,7 +141,11 @@ void writeSerialFiles(const RunDir& dir, const SimStats& st) {
 // After the run: metrics.json, the PNGs, tables.xlsx, report.md and report.html.
 void writeRunReports(const RunDir& dir, const Scenario& s, RunSinks& sinks, RunResult& res) {
   const bool sketch = !s.sketch.empty();
-  if (sketch) res.sketch = scoreSketch(s, res.stats, serialTable(res.stats));
+  if (sketch) {
+    const SerialTable table = serialTable(res.stats);
+    res.sketch = scoreSketch(s, res.stats, table);
+    for (const auto& w : sketchWarnings(res.sketch, table)) res.stats.warnings.push_back(w);
+  }
   const SketchScore& sc = res.sketch;
   writeText(dir.file("metrics.json"), metricsJson(s, res.metrics, res.stats.warnings,
                                                   sketch ? sketchJson(s, res.stats, sc) : nlohmann::ordered_json()));

@@ -1,5 +1,6 @@
 #include "app/outputs/sketch_score.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -39,6 +40,27 @@ double trueSketchAngle(const Eigen::Quaterniond& qin, const std::string& convent
   return (axis == 0 ? e.roll : axis == 1 ? e.pitch : e.yaw) / kDeg;
 }
 
+bool sketchAngleUndefined(const Eigen::Quaterniond& qin, const std::string& convention, int axis) {
+  const Eigen::Quaterniond q = qin.normalized();
+  const double sin5 = std::sin(5 * kDeg);
+  if (convention.compare(0, 6, "choice") == 0) {
+    if (axis == 2) return std::fabs(std::cos(eulerFromQuat(q).roll)) < sin5;
+    const Eigen::Vector3d up = q.conjugate() * Eigen::Vector3d::UnitZ();
+    const ImuVector a{static_cast<float>(up.x()), static_cast<float>(up.y()), static_cast<float>(up.z())};
+    if (!accelTiltSingular(static_cast<uint8_t>(convention[6] - '0'), a)) return false;
+    // which of the two is undefined: choice 1's pitch (roll +-90), choice 2's roll (pitch +-90), choice 3 both
+    if (convention == "choice1") return axis == 1;
+    if (convention == "choice2") return axis == 0;
+    return true;
+  }
+  const double w = q.w(), x = q.x(), y = q.y(), z = q.z();
+  if (convention == "zyx" || convention == "madgwick") {  // middle angle: pitch; roll and yaw undefined at +-90
+    const double sp = std::clamp(-2 * (x * z - w * y), -1.0, 1.0);
+    return axis != 1 && std::sqrt(1 - sp * sp) < sin5;
+  }
+  return axis != 0 && std::fabs(std::cos(eulerFromQuat(q).roll)) < sin5;  // course: roll the middle angle
+}
+
 namespace {
 
 double wrap180(double d) {
@@ -68,6 +90,7 @@ SketchScore scoreSketch(const Scenario& s, const SimStats& st, const SerialTable
       sc.angles.push_back(a);
     }
   for (const auto& line : st.serial_lines) {
+    if (line.unterminated) continue;  // in serial.csv, not scored: its values span the run, its instant is its end
     const std::vector<SerialValue> v = parseSerialLine(line.text);
     if (v.empty()) continue;
     for (auto& a : sc.angles) {
@@ -79,6 +102,10 @@ SketchScore scoreSketch(const Scenario& s, const SimStats& st, const SerialTable
           a.truth.push_back(trueSketchAngle(line.q_true, sc.convention, axis));
           a.truth_course.push_back(trueSketchAngle(line.q_true, "course", axis));
           a.still.push_back(line.still);
+          const bool undefined = sketchAngleUndefined(line.q_true, sc.convention, axis);
+          a.early_samples += line.before_data;
+          a.undefined_samples += !line.before_data && undefined;
+          a.scored.push_back(!line.before_data && !undefined);
           break;
         }
     }
@@ -88,7 +115,7 @@ SketchScore scoreSketch(const Scenario& s, const SimStats& st, const SerialTable
     size_t n = 0, ns = 0;
     for (size_t k = 0; k < a.t.size(); ++k) {
       const double e = wrap180(a.printed[k] - a.truth[k]);
-      if (!std::isfinite(e)) continue;  // nan / inf printed: counted in samples, not in the error
+      if (!a.scored[k] || !std::isfinite(e)) continue;  // early, undefined, nan / inf: counted, not in the error
       sum += e;
       sum2 += e * e;
       max = std::max(max, std::fabs(e));
@@ -112,6 +139,26 @@ SketchScore scoreSketch(const Scenario& s, const SimStats& st, const SerialTable
     }
   }
   return sc;
+}
+
+std::vector<std::string> sketchWarnings(const SketchScore& sc, const SerialTable& table) {
+  std::vector<std::string> w;
+  std::string read;
+  for (size_t k = 0; k < sc.labels.size() && k < 12; ++k) read += (k ? ", " : "") + std::string("'") + sc.labels[k] + "'";
+  if (sc.labels.size() > 12) read += ", ...";
+  for (const auto& a : sc.angles)
+    if (a.samples == 0 && std::find(sc.labels.begin(), sc.labels.end(), a.label) != sc.labels.end())
+      w.push_back("sketch: the label '" + a.label + "' (" + a.axis + ") was printed only in a line never ended " +
+                  "(no println): nothing scored for " + a.axis);
+    else if (a.samples == 0)
+      w.push_back("sketch: the label '" + a.label + "' (" + a.axis + ", outputs.serial.angles) was never printed: " +
+                  (read.empty() ? std::string("no line carried a value") : "the labels read were " + read) +
+                  "; nothing scored for " + a.axis);
+  if (table.droppedLabels() > 0)
+    w.push_back("sketch: serial.csv keeps the first " + std::to_string(SerialTable::kMaxLabels) + " labels; " +
+                std::to_string(table.droppedLabels()) + " values of later labels are only in serial.txt (the mapped " +
+                "angles are scored from every line all the same)");
+  return w;
 }
 
 nlohmann::ordered_json sketchJson(const Scenario& s, const SimStats& st, const SketchScore& sc) {
@@ -141,6 +188,8 @@ nlohmann::ordered_json sketchJson(const Scenario& s, const SimStats& st, const S
     o["still_samples"] = a.still_samples;
     o["still_rms_deg"] = r(a.still_rms_deg);
     o["still_max_deg"] = r(a.still_max_deg);
+    o["early_samples"] = a.early_samples;          // before the chip's first sample: not scored
+    o["undefined_samples"] = a.undefined_samples;  // the angle undefined there: not scored
     j["angles"][a.axis] = o;
   }
   return j;
@@ -166,6 +215,7 @@ std::string sketchReport(const Scenario& s, const SimStats& st, const SketchScor
             "du port série, ses delay).\n\n");
   for (const auto& w : st.warnings)
     if (w.rfind("sketch: ", 0) == 0) r << "- **" << tr(L, "Warning", "Avertissement") << "**: " << w.substr(8) << "\n";
+  r << "\n";
   if (!sc.labels.empty()) {
     r << tr(L, "Labels read from its lines: ", "Étiquettes lues dans ses lignes : ");
     for (size_t k = 0; k < sc.labels.size(); ++k) r << (k ? ", " : "") << "`" << sc.labels[k] << "`";
@@ -179,17 +229,27 @@ std::string sketchReport(const Scenario& s, const SimStats& st, const SketchScor
   r << tr(L, "Printed angles against the truth (convention ", "Angles affichés comparés aux vrais (convention ")
     << sc.convention << tr(L, "; at the instant each line left the serial port):\n\n",
                            " ; à l'instant où chaque ligne a quitté le port série) :\n\n");
-  r << tr(L, "| angle | label | lines | RMS error | max error | mean error | at rest: lines | at rest: RMS |\n",
-          "| angle | étiquette | lignes | erreur RMS | erreur max | erreur moyenne | au repos : lignes | au repos : RMS |\n");
-  r << "|---|---|---|---|---|---|---|---|\n";
+  r << tr(L, "| angle | label | lines | not scored: before data / undefined | RMS error | max error | mean error | "
+             "at rest: lines | at rest: RMS |\n",
+          "| angle | étiquette | lignes | non notées : avant les données / indéfini | erreur RMS | erreur max | "
+          "erreur moyenne | au repos : lignes | au repos : RMS |\n");
+  r << "|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& a : sc.angles) {
     const char* name = a.axis == "roll" ? tr(L, "roll", "roulis") : a.axis == "pitch" ? tr(L, "pitch", "tangage")
                                                                                       : tr(L, "yaw", "lacet");
-    r << "| " << name << " | `" << a.label << "` | " << a.samples << " | " << num(a.rms_deg, 2) << "° | "
+    r << "| " << name << " | `" << a.label << "` | " << a.samples << " | " << a.early_samples << " / "
+      << a.undefined_samples << " | " << num(a.rms_deg, 2) << "° | "
       << num(a.max_deg, 2) << "° | " << num(a.mean_deg, 2) << "° | " << a.still_samples << " | "
       << num(a.still_rms_deg, 2) << "° |\n";
   }
-  r << "\n";
+  r << "\n"
+    << tr(L, "Not scored: the lines printed before the sketch's first read of the chip after its first sample (the "
+             "output registers read 0 until then, on a real board too), and those where the angle is undefined in "
+             "the convention (within 5° of its singularity, e.g. choice 1's TANGAGE at ROULIS ±90°).\n",
+          "Non notées : les lignes affichées avant la première lecture de la centrale qui suit son premier "
+          "échantillon (les registres de sortie valent 0 jusque-là, sur une vraie carte aussi), et celles où l'angle "
+          "n'est pas défini dans la convention (à moins de 5° de sa singularité, par ex. le TANGAGE du choix n°1 à "
+          "ROULIS ±90°).\n");
   return r.str();
 }
 

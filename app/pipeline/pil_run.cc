@@ -151,6 +151,8 @@ PilFirmware::PilFirmware(const Scenario& s, Lsm6ds3Chip& chip, const SimHooks& h
     // A pass: its read of the gyro's X (and on), or of the accelerometer's when the sketch never reads the gyro.
     if (first == reg::OUTX_L_G && n >= 2) pass_t_.push_back(t);
     if (first == reg::OUTX_L_XL && n >= 2) accel_t_.push_back(t);
+    if (first_data_read_t_ < 0 && first_sample_t_ >= 0 && first >= reg::OUT_TEMP_L && first <= reg::OUTX_L_XL + 5)
+      first_data_read_t_ = t;
     if (hooks_.pil_read) hooks_.pil_read(first, bytes, n, t);
   };
   for (const auto& p : s.presses) {  // a button to ground: low while held (the sketch's INPUT_PULLUP reads high else)
@@ -196,6 +198,7 @@ void PilFirmware::step(const TruthSample& sample) {
 }
 
 void PilFirmware::imuRow(const ChipEvent& ev, ImuRow& row) const {
+  if (first_sample_t_ < 0) first_sample_t_ = ev.t;
   const Lsm6ds3Registers& r = chip_.registers();
   row.t = ev.t;
   for (int k = 0; k < 3; ++k) {
@@ -228,7 +231,7 @@ void PilFirmware::onLine(const std::string& line, uint64_t cycle) {
     const double t = s_.boot_s + static_cast<double>(cycle) / avr::kUnoHz;
     const TruthSample& tr = truthAt(t);
     const bool still = tr.omega_body.norm() < 1.0 * kDeg && std::fabs(tr.f_body.norm() / kStandardGravity - 1) < 0.01;
-    serial_lines_.push_back({t, line, tr.q, still});
+    serial_lines_.push_back({t, line, tr.q, still, first_data_read_t_ < 0 || t < first_data_read_t_, false});
   }
   if (!s_.sketch.empty() || line.compare(0, 2, "E,") != 0) return;  // E lines: the example sketch's estimates
   std::vector<std::string> f;
@@ -337,6 +340,19 @@ void PilFirmware::sketchWarnings(SimStats& stats) const {
 void PilFirmware::finish(SimStats& stats) {
   stats.serial = uno_->serial();
   stats.serial_lines = serial_lines_;
+  const std::string& all = uno_->serial();
+  const size_t nl = all.rfind('\n');
+  const std::string tail = all.substr(nl == std::string::npos ? 0 : nl + 1);
+  // A line never ended (no println): parsed too, and said. A short tail is the line the run's end cut (not parsed).
+  if (!s_.sketch.empty() && (tail.size() > 512 || (nl == std::string::npos && !tail.empty()))) {
+    std::string text = tail;
+    text.erase(std::remove(text.begin(), text.end(), '\r'), text.end());
+    const double t = s_.boot_s + uno_->seconds();
+    const TruthSample& tr = truthAt(t);
+    stats.serial_lines.push_back({t, text, tr.q, false, first_data_read_t_ < 0, true});
+    stats.warnings.push_back("sketch: " + std::to_string(tail.size()) + " bytes after its last line break were "
+                             "never ended by a println (or '\\n'): kept as one last line in serial.csv, not scored");
+  }
   stats.lcd_states = lcd_states_;
   if (!s_.sketch.empty()) {
     stats.sketch_name = sketch_.name;
@@ -375,24 +391,6 @@ void PilFirmware::finish(SimStats& stats) {
     stats.pil_period_max_s = hi;
   }
   if (!s_.sketch.empty()) {
-    // The sketch configures and times itself: host mode's firmware settings do nothing here.
-    const Scenario host;
-    std::string ignored;
-    auto note = [&](bool differs, const char* key) {
-      if (differs) ignored += std::string(ignored.empty() ? "" : ", ") + key;
-    };
-    note(s_.loop_hz != host.loop_hz, "firmware.loop_hz");
-    note(s_.calibration_samples != host.calibration_samples, "firmware.calibration_samples");
-    note(s_.calibrate_accel != host.calibrate_accel, "firmware.calibrate_accel");
-    note(s_.clock != host.clock, "firmware.clock");
-    note(s_.loop_cost_us != host.loop_cost_us, "firmware.loop_cost_us");
-    note(s_.serial_every != host.serial_every, "firmware.serial_every");
-    note(s_.firmware_preset != host.firmware_preset, "firmware.preset");
-    note(s_.gyro_sensitivity_mdps_lsb != host.gyro_sensitivity_mdps_lsb, "firmware.gyro_sensitivity_mdps_lsb");
-    for (const auto& p : registerPresets())
-      if (p.first == s_.firmware_preset) note(s_.registers != p.second, "firmware.registers");
-    if (!ignored.empty())
-      stats.warnings.push_back("sketch: it configures the chip, calibrates and times its loop itself; ignored: " + ignored);
     // A student's loop: its passes are the calls of loop() that used the I2C bus (a call that only checks millis()
     // and returns is not one); one pass may read the chip several times.
     const avr::UnoStats& u = uno_->stats();

@@ -63,6 +63,8 @@ class PilFirmware {
   SketchBuild sketch_;
   std::vector<SimStats::SerialLine> serial_lines_;
   std::vector<SimStats::LcdState> lcd_states_;
+  mutable double first_sample_t_ = -1;  // the chip's first output sample
+  double first_data_read_t_ = -1;       // the sketch's first read of the outputs after it
   std::string halted_;  // why the AVR stopped (it crashed), empty while it runs
   double halted_t_ = 0;
   const Scenario& s_;
