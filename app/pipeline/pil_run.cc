@@ -15,6 +15,7 @@
 
 #include "avr/devices.h"
 #include "avr/uno.h"
+#include "app/pipeline/serial_table.h"
 #include "app/pipeline/sketch_build.h"
 #include "estimators/calibration.h"
 #include "sim/attitude.h"
@@ -151,8 +152,10 @@ PilFirmware::PilFirmware(const Scenario& s, Lsm6ds3Chip& chip, const SimHooks& h
     // A pass: its read of the gyro's X (and on), or of the accelerometer's when the sketch never reads the gyro.
     if (first == reg::OUTX_L_G && n >= 2) pass_t_.push_back(t);
     if (first == reg::OUTX_L_XL && n >= 2) accel_t_.push_back(t);
-    if (first_data_read_t_ < 0 && first_sample_t_ >= 0 && first >= reg::OUT_TEMP_L && first <= reg::OUTX_L_XL + 5)
-      first_data_read_t_ = t;
+    // A read of the outputs before the chip's first sample was published (its power-on zeros).
+    if ((first_gyro_t_ < 0 && first >= reg::OUTX_L_G && first < reg::OUTX_L_XL) ||
+        (first_accel_t_ < 0 && first >= reg::OUTX_L_XL && first <= reg::OUTX_L_XL + 5))
+      last_zero_read_t_ = t;
     if (hooks_.pil_read) hooks_.pil_read(first, bytes, n, t);
   };
   for (const auto& p : s.presses) {  // a button to ground: low while held (the sketch's INPUT_PULLUP reads high else)
@@ -198,7 +201,8 @@ void PilFirmware::step(const TruthSample& sample) {
 }
 
 void PilFirmware::imuRow(const ChipEvent& ev, ImuRow& row) const {
-  if (first_sample_t_ < 0) first_sample_t_ = ev.t;
+  if (first_gyro_t_ < 0 && ev.gyro) first_gyro_t_ = ev.t;
+  if (first_accel_t_ < 0 && ev.accel) first_accel_t_ = ev.t;
   const Lsm6ds3Registers& r = chip_.registers();
   row.t = ev.t;
   for (int k = 0; k < 3; ++k) {
@@ -231,7 +235,12 @@ void PilFirmware::onLine(const std::string& line, uint64_t cycle) {
     const double t = s_.boot_s + static_cast<double>(cycle) / avr::kUnoHz;
     const TruthSample& tr = truthAt(t);
     const bool still = tr.omega_body.norm() < 1.0 * kDeg && std::fabs(tr.f_body.norm() / kStandardGravity - 1) < 0.01;
-    serial_lines_.push_back({t, line, tr.q, still, first_data_read_t_ < 0 || t < first_data_read_t_, false});
+    // Early: a read of the zeros happened since the previous line with values ended (this line's values may be those
+    // zeros; a line of text alone, "Centrale prête", still draining from the UART's buffer, does not count).
+    const bool values = !parseSerialLine(line).empty();
+    serial_lines_.push_back(
+        {t, line, tr.q, still, values && last_zero_read_t_ >= 0 && prev_line_t_ < last_zero_read_t_, false});
+    if (values) prev_line_t_ = t;
   }
   if (!s_.sketch.empty() || line.compare(0, 2, "E,") != 0) return;  // E lines: the example sketch's estimates
   std::vector<std::string> f;
@@ -349,7 +358,7 @@ void PilFirmware::finish(SimStats& stats) {
     text.erase(std::remove(text.begin(), text.end(), '\r'), text.end());
     const double t = s_.boot_s + uno_->seconds();
     const TruthSample& tr = truthAt(t);
-    stats.serial_lines.push_back({t, text, tr.q, false, first_data_read_t_ < 0, true});
+    stats.serial_lines.push_back({t, text, tr.q, false, false, true});
     stats.warnings.push_back("sketch: " + std::to_string(tail.size()) + " bytes after its last line break were "
                              "never ended by a println (or '\\n'): kept as one last line in serial.csv, not scored");
   }

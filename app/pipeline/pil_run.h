@@ -63,8 +63,9 @@ class PilFirmware {
   SketchBuild sketch_;
   std::vector<SimStats::SerialLine> serial_lines_;
   std::vector<SimStats::LcdState> lcd_states_;
-  mutable double first_sample_t_ = -1;  // the chip's first output sample
-  double first_data_read_t_ = -1;       // the sketch's first read of the outputs after it
+  mutable double first_gyro_t_ = -1, first_accel_t_ = -1;  // the chip's first output samples
+  double last_zero_read_t_ = -1;        // the sketch's last read of the outputs before it (they read 0)
+  double prev_line_t_ = -1;             // the end of the last line printed with values
   std::string halted_;  // why the AVR stopped (it crashed), empty while it runs
   double halted_t_ = 0;
   const Scenario& s_;

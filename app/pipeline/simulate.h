@@ -59,8 +59,8 @@ struct SimStats {
     std::string text;
     Eigen::Quaterniond q_true{1, 0, 0, 0};  // the truth at t (the nearest physics step)
     bool still = false;                     // the board at rest then (|omega| < 1 dps, |f| within 1 % of g)
-    // Printed before the sketch's first read of the chip's outputs after its first sample: its values can only be
-    // the registers' power-on zeros (not scored).
+    // The sketch read the chip's outputs before its first sample (their power-on zeros) since the previous line: its
+    // values may be those zeros (not scored).
     bool before_data = false;
     bool unterminated = false;  // the text after the last '\n' at the end of the run (never ended by println)
   };
