@@ -469,3 +469,24 @@ TEST(SketchCorpus, TheVerificationTableShowsTheStudentsPrintedAngles) {
   EXPECT_NEAR(std::stod(cells[9]), 45.0, 0.6) << row;
   EXPECT_NEAR(std::stod(cells[12]), 0.0, 0.6) << row;
 }
+
+// What is not scored. (1) The first line of a sketch that reads at once after begin(): the output registers still
+// hold their power-on zeros (on a real board too), so it prints 0 deg; it is counted, not scored, and the rest of the
+// lines on the 45 deg wedge read the device's biased 45 (seed 1: within 2 deg). (2) At ROULIS +-90 (the verification
+// table) choice 1's TANGAGE is atan2 of two noises: undefined, counted, not scored.
+TEST(SketchCorpus, EarlyLinesAndUndefinedAnglesAreCountedNotScored) {
+  const std::string m = "outputs.serial={angles: {roll: ROULIS Acc, pitch: TANGAGE Acc, convention: choice1}}";
+  const SketchRun w = runSketch("wedge_45.yaml", corpus("students/acc_choix1_atan2"), {"duration_s=4", m}, "early");
+  ASSERT_EQ(w.res.sketch.angles.size(), 2u);
+  const SketchAngleScore& p = w.res.sketch.angles[1];
+  EXPECT_GE(p.early_samples, 1u);
+  EXPECT_EQ(p.printed.front(), 0.0);  // what it printed, kept in serial.csv
+  EXPECT_LT(p.max_deg, 2.0);
+  const SketchRun v = runSketch("verification_table.yaml", corpus("students/lcd_roulis_tangage"),
+                                {"duration_s=20", "outputs.serial={angles: {roll: roulis, pitch: tangage, convention: choice1}}"},
+                                "undefined");
+  ASSERT_EQ(v.res.sketch.angles.size(), 2u);
+  EXPECT_GT(v.res.sketch.angles[1].undefined_samples, 5u);  // the holds at roll +-90
+  EXPECT_EQ(v.res.sketch.angles[0].undefined_samples, 0u);  // choice 1's roll is defined everywhere
+  EXPECT_LT(v.res.sketch.angles[1].still_rms_deg, 4.0);
+}
