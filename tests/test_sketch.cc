@@ -490,3 +490,46 @@ TEST(SketchCorpus, EarlyLinesAndUndefinedAnglesAreCountedNotScored) {
   EXPECT_EQ(v.res.sketch.angles[0].undefined_samples, 0u);  // choice 1's roll is defined everywhere
   EXPECT_LT(v.res.sketch.angles[1].still_rms_deg, 4.0);
 }
+
+// firmware.libraries: a library of the student's own, in the 1.5 layout (src/) or flat, found by its #include as the
+// IDE finds a library in ~/Arduino/libraries — and a folder of such libraries works the same.
+TEST(SketchBuild, TheStudentsOwnLibrariesAreFoundByTheirIncludes) {
+  const fs::path d = tempDir("userlib");
+  fs::create_directories(d / "libs" / "Angles" / "src");
+  std::ofstream(d / "libs" / "Angles" / "library.properties") << "name=Angles\nversion=1.0\n";
+  std::ofstream(d / "libs" / "Angles" / "src" / "Angles.h") << "float degres(float rad);\n";
+  std::ofstream(d / "libs" / "Angles" / "src" / "Angles.cpp") << "#include \"Angles.h\"\nfloat degres(float r) { return r * 57.29578f; }\n";
+  fs::create_directories(d / "libs" / "Plat");
+  std::ofstream(d / "libs" / "Plat" / "Plat.h") << "int trois();\n";
+  std::ofstream(d / "libs" / "Plat" / "Plat.cpp") << "#include \"Plat.h\"\nint trois() { return 3; }\n";
+  const std::string p = writeSketch(d, "avec_lib", "#include <Angles.h>\n#include <Plat.h>\nvoid setup() { Serial.begin(9600); }\n"
+                                                  "void loop() { Serial.print(\"deg:\"); Serial.print(degres(3.14159265f), 2);\n"
+                                                  "  Serial.print(\",n:\"); Serial.println(trois()); delay(100); }\n");
+  EXPECT_NE(buildError(p).find("Angles.h"), std::string::npos);  // not found without the folder
+  const SketchBuild b = buildSketch(p, {(d / "libs").string()});
+  EXPECT_NE(std::find(b.libraries.begin(), b.libraries.end(), "Angles"), b.libraries.end());
+  EXPECT_NE(std::find(b.libraries.begin(), b.libraries.end(), "Plat"), b.libraries.end());
+  const SketchRun r = runSketch("static_flat.yaml", p, {"duration_s=1", "firmware.libraries=[" + (d / "libs").string() + "]"},
+                                "userlib_run");
+  const auto deg = after(r.table, "deg", 0), n = after(r.table, "n", 0);
+  ASSERT_FALSE(deg.empty());
+  EXPECT_NEAR(deg.front(), 180.0, 0.01);
+  EXPECT_EQ(n.front(), 3);
+}
+
+// Every setup wires the chip to the Uno's I2C: the same sketch reads gravity on each (flat at rest at the start: the
+// table, the rig and the motor bench; the hand holds the board as it starts its motion), the board's Z up: az ~ +1 g.
+TEST(SketchRun, TheChipAnswersOnEverySetup) {
+  const std::string src = "#include \"LSM6DS3.h\"\nLSM6DS3 imu(I2C_MODE, 0x6A);\n"
+                          "void setup() { Serial.begin(115200); imu.begin(); delay(20); }\n"
+                          "void loop() { Serial.print(\"az:\"); Serial.println(imu.readFloatAccelZ(), 3); delay(50); }\n";
+  const fs::path d = tempDir("setups");
+  const std::string p = writeSketch(d, "az", src);
+  for (const char* sc : {"static_flat.yaml", "rig_sweep.yaml", "motor_bench_500rpm.yaml", "hand_slow_rotation.yaml"}) {
+    const SketchRun r = runSketch(sc, p, {"duration_s=1", "chip.errors={ideal: true}"}, std::string("setup_") + sc);
+    const auto az = after(r.table, "az", 0.1);
+    ASSERT_FALSE(az.empty()) << sc;
+    EXPECT_GT(az.front(), 0.5) << sc;
+    EXPECT_LT(az.front(), 1.5) << sc;
+  }
+}
