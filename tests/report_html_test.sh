@@ -59,6 +59,10 @@ timeout 90 "$chrome" --headless --no-sandbox --disable-gpu --no-first-run --mute
   --user-data-dir="$out/profile" --window-size=1400,1600 --virtual-time-budget=10000 \
   --screenshot="$out/report.png" "file://$out/run/report.html" >/dev/null 2>&1
 check "screenshot kept: $out/report.png" bash -c "[ \$(stat -c %s '$out/report.png' 2>/dev/null || echo 0) -gt 20000 ]"
+# The page's Content-Security-Policy: an inline event handler smuggled into it does not run (its own scripts do).
+sed 's|<body>|<body><img src="nothere.png" onerror="document.title=\x27PWNED\x27">|' "$out/run/report.html" >"$out/run/injected.html"
+browse "file://$out/run/injected.html" "$out/injected_dom.html" "$out/injected.log"
+check "an injected inline handler is blocked by the page's CSP" bash -c "! grep -q '<title>PWNED' '$out/injected_dom.html' && grep -q '<title>' '$out/injected_dom.html'"
 # A student's sketch (PIL): the serial monitor and the LCD beside the video, its printed angles against the truth.
 "$bin" run "$src/scenarios/wedge_45.yaml" --sketch "$src/sketches/students/lcd_roulis_tangage" --duration 3 \
   --set outputs.video.fps=10 --set outputs.video.width=160 --set outputs.video.height=120 \

@@ -130,3 +130,20 @@ TEST(ReportHtml, MarkdownTablesHeadingsAndCode) {
   EXPECT_NE(h.find("<pre>x &lt; y\n</pre>"), std::string::npos);
   EXPECT_NE(h.find("<li>two</li>"), std::string::npos);
 }
+
+// A link the report's Markdown makes is followed only to a relative path or to http, https, mailto: a scenario
+// description "[x](javascript:...)" (any case, whitespace or control characters inside the scheme) is its text.
+TEST(MarkdownHtml, LinksOnlyToSafeSchemes) {
+  for (const char* bad : {"[x](javascript:document.title='PWNED')", "[x](JaVaScRiPt:alert(1))", "[x]( javascript:alert(1))",
+                          "[x](java\tscript:alert(1))", "[x](data:text/html,<script>alert(1)</script>)",
+                          "[x](vbscript:msgbox)", "[x](file:///etc/passwd)"}) {
+    const std::string h = markdownToHtml(std::string("See ") + bad + "\n");
+    EXPECT_EQ(h.find("<a "), std::string::npos) << bad << " -> " << h;
+    EXPECT_NE(h.find("See x"), std::string::npos) << h;
+  }
+  for (const char* good : {"[x](video.mp4)", "[x](runs/a/report.html#top)", "[x](https://example.org/a:b)",
+                           "[x](http://example.org)", "[x](mailto:teacher@example.org)", "[x](a/b:c.html)"}) {
+    const std::string h = markdownToHtml(std::string(good) + "\n");
+    EXPECT_NE(h.find("<a href="), std::string::npos) << good << " -> " << h;
+  }
+}

@@ -1,5 +1,7 @@
 #include "app/outputs/markdown_html.h"
 
+#include <cctype>
+
 #include <algorithm>
 #include <sstream>
 #include <vector>
@@ -25,7 +27,21 @@ std::string htmlEscape(const std::string& s) {
 
 namespace {
 
-// Inline Markdown: `code`, **bold**, [text](href); ![images](...) dropped.
+// A link target the page may follow: relative (no scheme), #fragment, or http, https, mailto. A browser ignores ASCII
+// whitespace and control characters inside a scheme and its case ("JaVa\tScRiPt:"), so they are ignored here too.
+bool safeHref(const std::string& href) {
+  std::string t;
+  for (unsigned char c : href)
+    if (c > 0x20 && c != 0x7F) t += static_cast<char>(std::tolower(c));
+  const size_t colon = t.find(':');
+  if (colon == std::string::npos) return true;
+  const size_t cut = t.find_first_of("/?#");
+  if (cut != std::string::npos && cut < colon) return true;  // the ':' is in a path, query or fragment: relative
+  const std::string scheme = t.substr(0, colon);
+  return scheme == "http" || scheme == "https" || scheme == "mailto";
+}
+
+// Inline Markdown: `code`, **bold**, [text](href); ![images](...) dropped; a link to another scheme is its text only.
 std::string inlineMd(const std::string& s) {
   std::string o;
   for (size_t i = 0; i < s.size();) {
@@ -50,8 +66,11 @@ std::string inlineMd(const std::string& s) {
       const size_t b = s.find("](", i);
       const size_t e = b == std::string::npos ? b : s.find(')', b);
       if (e != std::string::npos) {
-        if (!image)
-          o += "<a href=\"" + htmlEscape(s.substr(b + 2, e - b - 2)) + "\">" + inlineMd(s.substr(i + 1, b - i - 1)) + "</a>";
+        const std::string href = s.substr(b + 2, e - b - 2);
+        if (!image && safeHref(href))
+          o += "<a href=\"" + htmlEscape(href) + "\">" + inlineMd(s.substr(i + 1, b - i - 1)) + "</a>";
+        else if (!image)
+          o += inlineMd(s.substr(i + 1, b - i - 1));
         i = e + 1;
         continue;
       }

@@ -332,8 +332,17 @@ bool reportHtml(const Scenario& s, const PlotSeries& ps, const ReportHtmlInputs&
     rest_md = in.report_md.substr(sec + 1);
   }
   std::ostringstream h;
-  h << "<!DOCTYPE html>\n<html lang=\"" << langName(L) << "\">\n<head>\n<meta charset=\"utf-8\">\n<title>" << htmlEscape(s.name)
-    << " — imubench</title>\n<style>" << libcss << "</style>\n<style>" << report_page::kStyle << "</style>\n</head>\n<body>\n";
+  // Content-Security-Policy: only the page's own three scripts run (their nonce; the same bytes for the same run), so an
+  // inline event handler or a javascript: URL that text could smuggle in does nothing; no network, no forms.
+  uint64_t fnv = 1469598103934665603ull;
+  for (unsigned char c : in.scenario_yaml + in.report_md) fnv = (fnv ^ c) * 1099511628211ull;
+  char nonce[17];
+  std::snprintf(nonce, sizeof(nonce), "%016llx", static_cast<unsigned long long>(fnv));
+  h << "<!DOCTYPE html>\n<html lang=\"" << langName(L) << "\">\n<head>\n<meta charset=\"utf-8\">\n"
+    << "<meta http-equiv=\"Content-Security-Policy\" content=\"default-src 'none'; script-src 'nonce-" << nonce
+    << "'; style-src 'unsafe-inline'; img-src 'self' data:; media-src 'self'; base-uri 'none'; form-action 'none'\">\n"
+    << "<title>" << htmlEscape(s.name) << " — imubench</title>\n<style>" << libcss << "</style>\n<style>"
+    << report_page::kStyle << "</style>\n</head>\n<body>\n";
   h << markdownToHtml(head_md);
   pageTop(L, in.has_video, pe, h);
   if (in.pil) pilPanes(L, *in.pil, h);
@@ -345,8 +354,9 @@ bool reportHtml(const Scenario& s, const PlotSeries& ps, const ReportHtmlInputs&
   for (const auto& md : in.extra_sections_md) h << markdownToHtml(md);
   h << "<h2>" << tr(L, "Scenario (as resolved)", "Scénario (tel que résolu)") << "</h2>\n<details><summary>scenario.yaml</summary><pre>"
     << htmlEscape(in.scenario_yaml) << "</pre></details>\n<pre id=\"selftest\"></pre>\n";
-  h << "<script>" << lib << "</script>\n<script>\n" << runData(s, ps, in.has_video, pe, charts)
-    << (in.pil ? pilData(*in.pil) : std::string("RUN.serial=null;RUN.lcd=null;\n")) << "</script>\n<script>"
+  const std::string open = std::string("<script nonce=\"") + nonce + "\">";
+  h << open << lib << "</script>\n" << open << "\n" << runData(s, ps, in.has_video, pe, charts)
+    << (in.pil ? pilData(*in.pil) : std::string("RUN.serial=null;RUN.lcd=null;\n")) << "</script>\n" << open
     << report_page::kScript << "</script>\n</body>\n</html>\n";
   html = h.str();
   return true;
@@ -355,7 +365,9 @@ bool reportHtml(const Scenario& s, const PlotSeries& ps, const ReportHtmlInputs&
 std::string indexHtml(Lang lang, const std::string& title, const std::string& intro_md, const std::string& table_md,
                       const std::vector<std::pair<std::string, std::string>>& links) {
   std::ostringstream h;
-  h << "<!DOCTYPE html>\n<html lang=\"" << langName(lang) << "\">\n<head>\n<meta charset=\"utf-8\">\n<title>" << htmlEscape(title)
+  h << "<!DOCTYPE html>\n<html lang=\"" << langName(lang) << "\">\n<head>\n<meta charset=\"utf-8\">\n"
+    << "<meta http-equiv=\"Content-Security-Policy\" content=\"default-src 'none'; style-src 'unsafe-inline'; img-src "
+       "'self' data:; base-uri 'none'; form-action 'none'\">\n<title>" << htmlEscape(title)
     << "</title>\n<style>" << report_page::kStyle << "</style>\n</head>\n<body>\n<h1>" << htmlEscape(title) << "</h1>\n"
     << markdownToHtml(intro_md) << markdownToHtml(table_md);
   if (!links.empty()) {
