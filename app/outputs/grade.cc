@@ -383,7 +383,8 @@ std::string gradeIndexHtml(const Scenario& s, const GradeOptions& o, const std::
                            const std::vector<std::string>& notes, Lang lang) {
   std::ostringstream h;
   const std::string title = tr(lang, "imubench grade: ", "imubench grade : ") + s.name;
-  h << "<!DOCTYPE html>\n<html lang=\"" << langName(lang) << "\">\n<head>\n<meta charset=\"utf-8\">\n<title>"
+  h << "<!DOCTYPE html>\n<html lang=\"" << langName(lang) << "\">\n<head>\n<meta charset=\"utf-8\">\n"
+    << report_page::kNoScriptCsp << "<title>"
     << htmlEscape(title) << "</title>\n<style>" << report_page::kStyle
     << "td.text{text-align:left}</style>\n</head>\n<body>\n<h1>" << htmlEscape(title) << "</h1>\n<p>"
     << tr(lang, "Scenario", "Scénario") << " <code>" << htmlEscape(o.scenario) << "</code>";

@@ -366,8 +366,7 @@ std::string indexHtml(Lang lang, const std::string& title, const std::string& in
                       const std::vector<std::pair<std::string, std::string>>& links) {
   std::ostringstream h;
   h << "<!DOCTYPE html>\n<html lang=\"" << langName(lang) << "\">\n<head>\n<meta charset=\"utf-8\">\n"
-    << "<meta http-equiv=\"Content-Security-Policy\" content=\"default-src 'none'; style-src 'unsafe-inline'; img-src "
-       "'self' data:; base-uri 'none'; form-action 'none'\">\n<title>" << htmlEscape(title)
+    << report_page::kNoScriptCsp << "<title>" << htmlEscape(title)
     << "</title>\n<style>" << report_page::kStyle << "</style>\n</head>\n<body>\n<h1>" << htmlEscape(title) << "</h1>\n"
     << markdownToHtml(intro_md) << markdownToHtml(table_md);
   if (!links.empty()) {

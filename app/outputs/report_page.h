@@ -6,6 +6,11 @@
 namespace imubench {
 namespace report_page {
 
+// The Content-Security-Policy of a page without script (index.html, grade's): nothing runs, nothing is fetched.
+inline constexpr const char* kNoScriptCsp =
+    "<meta http-equiv=\"Content-Security-Policy\" content=\"default-src 'none'; style-src 'unsafe-inline'; img-src "
+    "'self' data:; base-uri 'none'; form-action 'none'\">\n";
+
 inline constexpr const char* kStyle = R"CSS(
 body{font:15px/1.45 "DejaVu Sans",Arial,sans-serif;margin:0 auto;max-width:1500px;padding:0 18px 40px;color:#222}
 h1{font-size:1.6em;margin:.6em 0 .2em}h2{font-size:1.25em;border-bottom:1px solid #ccc;margin-top:1.6em}
