@@ -442,6 +442,14 @@ check "grade: a missing DIR is exit 2 and no OUT" bash -c "[ $? -eq 2 ] && [ ! -
 "$bin" grade "$tmp/class" "${gset[@]}" --set duration_s=abc --out "$tmp/grade4" >/dev/null 2>"$tmp/err"
 check "grade: a bad --set is exit 2 naming it, and no OUT" bash -c "[ $? -eq 2 ] && [ ! -e '$tmp/grade4' ] && grep -q duration_s '$tmp/err'"
 check "grade: no partial directory left" test -z "$(ls -A "$tmp" | grep partial)"
+# Nothing scored is never reported as perfect: a replay whose every row is outside the mask has null figures, says so,
+# and warns (issue 24, item 7).
+printf 't_s,gyro_x_dps,gyro_y_dps,gyro_z_dps,acc_x_g,acc_y_g,acc_z_g,true_q_w,true_q_x,true_q_y,true_q_z,movement\n' >"$tmp/mask0.csv"
+for i in 0 1 2 3 4 5 6 7 8 9; do printf '0.0%s,0,0,0,0,0,1,1,0,0,0,0\n' "$i" >>"$tmp/mask0.csv"; done
+"$bin" replay --input "$tmp/mask0.csv" --rate 100 --out "$tmp/mask0" >"$tmp/mask0.out" 2>"$tmp/err"
+check "replay: nothing inside the mask is exit 0" test $? -eq 0
+check "replay: its tilt RMS is null with not_scored, never 0" bash -c "grep -q '\"tilt_rms_deg\": null' '$tmp/mask0/metrics.json' && grep -q 'not_scored' '$tmp/mask0/metrics.json' && ! grep -q '\"tilt_rms_deg\": 0' '$tmp/mask0/metrics.json'"
+check "replay: the summary says not scored and warns" bash -c "grep -q 'not scored' '$tmp/mask0.out' && grep -q 'nothing scored' '$tmp/err'"
 # grade: a class of ten (the corpus's students' sketches, one folder each as a student hands it in) on the wedge: every
 # one compiles and prints; the choice-1 one reads the wedge's pitch, 45° within seed 1's uncalibrated bias (±2°) but for
 # its first line, read before the chip's first sample (0°: a 45° error): RMS <= sqrt((45² + n·2²) / n).

@@ -47,7 +47,18 @@ int cmdReplay(const std::string& input, double rate, const std::string& estimato
                 r.truth.scored_rows, r.truth.nan_rows, r.truth.masked_rows, r.truth.mask_column.empty() ? "" : " ",
                 r.truth.mask_column.c_str());
     std::printf("%-14s %10s %10s\n", "estimator", "tilt RMS", "tilt max");
-    for (const auto& e : r.scores) std::printf("%-14s %9.3f° %9.3f°\n", e.name.c_str(), e.tilt_rms_deg, e.tilt_max_deg);
+    for (const auto& e : r.scores)
+      if (e.samples == 0)
+        std::printf("%-14s not scored: no row with a truth%s and a finite estimate\n", e.name.c_str(),
+                    r.truth.mask_column.empty() ? "" : " inside the mask");
+      else
+        std::printf("%-14s %9.3f° %9.3f°\n", e.name.c_str(), e.tilt_rms_deg, e.tilt_max_deg);
+    for (const auto& e : r.scores)
+      if (e.samples == 0) {
+        std::fprintf(stderr, "imubench: warning: nothing scored: no row of %s has a truth%s\n", input.c_str(),
+                     r.truth.mask_column.empty() ? "" : " inside the mask");
+        break;
+      }
   }
   return 0;
 }

@@ -249,7 +249,7 @@ std::vector<TruthScore> scoreAgainstTruth(const std::vector<ReplaySample>& sampl
       }
       const double tilt = tiltError(q, qt) / kDeg;
       tilt2[k] += tilt * tilt;
-      s.tilt_max_deg = std::max(s.tilt_max_deg, tilt);
+      s.tilt_max_deg = s.samples == 0 ? tilt : std::max(s.tilt_max_deg, tilt);
       ++s.samples;
       if (errors) errors->field(tilt, 4);
       if (align != HeadingAlign::kNone) {
@@ -277,7 +277,10 @@ std::vector<TruthScore> scoreAgainstTruth(const std::vector<ReplaySample>& sampl
 std::string truthMetricsJson(const std::string& input, double rate_hz, size_t rows, const ReplayTruth& truth,
                              HeadingAlign align, const std::vector<TruthScore>& scores) {
   nlohmann::ordered_json j;
-  auto r = [](double v) { return std::round(v * 1e6) / 1e6; };
+  auto r = [](double v) -> nlohmann::ordered_json {
+    if (!std::isfinite(v)) return nullptr;
+    return std::round(v * 1e6) / 1e6;
+  };
   j["input"] = input;
   j["rate_hz"] = rate_hz;
   j["rows"] = rows;
@@ -298,6 +301,8 @@ std::string truthMetricsJson(const std::string& input, double rate_hz, size_t ro
     }
     o["nan_count"] = s.nan_count;
     o["samples"] = s.samples;
+    if (s.samples == 0)
+      o["not_scored"] = truth.scored_rows == 0 ? "no row with a truth inside the mask" : "no finite estimate";
     j["estimators"][s.name] = o;
   }
   return j.dump(2) + "\n";

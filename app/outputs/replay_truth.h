@@ -9,6 +9,8 @@
 // .csv.gz files are read through zlib.
 #pragma once
 
+#include <cmath>
+
 #include <array>
 #include <cstdint>
 #include <istream>
@@ -48,10 +50,12 @@ enum class HeadingAlign { kNone, kFirst, kMean };
 HeadingAlign parseHeadingAlign(const std::string& text);
 const char* headingAlignName(HeadingAlign a);
 
+// A score of no row at all (every row outside the mask, or no finite estimate) is NaN, never a perfect 0: metrics.json
+// writes null with "not_scored", the printed tables "not scored", and score's means leave that file out.
 struct TruthScore {
   std::string name;
-  double tilt_rms_deg = 0, tilt_max_deg = 0;
-  double heading_rms_deg = 0, total_rms_deg = 0;  // only with a heading alignment
+  double tilt_rms_deg = NAN, tilt_max_deg = NAN;
+  double heading_rms_deg = NAN, total_rms_deg = NAN;  // only with a heading alignment
   double heading_offset_deg = 0;                  // the alignment removed from the estimate (est = Rz(offset) * aligned)
   long long samples = 0, nan_count = 0;           // scored rows; rows whose estimate was not finite
 };

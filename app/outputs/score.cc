@@ -52,6 +52,7 @@ bool isReplayFile(const fs::path& p) {
 }
 
 std::string fmt(double v, int decimals) {
+  if (!std::isfinite(v)) return "not scored";  // never a perfect 0.00
   char b[64];
   std::snprintf(b, sizeof(b), "%.*f", decimals, v);
   return b;
@@ -99,13 +100,26 @@ int runScore(const ScoreOptions& o) {
   const std::vector<ScoreRow> rows = scoreFolder(o, &specs, &yaml);
   const size_t n = specs.size();
   const bool heading = parseHeadingAlign(o.heading_align) != HeadingAlign::kNone;
+  // The means and the worst over the files that were scored (a file with nothing scored is left out, and said).
   std::vector<double> mean(n, 0), worst(n, 0), hmean(n, 0);
+  std::vector<size_t> scored(n, 0);
   for (const auto& r : rows)
     for (size_t k = 0; k < n; ++k) {
-      mean[k] += r.scores[k].tilt_rms_deg / static_cast<double>(rows.size());
-      hmean[k] += r.scores[k].heading_rms_deg / static_cast<double>(rows.size());
+      if (!std::isfinite(r.scores[k].tilt_rms_deg)) continue;
+      ++scored[k];
+      mean[k] += r.scores[k].tilt_rms_deg;
+      hmean[k] += r.scores[k].heading_rms_deg;
       worst[k] = std::max(worst[k], r.scores[k].tilt_rms_deg);
     }
+  for (size_t k = 0; k < n; ++k) {
+    mean[k] = scored[k] ? mean[k] / static_cast<double>(scored[k]) : NAN;
+    hmean[k] = scored[k] ? hmean[k] / static_cast<double>(scored[k]) : NAN;
+    if (!scored[k]) worst[k] = NAN;
+  }
+  for (const auto& r : rows)
+    if (!rows.empty() && n > 0 && !std::isfinite(r.scores[0].tilt_rms_deg))
+      std::fprintf(stderr, "imubench: warning: %s: nothing scored (no row with a truth%s): left out of the means\n",
+                   r.file.c_str(), o.mask == "none" ? "" : " inside the mask");
   // Markdown (also printed).
   std::ostringstream md;
   md << "Inclination RMS [deg] per file (rows with a finite truth" << (rows.empty() || o.mask == "none" ? "" : " and the mask")
@@ -144,9 +158,10 @@ int runScore(const ScoreOptions& o) {
     csv << "\n";
     for (const auto& r : rows) {
       csv << r.file << "," << r.scored_rows << "," << r.truth_nan_rows;
+      auto cell = [](double v) { return std::isfinite(v) ? fmt(v, 4) : std::string(); };  // not scored: empty
       for (const auto& s : r.scores) {
-        csv << "," << fmt(s.tilt_rms_deg, 4) << "," << fmt(s.tilt_max_deg, 4);
-        if (heading) csv << "," << fmt(s.heading_rms_deg, 4);
+        csv << "," << cell(s.tilt_rms_deg) << "," << cell(s.tilt_max_deg);
+        if (heading) csv << "," << cell(s.heading_rms_deg);
       }
       csv << "\n";
     }
