@@ -450,6 +450,15 @@ for i in 0 1 2 3 4 5 6 7 8 9; do printf '0.0%s,0,0,0,0,0,1,1,0,0,0,0\n' "$i" >>"
 check "replay: nothing inside the mask is exit 0" test $? -eq 0
 check "replay: its tilt RMS is null with not_scored, never 0" bash -c "grep -q '\"tilt_rms_deg\": null' '$tmp/mask0/metrics.json' && grep -q 'not_scored' '$tmp/mask0/metrics.json' && ! grep -q '\"tilt_rms_deg\": 0' '$tmp/mask0/metrics.json'"
 check "replay: the summary says not scored and warns" bash -c "grep -q 'not scored' '$tmp/mask0.out' && grep -q 'nothing scored' '$tmp/err'"
+# File names as cells (issue 24, item 8): score.csv quotes and neutralises a name a spreadsheet would run as a formula
+# or split at its comma; score.md escapes its '|'.
+mkdir -p "$tmp/inj"
+cp "$tmp/mask0.csv" "$tmp/inj/=1+2|a,b.csv"
+sed -i 's/,0$/,1/' "$tmp/inj/=1+2|a,b.csv"
+"$bin" score "$tmp/inj" --rate 100 --estimators madgwick --out "$tmp/inj_out" >/dev/null 2>"$tmp/err"
+check "score: a formula-like file name is quoted and neutralised in score.csv" \
+  grep -qx '"'"'"'=1+2|a,b.csv",10,0,0.0000,0.0000' "$tmp/inj_out/score.csv"
+check "score: its '|' is escaped in score.md" grep -qF '| =1+2\|a,b.csv | 10 |' "$tmp/inj_out/score.md"
 # grade: a class of ten (the corpus's students' sketches, one folder each as a student hands it in) on the wedge: every
 # one compiles and prints; the choice-1 one reads the wedge's pitch, 45° within seed 1's uncalibrated bias (±2°) but for
 # its first line, read before the chip's first sample (0°: a 45° error): RMS <= sqrt((45² + n·2²) / n).

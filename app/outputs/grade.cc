@@ -244,15 +244,7 @@ std::string gradeCsv(const std::vector<Column>& cols, const std::vector<std::vec
   return s;
 }
 
-// A Markdown table cell: `|` and `\` escaped, line breaks as spaces.
-std::string mdCell(std::string s) {
-  std::string o;
-  for (char c : s) {
-    if (c == '|' || c == '\\') o += '\\';
-    o += c == '\n' || c == '\r' ? ' ' : c;
-  }
-  return o;
-}
+std::string mdCell(const std::string& s) { return markdownCell(s); }
 
 // A cell as a person reads it (grade.md, index.html, grade.xlsx's text): numbers in the language's format.
 std::string personText(const Column& col, const Cell& c, Lang lang) {

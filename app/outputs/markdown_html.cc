@@ -88,8 +88,11 @@ std::vector<std::string> cells(const std::string& line) {
   if (!t.empty() && t.front() == '|') t.erase(0, 1);
   if (!t.empty() && t.back() == '|') t.pop_back();
   std::string cur;
-  for (char ch : t) {
-    if (ch == '|') {
+  for (size_t i = 0; i < t.size(); ++i) {
+    const char ch = t[i];
+    if (ch == '\\' && i + 1 < t.size() && (t[i + 1] == '|' || t[i + 1] == '\\')) {  // an escaped | or \ (markdownCell)
+      cur += t[++i];
+    } else if (ch == '|') {
       c.push_back(cur);
       cur.clear();
     } else {
@@ -158,6 +161,15 @@ std::string markdownToHtml(const std::string& md) {
   }
   flush();
   return o.str();
+}
+
+std::string markdownCell(const std::string& text) {
+  std::string o;
+  for (char c : text) {
+    if (c == '|' || c == '\\') o += '\\';
+    o += c == '\n' || c == '\r' ? ' ' : c;
+  }
+  return o;
 }
 
 }  // namespace imubench

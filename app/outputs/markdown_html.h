@@ -12,5 +12,8 @@ std::string htmlEscape(const std::string& s);
 // left out: the page draws its own plots) as HTML. Any Markdown table a section adds to report.md (the course's
 // tables) comes out as an HTML table with no change here.
 std::string markdownToHtml(const std::string& md);
+// A Markdown table cell from any text (a file name, a label): `|` and `\` escaped (markdownToHtml reads them back),
+// line breaks as spaces; the HTML it becomes is escaped by markdownToHtml.
+std::string markdownCell(const std::string& text);
 
 }  // namespace imubench

@@ -1,5 +1,10 @@
 #include "app/outputs/score.h"
 
+#include <nlohmann/json.hpp>
+
+#include "app/outputs/markdown_html.h"
+#include "app/pipeline/serial_table.h"  // csvTextField
+
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -129,7 +134,7 @@ int runScore(const ScoreOptions& o) {
   for (size_t k = 0; k < n; ++k) md << "---|";
   md << "\n";
   for (const auto& r : rows) {
-    md << "| " << r.file << " | " << r.scored_rows << " |";
+    md << "| " << markdownCell(r.file) << " | " << r.scored_rows << " |";
     for (size_t k = 0; k < n; ++k) md << " " << fmt(r.scores[k].tilt_rms_deg, 2) << " |";
     md << "\n";
   }
@@ -157,7 +162,7 @@ int runScore(const ScoreOptions& o) {
     for (size_t c = 0; c < cols.size(); ++c) csv << (c ? "," : "") << cols[c];
     csv << "\n";
     for (const auto& r : rows) {
-      csv << r.file << "," << r.scored_rows << "," << r.truth_nan_rows;
+      csv << csvTextField(r.file) << "," << r.scored_rows << "," << r.truth_nan_rows;  // RFC 4180, no formula
       auto cell = [](double v) { return std::isfinite(v) ? fmt(v, 4) : std::string(); };  // not scored: empty
       for (const auto& s : r.scores) {
         csv << "," << cell(s.tilt_rms_deg) << "," << cell(s.tilt_max_deg);
@@ -174,7 +179,7 @@ int runScore(const ScoreOptions& o) {
     std::ofstream y(dir.file("score.yaml"), std::ios::binary);
     y << "dir: " << o.dir << "\nrate_hz: " << fmt(o.rate_hz, 6) << "\nmask: " << (o.mask.empty() ? "auto" : o.mask)
       << "\nheading_align: " << o.heading_align << "\nfiles:\n";
-    for (const auto& r : rows) y << "  - " << r.file << "\n";
+    for (const auto& r : rows) y << "  - " << nlohmann::json(r.file).dump() << "\n";  // a JSON string is YAML
     y << yaml;
     y.close();
     if (!y) throw std::runtime_error(dir.file("score.yaml") + ": write error");

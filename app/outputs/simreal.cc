@@ -1,4 +1,7 @@
 #include "app/outputs/simreal.h"
+
+#include "app/outputs/markdown_html.h"
+#include "app/pipeline/serial_table.h"  // csvTextField
 #include "app/outputs/simreal_scoring.h"
 
 #include <algorithm>
@@ -91,7 +94,7 @@ void perFileTable(std::ostream& md, const std::vector<FileResult>& rows, const s
   for (size_t k = 0; k < n; ++k) md << "---|";
   md << "\n";
   for (const auto& r : rows) {
-    md << "| " << r.file << " | " << r.kind << " |";
+    md << "| " << markdownCell(r.file) << " | " << markdownCell(r.kind) << " |";
     for (size_t k = 0; k < n; ++k) md << " " << fmt(r.real[k].tilt_rms_deg, 2) << " / " << fmt(r.sim[k].tilt_rms_deg, 2) << " |";
     md << "\n";
   }
@@ -126,7 +129,7 @@ double perKindTable(std::ostream& md, const std::vector<FileResult>& rows, const
     }
     const double rho = spearman(fs_, fr);
     if (g == "all") rho_all = rho;
-    md << "| " << g << " | " << count << " | " << fmt(rho, 2) << " |";
+    md << "| " << markdownCell(g) << " | " << count << " | " << fmt(rho, 2) << " |";
     for (size_t k = 0; k < n; ++k)
       md << " " << fmt(real[k], 2) << " / " << fmt(sim[k], 2) << " (" << fmt(sim[k] / real[k], 2) << ") |";
     md << "\n";
@@ -139,7 +142,7 @@ void signalTable(std::ostream& md, const std::vector<FileResult>& rows) {
   md << "\nSignals on the same trajectory: RMS of real - sim per axis after removing each sensor's constant offset "
         "(and the real signal's RMS), movement rows\n\n| file | gyro x, y, z [dps] | accel x, y, z [g] |\n|---|---|---|\n";
   for (const auto& r : rows) {
-    md << "| " << r.file << " |";
+    md << "| " << markdownCell(r.file) << " |";
     for (int a = 0; a < 6; ++a) {
       md << (a % 3 ? ", " : " ") << fmt(r.signal_rms[a], a < 3 ? 1 : 3) << " (" << fmt(r.signal_real_rms[a], a < 3 ? 1 : 3) << ")";
       if (a % 3 == 2) md << " |";
@@ -173,7 +176,7 @@ void writeSimRealFiles(RunDir& dir, const std::vector<FileResult>& rows, const s
   csv << "file,kind,estimator,real_tilt_rms_deg,sim_tilt_rms_deg,real_tilt_max_deg,sim_tilt_max_deg\n";
   for (const auto& r : rows)
     for (size_t k = 0; k < specs.size(); ++k)
-      csv << r.file << "," << r.kind << "," << specs[k].name << "," << fmt(r.real[k].tilt_rms_deg, 4) << ","
+      csv << csvTextField(r.file) << "," << csvTextField(r.kind) << "," << specs[k].name << "," << fmt(r.real[k].tilt_rms_deg, 4) << ","
           << fmt(r.sim[k].tilt_rms_deg, 4) << "," << fmt(r.real[k].tilt_max_deg, 4) << "," << fmt(r.sim[k].tilt_max_deg, 4)
           << "\n";
   csv.close();
