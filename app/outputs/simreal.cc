@@ -45,6 +45,8 @@ const std::vector<std::string>& fusedEstimators() {
 double spearman(const std::vector<double>& a, const std::vector<double>& b) {
   const size_t n = a.size();
   if (n < 2 || b.size() != n) return std::nan("");
+  for (size_t i = 0; i < n; ++i)
+    if (!std::isfinite(a[i]) || !std::isfinite(b[i])) return std::nan("");  // a figure not scored: no ranking
   auto ranks = [n](const std::vector<double>& v) {
     std::vector<size_t> idx(n);
     for (size_t i = 0; i < n; ++i) idx[i] = i;
@@ -115,16 +117,21 @@ double perKindTable(std::ostream& md, const std::vector<FileResult>& rows, const
   md << "\n";
   double rho_all = std::nan("");
   for (const auto& g : groups) {
+    // Means over the files scored on both sides (a recording with nothing scored is left out, never a 0).
     std::vector<double> real(n, 0), sim(n, 0);
+    std::vector<size_t> scored(n, 0);
     size_t count = 0;
     for (const auto& r : rows)
       if (g == "all" || r.kind == g) {
         ++count;
-        for (size_t k = 0; k < n; ++k) real[k] += r.real[k].tilt_rms_deg, sim[k] += r.sim[k].tilt_rms_deg;
+        for (size_t k = 0; k < n; ++k)
+          if (std::isfinite(r.real[k].tilt_rms_deg) && std::isfinite(r.sim[k].tilt_rms_deg))
+            real[k] += r.real[k].tilt_rms_deg, sim[k] += r.sim[k].tilt_rms_deg, ++scored[k];
       }
     std::vector<double> fr, fs_;
     for (size_t k = 0; k < n; ++k) {
-      real[k] /= static_cast<double>(count), sim[k] /= static_cast<double>(count);
+      const double c = scored[k] ? static_cast<double>(scored[k]) : NAN;
+      real[k] /= c, sim[k] /= c;
       if (isFused(specs[k].name)) fr.push_back(real[k]), fs_.push_back(sim[k]);
     }
     const double rho = spearman(fs_, fr);
@@ -161,8 +168,10 @@ void syntheticTable(std::ostream& md, const std::vector<FileResult>& rows, const
   for (size_t i = 0; i < hand_names.size(); ++i) md << (i ? ", " : "") << hand_names[i];
   md << "), mean tilt RMS after calibration, against the real mean over the recordings\n\n| estimator | real | synthetic |\n|---|---|---|\n";
   for (size_t k = 0; k < specs.size(); ++k) {
-    double real = 0;
-    for (const auto& r : rows) real += r.real[k].tilt_rms_deg / static_cast<double>(rows.size());
+    double real = 0, scored = 0;
+    for (const auto& r : rows)
+      if (std::isfinite(r.real[k].tilt_rms_deg)) real += r.real[k].tilt_rms_deg, ++scored;
+    real = scored > 0 ? real / scored : NAN;
     md << "| " << specs[k].name << " | " << fmt(real, 2) << " | " << fmt(syn[k], 2) << " |\n";
     if (isFused(specs[k].name)) fr.push_back(real), fs_.push_back(syn[k]);
   }
