@@ -262,6 +262,11 @@ EstimatorInfo vqfEntry() {
       }};
 }
 
+EstimatorInfo inExampleSketch(EstimatorInfo e) {
+  e.in_example_sketch = true;
+  return e;
+}
+
 }  // namespace
 
 const std::vector<EstimatorInfo>& estimatorCatalogue() {
@@ -269,11 +274,11 @@ const std::vector<EstimatorInfo>& estimatorCatalogue() {
       accelTiltEntry(),
       gyroNaiveEntry(),
       gyroEulerEntry(),
-      complementaryEntry(),
+      inExampleSketch(complementaryEntry()),
       rigBlendEntry(),
-      madgwickEntry(),
+      inExampleSketch(madgwickEntry()),
       mahonyEntry(),
-      kalmanEntry(),
+      inExampleSketch(kalmanEntry()),
       quatGyroEntry(),
       quatAccEntry(),
       adaptiveEntry(),
@@ -299,6 +304,13 @@ EstimatorSpec defaultSpec(const EstimatorInfo& info) {
   s.name = info.name;
   for (const auto& p : info.params) s.params.emplace_back(p.key, p.def);
   return s;
+}
+
+std::vector<EstimatorSpec> exampleSketchEstimators() {
+  std::vector<EstimatorSpec> v;
+  for (const auto& e : estimatorCatalogue())
+    if (e.in_example_sketch) v.push_back(defaultSpec(e));
+  return v;
 }
 
 bool estimatorHasHeading(const std::string& name) {

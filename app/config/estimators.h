@@ -52,6 +52,9 @@ struct EstimatorInfo {
   std::function<std::unique_ptr<RunningEstimator>(const EstimatorSpec& spec, double loop_hz)> make;
   // False: no heading (accelerometer only): heading, yaw and total errors are not scored (null, "—").
   bool has_heading = true;
+  // The example sketch (estimators/arduino/examples/ImubenchRig) runs it and prints it in its E line (PIL), in the
+  // catalogue's order.
+  bool in_example_sketch = false;
 };
 
 const std::vector<EstimatorInfo>& estimatorCatalogue();
@@ -60,5 +63,7 @@ const EstimatorInfo* findEstimator(const std::string& name);
 // an unknown name counts as having one.
 bool estimatorHasHeading(const std::string& name);
 EstimatorSpec defaultSpec(const EstimatorInfo& info);
+// The estimators of the example sketch (in_example_sketch), with their defaults, in its E line's order.
+std::vector<EstimatorSpec> exampleSketchEstimators();
 
 }  // namespace imubench

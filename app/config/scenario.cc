@@ -136,9 +136,7 @@ Scenario parse(const std::string& text, const std::string& source, const std::ve
   if (!s.lang_given) s.lang = langFromEnvironment();
   // The example sketch's ELF runs its own filters (app/pipeline/pil_run.h): those are the estimates. A student's sketch
   // has none of the bench's: what it prints is scored (outputs.serial.angles).
-  if (s.firmware_mode == FirmwareMode::pil && s.sketch.empty())
-    s.estimators = {defaultSpec(*findEstimator("complementary")), defaultSpec(*findEstimator("madgwick")),
-                    defaultSpec(*findEstimator("kalman"))};
+  if (s.firmware_mode == FirmwareMode::pil && s.sketch.empty()) s.estimators = exampleSketchEstimators();
   if (!s.sketch.empty()) {
     s.estimators.clear();
     s.video.ghost = "none";
@@ -147,9 +145,11 @@ Scenario parse(const std::string& text, const std::string& source, const std::ve
                         "its own estimates; name the bench's estimators to run");
   }
   s.estimators_none = false;
-  if (s.firmware_mode == FirmwareMode::pil && s.sketch.empty() && s.video.ghost != "none" && s.video.ghost != "madgwick" &&
-      s.video.ghost != "kalman")
-    s.video.ghost = "complementary";
+  // The example sketch's ghost: one of its own estimators (else its first).
+  const EstimatorInfo* ghost = findEstimator(s.video.ghost);
+  if (s.firmware_mode == FirmwareMode::pil && s.sketch.empty() && s.video.ghost != "none" &&
+      !(ghost && ghost->in_example_sketch))
+    s.video.ghost = s.estimators.front().name;
   return s;
 }
 

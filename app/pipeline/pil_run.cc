@@ -22,15 +22,9 @@
 
 namespace imubench {
 
-std::vector<EstimatorSpec> pilEstimators() {
-  std::vector<EstimatorSpec> v;
-  for (const char* n : {"complementary", "madgwick", "kalman"}) v.push_back(defaultSpec(*findEstimator(n)));
-  return v;
-}
-
 Scenario pilScenario(const Scenario& s) {
   Scenario p = s;
-  if (p.firmware_mode == FirmwareMode::pil && p.sketch.empty()) p.estimators = pilEstimators();
+  if (p.firmware_mode == FirmwareMode::pil && p.sketch.empty()) p.estimators = exampleSketchEstimators();
   return p;
 }
 

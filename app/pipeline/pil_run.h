@@ -26,8 +26,6 @@ class Lsm6ds3I2c;
 class GroveLcd;
 }  // namespace avr
 
-// The estimators the sketch runs and prints, in its E line's order (estimates.csv's columns in PIL mode).
-std::vector<EstimatorSpec> pilEstimators();
 // The scenario as a PIL run sees it: its estimators are the sketch's.
 Scenario pilScenario(const Scenario& s);
 // The ELF the run loads (build/firmware/arduino/ImubenchRig[_every1].elf); throws SimError if it is missing.
