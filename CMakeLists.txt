@@ -29,6 +29,8 @@ find_package(PkgConfig REQUIRED)
 # OSMesa: the headless GL context for the renderer (found now so that a missing package fails at configure time).
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(XLSXWRITER REQUIRED IMPORTED_TARGET xlsxwriter)  # tables.xlsx (libxlsxwriter-dev)
+# The pages' Markdown -> HTML (libcmark-gfm-dev, libcmark-gfm-extensions-dev: the table extension; the .pc links both).
+pkg_check_modules(CMARK_GFM REQUIRED IMPORTED_TARGET libcmark-gfm)
 
 # Where the launcher's CLI finds models/ and scenarios/ by default (overridable with IMUBENCH_HOME at run time).
 set(IMUBENCH_HOME "${CMAKE_CURRENT_SOURCE_DIR}")
@@ -143,7 +145,7 @@ add_library(imubench_app STATIC
   app/outputs/sketch_score.cc
   app/verbs/run.cc)
 find_package(Threads REQUIRED)
-target_link_libraries(imubench_app PUBLIC PkgConfig::XLSXWRITER Threads::Threads imubench_avr imubench_sim imubench_render imubench_sensors imubench_firmware yaml-cpp
+target_link_libraries(imubench_app PUBLIC PkgConfig::XLSXWRITER PkgConfig::CMARK_GFM Threads::Threads imubench_avr imubench_sim imubench_render imubench_sensors imubench_firmware yaml-cpp
                       nlohmann_json::nlohmann_json ZLIB::ZLIB)
 target_compile_definitions(imubench_app PUBLIC IMUBENCH_HOME="${IMUBENCH_HOME}")
 # Where a PIL run finds the sketch's ELF (tests/firmware builds it); IMUBENCH_BUILD_DIR overrides it at run time.

@@ -1,6 +1,7 @@
 // The run's in-memory series (app/outputs/decimate.h) and report.html's Markdown (app/outputs/report_html.h).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -117,18 +118,32 @@ TEST(Allan, BoundedAccumulatorIsTheOverlappingEstimator) {
 }
 
 TEST(ReportHtml, MarkdownTablesHeadingsAndCode) {
-  const std::string h = markdownToHtml(
+  std::string h = markdownToHtml(
       "# T\n\nSome `code` and **bold** [link](a.html).\n\n## Table\n\n| a | b |\n|---|---|\n| 1 | <2> |\n\n"
-      "![angles](angles.png)\n\n```\nx < y\n```\n- one\n- two\n");
-  EXPECT_NE(h.find("<h1>T</h1>"), std::string::npos);
+      "![angles](angles.png)\n\n```\nx < y\n```\n- one\n- two\n\n\\*undefined\\* and <b>raw</b>\n\n<div>block</div>\n");
+  h.erase(std::remove(h.begin(), h.end(), '\n'), h.end());  // the library's line breaks between tags
+  EXPECT_NE(h.find("<h1>T</h1>"), std::string::npos) << h;
   EXPECT_NE(h.find("<code>code</code>"), std::string::npos);
   EXPECT_NE(h.find("<strong>bold</strong>"), std::string::npos);
   EXPECT_NE(h.find("<a href=\"a.html\">link</a>"), std::string::npos);
-  EXPECT_NE(h.find("<tr><th>a</th><th>b</th></tr>"), std::string::npos);
+  EXPECT_NE(h.find("<tr><th>a</th><th>b</th></tr>"), std::string::npos) << h;
   EXPECT_NE(h.find("<tr><td>1</td><td>&lt;2&gt;</td></tr>"), std::string::npos);
   EXPECT_EQ(h.find("angles.png"), std::string::npos);  // the page draws its own plots
-  EXPECT_NE(h.find("<pre>x &lt; y\n</pre>"), std::string::npos);
+  EXPECT_EQ(h.find("<p></p>"), std::string::npos);     // nor an empty paragraph where the image was
+  EXPECT_NE(h.find("<pre><code>x &lt; y</code></pre>"), std::string::npos);
   EXPECT_NE(h.find("<li>two</li>"), std::string::npos);
+  // A Markdown escape is read back (no literal backslash on the page); raw HTML is shown as text, never passed on.
+  EXPECT_NE(h.find("<p>*undefined* and &lt;b&gt;raw&lt;/b&gt;</p>"), std::string::npos) << h;
+  EXPECT_NE(h.find("&lt;div&gt;block&lt;/div&gt;"), std::string::npos) << h;
+  EXPECT_EQ(h.find("<b>"), std::string::npos);
+  EXPECT_EQ(h.find("<div>"), std::string::npos);
+}
+
+// A table cell made by markdownCell from any text comes back as that text in one cell.
+TEST(MarkdownHtml, TableCellsKeepPipesAndBackslashes) {
+  std::string h = markdownToHtml("| a | b |\n|---|---|\n| " + markdownCell("x|y\\z\nw") + " | 2 |\n");
+  h.erase(std::remove(h.begin(), h.end(), '\n'), h.end());
+  EXPECT_NE(h.find("<tr><td>x|y\\z w</td><td>2</td></tr>"), std::string::npos) << h;
 }
 
 // A link the report's Markdown makes is followed only to a relative path or to http, https, mailto: a scenario
@@ -139,7 +154,8 @@ TEST(MarkdownHtml, LinksOnlyToSafeSchemes) {
                           "[x](vbscript:msgbox)", "[x](file:///etc/passwd)"}) {
     const std::string h = markdownToHtml(std::string("See ") + bad + "\n");
     EXPECT_EQ(h.find("<a "), std::string::npos) << bad << " -> " << h;
-    EXPECT_NE(h.find("See x"), std::string::npos) << h;
+    EXPECT_NE(h.find("See "), std::string::npos) << h;  // the text stays (as the link's text, or as written)
+    EXPECT_NE(h.find("x"), std::string::npos) << h;
   }
   for (const char* good : {"[x](video.mp4)", "[x](runs/a/report.html#top)", "[x](https://example.org/a:b)",
                            "[x](http://example.org)", "[x](mailto:teacher@example.org)", "[x](a/b:c.html)"}) {

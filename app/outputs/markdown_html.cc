@@ -1,9 +1,16 @@
+// Markdown -> HTML through cmark-gfm (CommonMark with GitHub's table extension, Debian libcmark-gfm-dev). What this
+// file adds to the library is the pages' policy, applied on the parsed document before it is rendered:
+// - a link is kept only when its target is relative, a #fragment, or http, https, mailto; any other becomes its text;
+// - images are left out (the pages draw their own plots);
+// - raw HTML is shown as the text it is (escaped), never passed through.
 #include "app/outputs/markdown_html.h"
 
-#include <cctype>
+#include <cmark-gfm-core-extensions.h>
+#include <cmark-gfm.h>
 
-#include <algorithm>
-#include <sstream>
+#include <cctype>
+#include <cstdlib>
+#include <mutex>
 #include <vector>
 
 namespace imubench {
@@ -29,10 +36,10 @@ namespace {
 
 // A link target the page may follow: relative (no scheme), #fragment, or http, https, mailto. A browser ignores ASCII
 // whitespace and control characters inside a scheme and its case ("JaVa\tScRiPt:"), so they are ignored here too.
-bool safeHref(const std::string& href) {
+bool safeHref(const char* href) {
   std::string t;
-  for (unsigned char c : href)
-    if (c > 0x20 && c != 0x7F) t += static_cast<char>(std::tolower(c));
+  for (const unsigned char* p = reinterpret_cast<const unsigned char*>(href ? href : ""); *p; ++p)
+    if (*p > 0x20 && *p != 0x7F) t += static_cast<char>(std::tolower(*p));
   const size_t colon = t.find(':');
   if (colon == std::string::npos) return true;
   const size_t cut = t.find_first_of("/?#");
@@ -41,126 +48,77 @@ bool safeHref(const std::string& href) {
   return scheme == "http" || scheme == "https" || scheme == "mailto";
 }
 
-// Inline Markdown: `code`, **bold**, [text](href); ![images](...) dropped; a link to another scheme is its text only.
-std::string inlineMd(const std::string& s) {
-  std::string o;
-  for (size_t i = 0; i < s.size();) {
-    if (s[i] == '`') {
-      const size_t e = s.find('`', i + 1);
-      if (e != std::string::npos) {
-        o += "<code>" + htmlEscape(s.substr(i + 1, e - i - 1)) + "</code>";
-        i = e + 1;
-        continue;
-      }
-    }
-    if (s.compare(i, 2, "**") == 0) {
-      const size_t e = s.find("**", i + 2);
-      if (e != std::string::npos) {
-        o += "<strong>" + inlineMd(s.substr(i + 2, e - i - 2)) + "</strong>";
-        i = e + 2;
-        continue;
-      }
-    }
-    const bool image = s[i] == '!' && i + 1 < s.size() && s[i + 1] == '[';
-    if (s[i] == '[' || image) {
-      const size_t b = s.find("](", i);
-      const size_t e = b == std::string::npos ? b : s.find(')', b);
-      if (e != std::string::npos) {
-        const std::string href = s.substr(b + 2, e - b - 2);
-        if (!image && safeHref(href))
-          o += "<a href=\"" + htmlEscape(href) + "\">" + inlineMd(s.substr(i + 1, b - i - 1)) + "</a>";
-        else if (!image)
-          o += inlineMd(s.substr(i + 1, b - i - 1));
-        i = e + 1;
-        continue;
-      }
-    }
-    o += htmlEscape(std::string(1, s[i]));
-    ++i;
-  }
-  return o;
+// Moves `node`'s children before it, then frees it: a link becomes its text.
+void unwrap(cmark_node* node) {
+  while (cmark_node* child = cmark_node_first_child(node)) cmark_node_insert_before(node, child);
+  cmark_node_free(node);
 }
 
-std::vector<std::string> cells(const std::string& line) {
-  std::vector<std::string> c;
-  std::string t = line;
-  while (!t.empty() && (t.back() == ' ' || t.back() == '\r')) t.pop_back();
-  if (!t.empty() && t.front() == '|') t.erase(0, 1);
-  if (!t.empty() && t.back() == '|') t.pop_back();
-  std::string cur;
-  for (size_t i = 0; i < t.size(); ++i) {
-    const char ch = t[i];
-    if (ch == '\\' && i + 1 < t.size() && (t[i + 1] == '|' || t[i + 1] == '\\')) {  // an escaped | or \ (markdownCell)
-      cur += t[++i];
-    } else if (ch == '|') {
-      c.push_back(cur);
-      cur.clear();
-    } else {
-      cur += ch;
-    }
+// Replaces `node` by a text node (inline) or a paragraph holding one (block) of its literal.
+void asText(cmark_node* node, bool block) {
+  const char* literal = cmark_node_get_literal(node);
+  cmark_node* text = cmark_node_new(CMARK_NODE_TEXT);
+  cmark_node_set_literal(text, literal ? literal : "");
+  if (block) {
+    cmark_node* para = cmark_node_new(CMARK_NODE_PARAGRAPH);
+    cmark_node_append_child(para, text);
+    text = para;
   }
-  c.push_back(cur);
-  for (auto& x : c) {
-    const size_t a = x.find_first_not_of(' '), b = x.find_last_not_of(' ');
-    x = a == std::string::npos ? "" : x.substr(a, b - a + 1);
-  }
-  return c;
+  cmark_node_replace(node, text);
+  cmark_node_free(node);
 }
 
+// The nodes the policy changes, found first (the tree is not changed while it is walked), then changed.
+void applyPolicy(cmark_node* doc) {
+  std::vector<cmark_node*> links, images, html_inline, html_block;
+  cmark_iter* it = cmark_iter_new(doc);
+  for (cmark_event_type ev; (ev = cmark_iter_next(it)) != CMARK_EVENT_DONE;) {
+    if (ev != CMARK_EVENT_ENTER) continue;
+    cmark_node* n = cmark_iter_get_node(it);
+    switch (cmark_node_get_type(n)) {
+      case CMARK_NODE_LINK:
+        if (!safeHref(cmark_node_get_url(n))) links.push_back(n);
+        break;
+      case CMARK_NODE_IMAGE: images.push_back(n); break;
+      case CMARK_NODE_HTML_INLINE: html_inline.push_back(n); break;
+      case CMARK_NODE_HTML_BLOCK: html_block.push_back(n); break;
+      default: break;
+    }
+  }
+  cmark_iter_free(it);
+  for (cmark_node* n : html_inline) asText(n, false);
+  for (cmark_node* n : html_block) asText(n, true);
+  // Images before links: an image inside an unsafe link goes with its own node, not with the link's.
+  for (cmark_node* n : images) {
+    cmark_node* parent = cmark_node_parent(n);
+    cmark_node_free(n);
+    // A paragraph that held only the image would be an empty <p>.
+    if (parent && cmark_node_get_type(parent) == CMARK_NODE_PARAGRAPH && !cmark_node_first_child(parent))
+      cmark_node_free(parent);
+  }
+  for (cmark_node* n : links) unwrap(n);
+}
 
 }  // namespace
 
 std::string markdownToHtml(const std::string& md) {
-  std::istringstream in(md);
-  std::vector<std::string> lines;
-  for (std::string l; std::getline(in, l);) lines.push_back(l);
-  std::ostringstream o;
-  std::string para;
-  auto flush = [&] {
-    if (!para.empty()) o << "<p>" << inlineMd(para) << "</p>\n";
-    para.clear();
-  };
-  for (size_t i = 0; i < lines.size(); ++i) {
-    const std::string& l = lines[i];
-    if (l.rfind("```", 0) == 0) {
-      flush();
-      o << "<pre>";
-      for (++i; i < lines.size() && lines[i].rfind("```", 0) != 0; ++i) o << htmlEscape(lines[i]) << "\n";
-      o << "</pre>\n";
-    } else if (l.rfind("#", 0) == 0) {
-      flush();
-      size_t n = l.find_first_not_of('#');
-      const int level = static_cast<int>(std::min<size_t>(n, 4));
-      o << "<h" << level << ">" << inlineMd(l.substr(std::min(l.size(), n + 1))) << "</h" << level << ">\n";
-    } else if (l.rfind("|", 0) == 0) {
-      flush();
-      o << "<table>\n";
-      bool head = i + 1 < lines.size() && lines[i + 1].rfind("|-", 0) == 0;
-      for (; i < lines.size() && lines[i].rfind("|", 0) == 0; ++i) {
-        if (lines[i].rfind("|-", 0) == 0) continue;
-        o << "<tr>";
-        for (const auto& c : cells(lines[i])) o << (head ? "<th>" : "<td>") << inlineMd(c) << (head ? "</th>" : "</td>");
-        o << "</tr>\n";
-        head = false;
-      }
-      --i;
-      o << "</table>\n";
-    } else if (l.rfind("- ", 0) == 0) {
-      flush();
-      o << "<ul>\n";
-      for (; i < lines.size() && lines[i].rfind("- ", 0) == 0; ++i) o << "<li>" << inlineMd(lines[i].substr(2)) << "</li>\n";
-      --i;
-      o << "</ul>\n";
-    } else if (l.find_first_not_of(" \t\r") == std::string::npos) {
-      flush();
-    } else if (l.rfind("![", 0) == 0) {
-      flush();  // the PNGs: the page draws its own plots
-    } else {
-      para += (para.empty() ? "" : " ") + l;
-    }
-  }
-  flush();
-  return o.str();
+  static std::once_flag registered;
+  std::call_once(registered, [] { cmark_gfm_core_extensions_ensure_registered(); });
+  // CMARK_OPT_DEFAULT is the library's safe mode: raw HTML and javascript:/vbscript:/file:/data: links are not
+  // rendered; the policy above is stricter still.
+  const int options = CMARK_OPT_DEFAULT;
+  cmark_parser* parser = cmark_parser_new(options);
+  if (cmark_syntax_extension* table = cmark_find_syntax_extension("table"))
+    cmark_parser_attach_syntax_extension(parser, table);
+  cmark_parser_feed(parser, md.data(), md.size());
+  cmark_node* doc = cmark_parser_finish(parser);
+  applyPolicy(doc);
+  char* html = cmark_render_html(doc, options, cmark_parser_get_syntax_extensions(parser));
+  std::string out = html ? html : "";
+  std::free(html);
+  cmark_node_free(doc);
+  cmark_parser_free(parser);
+  return out;
 }
 
 std::string markdownCell(const std::string& text) {
