@@ -13,6 +13,7 @@
 #include "app/cli/verbs.h"
 #include "app/config/scenario.h"
 #include "app/verbs/replay.h"
+#include "app/util/lang.h"
 #include "app/util/run_dir.h"
 #include "sim/world.h"
 
@@ -38,7 +39,20 @@ int flushed(int rc) {
   return rc;
 }
 
+// The messages' language (messageLang): the command line's --lang X or --lang=X, wherever it is (every verb that
+// writes for a person has the option); a value that is not en or fr is left to the verb's own check.
+void setMessageLangFromArgs(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--") break;
+    Lang l;
+    if (a == "--lang" && i + 1 < argc && parseLang(argv[i + 1], l)) setMessageLang(l);
+    else if (a.rfind("--lang=", 0) == 0 && parseLang(a.substr(7), l)) setMessageLang(l);
+  }
+}
+
 int main(int argc, char** argv) {
+  setMessageLangFromArgs(argc, argv);
   CLI::App app{"imubench: a physics-simulated virtual LSM6DS3 testbench for the inertial-sensor course"};
   app.require_subcommand(1);
   const std::vector<Verb> verbs = {addRunVerb(app),    addReplayVerb(app),    addScoreVerb(app),   addSimRealVerb(app),

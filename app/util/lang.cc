@@ -1,5 +1,6 @@
 #include "app/util/lang.h"
 
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -23,6 +24,22 @@ Lang langFromEnvironment() {
   }
   return Lang::en;
 }
+
+namespace {
+// -1: not set yet (the environment decides on first use). Atomic: the sweep's threads read it.
+std::atomic<int> message_lang{-1};
+}  // namespace
+
+Lang messageLang() {
+  int v = message_lang.load(std::memory_order_relaxed);
+  if (v < 0) {
+    v = static_cast<int>(langFromEnvironment());
+    message_lang.store(v, std::memory_order_relaxed);
+  }
+  return static_cast<Lang>(v);
+}
+
+void setMessageLang(Lang lang) { message_lang.store(static_cast<int>(lang), std::memory_order_relaxed); }
 
 std::string number(Lang lang, double value, int decimals) {
   if (!std::isfinite(value)) return "\xE2\x80\x94";  // an em dash
