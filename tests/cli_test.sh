@@ -93,7 +93,7 @@ check "the plots' data files are removed" bash -c "! ls -A '$tmp/vid' | grep -q 
 check "report.html written" test -s "$tmp/vid/report.html"
 check "report.html fetches nothing" bash -c "! grep -Eq '(src|href)=\"(https?:)?//' '$tmp/vid/report.html'"
 check "report.html embeds the video" grep -q '<video id="video" src="video.mp4"' "$tmp/vid/report.html"
-check "report.html has report.md's metrics table" grep -q '<th>estimator</th><th>tilt RMS' "$tmp/vid/report.html"
+check "report.html has report.md's metrics table" bash -c "tr -d '\\n' < '$tmp/vid/report.html' | grep -q '<th>estimator</th><th>tilt RMS'"
 check "metrics.json names every estimator" grep -q '"vqf": {' "$tmp/vid/metrics.json"
 "$bin" run "$src/scenarios/rig_sweep.yaml" --out "$tmp/novid" --duration 1 --no-video >/dev/null 2>&1
 check "--no-video writes no MP4" test ! -e "$tmp/novid/video.mp4"

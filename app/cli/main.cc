@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "app/cli/cli_lang.h"
 #include "app/cli/verbs.h"
 #include "app/config/scenario.h"
 #include "app/verbs/replay.h"
@@ -23,17 +24,21 @@ using namespace imubench;
 // (a child killed by the same Ctrl-C, a pipe read interrupted).
 int failure(int code, const char* what) {
   if (stopRequested()) {
-    std::fprintf(stderr, "imubench: stopped by signal %d; no run directory was written\n", stopSignal());
+    std::fprintf(stderr, msgText("imubench: stopped by signal %d; no run directory was written\n",
+                                 "imubench : arrêté par le signal %d ; aucun dossier de résultats n'a été écrit\n"),
+                 stopSignal());
     return 128 + stopSignal();
   }
-  std::fprintf(stderr, "imubench: %s%s\n", code == 1 ? "error: " : "", what);
+  std::fprintf(stderr, msgText("imubench: %s%s\n", "imubench : %s%s\n"), code == 1 ? msgText("error: ", "erreur : ") : "",
+               what);
   return code;
 }
 
 // Everything printed reached stdout (a full disk or /dev/full is an error, not a silent loss).
 int flushed(int rc) {
   if (std::fflush(stdout) != 0 || std::ferror(stdout)) {
-    std::fprintf(stderr, "imubench: stdout: write error: %s\n", std::strerror(errno));
+    std::fprintf(stderr, msgText("imubench: stdout: write error: %s\n", "imubench : sortie standard : erreur d'écriture : %s\n"),
+                 std::strerror(errno));
     return rc ? rc : 1;
   }
   return rc;
@@ -53,11 +58,15 @@ void setMessageLangFromArgs(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   setMessageLangFromArgs(argc, argv);
-  CLI::App app{"imubench: a physics-simulated virtual LSM6DS3 testbench for the inertial-sensor course"};
+  CLI::App app{msgText("imubench: a physics-simulated virtual LSM6DS3 testbench for the inertial-sensor course",
+                        "imubench : un banc d'essai virtuel du LSM6DS3, simulé par la physique, pour le cours sur les "
+                        "centrales inertielles")};
   app.require_subcommand(1);
+  localiseApp(app);
   const std::vector<Verb> verbs = {addRunVerb(app),    addReplayVerb(app),    addScoreVerb(app),   addSimRealVerb(app),
                                    addBenchVerb(app),  addSweepVerb(app),     addReportAllVerb(app), addGradeVerb(app),
                                    addResolveVerb(app), addSchemaVerb(app), addListVerb(app)};
+  localiseVerbs(app);
   if (argc > 1 && argv[1][0] != '-') {
     bool known = false;
     std::string names;
@@ -66,7 +75,10 @@ int main(int argc, char** argv) {
       names += (names.empty() ? "" : ", ") + v.cmd->get_name();
     }
     if (!known) {
-      std::fprintf(stderr, "imubench: unknown verb '%s' (expected one of: %s; see --help)\n", argv[1], names.c_str());
+      std::fprintf(stderr,
+                   msgText("imubench: unknown verb '%s' (expected one of: %s; see --help)\n",
+                           "imubench : verbe inconnu « %s » (verbes possibles : %s ; voir --help)\n"),
+                   argv[1], names.c_str());
       return 2;
     }
   }
@@ -74,7 +86,7 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);  // --help
-    std::fprintf(stderr, "imubench: %s (see --help)\n", e.what());
+    std::fprintf(stderr, msgText("imubench: %s (see --help)\n", "imubench : %s (voir --help)\n"), parseErrorText(e).c_str());
     return 2;
   }
 
@@ -91,7 +103,7 @@ int main(int argc, char** argv) {
   } catch (const OutputError& e) {
     return failure(2, e.what());
   } catch (const Interrupted&) {
-    return failure(1, "interrupted");
+    return failure(1, msgText("interrupted", "interrompu"));
   } catch (const std::exception& e) {
     return failure(1, e.what());
   }

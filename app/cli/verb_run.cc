@@ -74,7 +74,7 @@ int cmdRun(const std::string& file, const std::string& out, bool force, bool no_
   // The summary in the run's language (outputs.lang, --lang); numbers with the decimal comma under fr.
   const Lang L = s.lang;
   auto num = [L](double v, int d) { return number(L, v, d); };
-  for (const auto& w : r.stats.warnings) std::fprintf(stderr, "imubench: warning: %s\n", w.c_str());
+  for (const auto& w : r.stats.warnings) std::fprintf(stderr, tr(L, "imubench: warning: %s\n", "imubench : attention : %s\n"), w.c_str());
   std::printf(tr(L, "%s: %s s simulated, %lld physics steps in %s s wall (%s steps/s)\n",
                  "%s : %s s simulées, %lld pas de physique en %s s de temps réel (%s pas/s)\n"),
               s.name.c_str(), num(s.duration_s, 3).c_str(), r.stats.steps, num(r.stats.wall_s, 2).c_str(),
@@ -134,20 +134,34 @@ int cmdRun(const std::string& file, const std::string& out, bool force, bool no_
 
 Verb addRunVerb(CLI::App& app) {
   auto a = std::make_shared<RunArgs>();
-  CLI::App* run = app.add_subcommand("run", "Run a scenario and write its run directory");
-  run->add_option("scenario", a->file, "Scenario file (scenarios/*.yaml)")->required();
-  run->add_option("--out", a->out, "Run directory (default runs/<name>-<UTC timestamp>)");
-  run->add_option("--seed", a->seed, "Override the scenario's seed (same as --set seed=N)");
-  run->add_option("--duration", a->duration, "Override duration_s (same as --set duration_s=S)");
-  run->add_option("--set", a->sets, "Override a scenario key: key.path=value (list items by index: motion.1.for_s=3)");
-  run->add_option("--estimators", a->estimators, "Comma-separated estimators to run (default: the scenario's)")
+  CLI::App* run = app.add_subcommand("run", msgText("Run a scenario and write its run directory",
+                                                    "Lancer un scénario et écrire son dossier de simulation"));
+  run->add_option("scenario", a->file, msgText("Scenario file (scenarios/*.yaml)",
+                                               "Fichier de scénario (scenarios/*.yaml)"))->required();
+  run->add_option("--out", a->out, msgText("Run directory (default runs/<name>-<UTC timestamp>)",
+                                           "Dossier de la simulation (par défaut runs/<nom>-<horodatage UTC>)"));
+  run->add_option("--seed", a->seed, msgText("Override the scenario's seed (same as --set seed=N)",
+                                             "Remplace la graine du scénario (comme --set seed=N)"));
+  run->add_option("--duration", a->duration, msgText("Override duration_s (same as --set duration_s=S)",
+                                                     "Remplace duration_s (comme --set duration_s=S)"));
+  run->add_option("--set", a->sets, msgText("Override a scenario key: key.path=value (list items by index: motion.1.for_s=3)",
+                                            "Remplace une clé du scénario : chemin.de.la.clé=valeur (éléments d'une liste par leur rang : motion.1.for_s=3)"));
+  run->add_option("--estimators", a->estimators, msgText("Comma-separated estimators to run (default: the scenario's)",
+                                                         "Estimateurs à faire tourner, séparés par des virgules (par défaut : ceux du scénario)"))
       ->check(estimatorList());
-  run->add_option("--sketch", a->sketch, "Run your own Arduino sketch (.ino or sketch folder) on the emulated Uno (same as "
-                                         "--set firmware.sketch=PATH; implies firmware.mode: pil)");
-  run->add_flag("--force", a->force, "Replace an existing non-empty run directory");
-  run->add_flag("--no-video", a->no_video, "Skip the video (no GL context is made)");
-  run->add_option("--lang", a->lang, "en or fr: the report, HUD, plots and summary (same as --set outputs.lang=...; default "
-                                     "the scenario's, else LC_ALL/LC_MESSAGES/LANG)");
+  run->add_option("--sketch", a->sketch, msgText("Run your own Arduino sketch (.ino or sketch folder) on the emulated Uno (same as "
+                                                 "--set firmware.sketch=PATH; implies firmware.mode: pil)",
+                                                 "Faire tourner votre propre programme Arduino (.ino ou dossier du programme) sur "
+                                                 "l'Uno émulé (comme --set firmware.sketch=CHEMIN ; implique firmware.mode: pil)"));
+  run->add_flag("--force", a->force, msgText("Replace an existing non-empty run directory",
+                                             "Remplace un dossier de simulation existant et non vide"));
+  run->add_flag("--no-video", a->no_video, msgText("Skip the video (no GL context is made)",
+                                                   "Sans la vidéo (aucun contexte GL n'est créé)"));
+  run->add_option("--lang", a->lang, msgText("en or fr: the report, HUD, plots, summary and messages (same as --set outputs.lang=...; "
+                                             "default the scenario's, else LC_ALL/LC_MESSAGES/LANG)",
+                                             "en ou fr : le rapport, l'incrustation vidéo, les courbes, le résumé et les messages "
+                                             "(comme --set outputs.lang=... ; par défaut celle du scénario, sinon "
+                                             "LC_ALL/LC_MESSAGES/LANG)"));
   return {run, [a] {
             if (!a->lang.empty()) a->sets.push_back("outputs.lang=" + a->lang);
             if (!a->sketch.empty()) a->sets.push_back(sketchSet(a->sketch));
