@@ -29,6 +29,8 @@ gtest_discover_tests(imubench_tests DISCOVERY_TIMEOUT 120 PROPERTIES ENVIRONMENT
 
 # The CLI as a user meets it: exit codes, messages, the run directory.
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:imubench> ${PROJECT_SOURCE_DIR})
+# The command line in French: every verb's --help and CLI11's parse errors under --lang fr or a French locale.
+add_test(NAME cli_french COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_french_test.sh $<TARGET_FILE:imubench>)
 add_subdirectory(firmware)
 
 # The bad-input catalogue (each case: exit 2, one message naming file/line/key, no directory left).

@@ -14,7 +14,7 @@ namespace {
 // CLI11's words in --help, as French labels (Formatter::get_label looks every one of them up).
 const std::pair<const char*, const char*> kLabels[] = {
     {"Usage", "Utilisation "},   {"OPTIONS", "OPTIONS"}, {"SUBCOMMAND", "VERBE"},    {"SUBCOMMANDS", "VERBES"},
-    {"Positionals", "Arguments"}, {"REQUIRED", "OBLIGATOIRE"}, {"Env", "Variable"}, {"Needs", "Nécessite"},
+    {"Positionals", "Arguments "}, {"REQUIRED", "OBLIGATOIRE"}, {"Env", "Variable"}, {"Needs", "Nécessite"},
     {"Excludes", "Exclut"},     {"TEXT", "TEXTE"},      {"INT", "ENTIER"},          {"UINT", "ENTIER"},
     {"FLOAT", "RÉEL"},          {"NUMBER", "NOMBRE"},   {"LIST", "LISTE"},
 };
@@ -51,8 +51,9 @@ std::string bound(const std::string& text) {
 }  // namespace
 
 void localiseApp(CLI::App& app) {
+  // French puts a space before the colon CLI11 adds after a group name.
+  app.option_defaults()->group(msgText("Options", "Options "));
   app.set_help_flag("-h,--help", msgText("Print this help message and exit", "Afficher cette aide et quitter"));
-  app.option_defaults()->group(msgText("Options", "Options"));
   if (messageLang() != Lang::fr) return;
   auto f = std::make_shared<FrenchFormatter>();
   for (const auto& [en, fr] : kLabels) f->label(en, fr);
@@ -61,7 +62,11 @@ void localiseApp(CLI::App& app) {
 
 void localiseVerbs(CLI::App& app) {
   for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; }))
-    sub->group(msgText("Subcommands", "Verbes"));
+  {
+    sub->group(msgText("Subcommands", "Verbes "));
+    // A verb's help flag is made from the app's before the verb takes the app's option defaults.
+    if (CLI::Option* help = sub->get_help_ptr()) help->group(msgText("Options", "Options "));
+  }
 }
 
 void addMessageLangOption(CLI::App* verb) {
@@ -93,6 +98,8 @@ std::string parseErrorText(const CLI::ParseError& e) {
       {std::regex(R"(^Expected exactly (\d+) arguments to (.+), got (\d+)$)"), "$2 : exactement $1 valeurs attendues, $3 reçues"},
       {std::regex(R"(^(.+) requires (.+)$)"), "$1 nécessite $2"},
       {std::regex(R"(^(.+) excludes (.+)$)"), "$1 exclut $2"},
+      // Our own validators' messages are already French (msgText): only the colon after the option name.
+      {std::regex(R"(^(--?[A-Za-z][-A-Za-z]*): (.*)$)"), "$1 : $2"},
   };
   // CLI::Range prints its bounds with std::to_string ("0.100000"): as a French reader writes them ("0,1").
   static const std::regex range(R"(^(.+): Value (.*) not in range (\S+) to (\S+)$)");
