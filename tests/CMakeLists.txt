@@ -36,9 +36,12 @@ add_test(NAME bad_inputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bad_input_test
 # Output directories under stress: a full disk (tmpfs, as root), a writer in another PID namespace, --force on look-alike
 # folders, names too long, two default names at once.
 add_test(NAME output_safety COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/output_safety_test.sh $<TARGET_FILE:imubench> ${PROJECT_SOURCE_DIR})
-# README "Layout": app/'s includes point one way (cli -> outputs -> pipeline -> config -> sim/sensors/estimators).
+# docs/layout.md: app/'s includes point one way (cli -> verbs -> outputs -> pipeline -> config -> sim/sensors/estimators).
 add_test(NAME layout COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layout_check.sh ${PROJECT_SOURCE_DIR})
+# docs/scenario-reference.md's key table is what `imubench schema` prints.
 add_test(NAME readme_schema COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/readme_schema_check.sh $<TARGET_FILE:imubench> ${PROJECT_SOURCE_DIR})
+# Every relative link (and #anchor) of README.md and docs/*.md resolves.
+add_test(NAME docs_links COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs_links_check.sh ${PROJECT_SOURCE_DIR})
 add_subdirectory(fuzz)
 # report.html in headless Chromium (skipped, exit 77, when none is installed); the screenshot stays in report_html/.
 add_test(NAME report_html COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report_html_test.sh $<TARGET_FILE:imubench> ${PROJECT_SOURCE_DIR}

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# README "Layout": app/'s includes point one way, cli -> verbs -> outputs -> pipeline -> config -> {sim, sensors,
+# docs/layout.md: app/'s includes point one way, cli -> verbs -> outputs -> pipeline -> config -> {sim, sensors,
 # estimators, avr} (the verbs' engines drive; the writers never include an engine),
 # every room and sim/ may use app/util/, and estimators/ (the firmware) includes nothing outside itself.
 # Prints every include against an arrow; exit 1 if there is one.

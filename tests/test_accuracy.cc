@@ -201,5 +201,5 @@ TEST(Accuracy, TemperatureRampDriftsTheGyroByItsDrawnCoefficient) {
 
 // No test ranks two filters on one simulated draw: which of two close filters wins there changes with the seed (the
 // retired adaptive filter was ahead of madgwick on loop_jitter for 2 to 4 of seeds 1-6), and a filter that won 13 of 15
-// scenarios was worse than madgwick on real recordings (README "Real recordings"). Rankings are measured on real data
+// scenarios was worse than madgwick on real recordings (docs/real-data.md). Rankings are measured on real data
 // (`imubench score`) and across the catalogue (`imubench report-all`), not asserted here.

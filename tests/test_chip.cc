@@ -156,8 +156,8 @@ TEST(Chip, GyroLowPassAttenuatesA300HzVibrationAsConfigured) {
 }
 
 TEST(Chip, WhiteNoiseAllanDeviationIsTheNoiseDensity) {
-  // A static hour at the rig sketch's settings. The settled convention (README "Noise density and typ., from ST's
-  // documents"; ST DT0064 Rev 1 p. 5: ARW = noise density): white noise of density N has the Allan deviation N / sqrt(tau),
+  // A static hour at the rig sketch's settings. The settled convention (docs/chip-model.md "Noise density", from ST's
+  // documents; ST DT0064 Rev 1 p. 5: ARW = noise density): white noise of density N has the Allan deviation N / sqrt(tau),
   // 7 mdps and 90 ug at tau = 1 s, not the one-sided N / sqrt(2 tau) (4.95 mdps, 63.6 ug: 29 % lower). With M clusters
   // of tau the estimate's relative spread is at most 1 / sqrt(2 M): tau = 0.1 s (M = 36000) 0.4 %, 1 s (3600) 1.2 %,
   // 10 s (360) 3.7 %; the quantisation (70 mdps / sqrt(12) per sample at 416 Hz) adds about 1 % to the gyro's. The

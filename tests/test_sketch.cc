@@ -1,4 +1,4 @@
-// Your own sketch (README "Your own sketch"): built as the Arduino IDE builds it (prototypes, #line, libraries, the
+// Your own sketch (docs/your-sketch.en.md): built as the Arduino IDE builds it (prototypes, #line, libraries, the
 // Uno's memory), run on the emulated Uno against the virtual chip, its printed values scored against physics.
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -406,8 +406,8 @@ INSTANTIATE_TEST_SUITE_P(
                     9.0, 1.0, "Madgwick at 100 Hz has converged"},
         StudentCase{"potentiometres_vs_acc", "verification_table.yaml", {"duration_s=20"},
                     "{roll: ROULIS réel, pitch: TANGAGE réel, convention: course}", 1.0, 4.0,
-                    "the rig's pots through a two-point line: the Grove sensor's offset and non-linearity (README, "
-                    "-90/0/+90 deg = 875/520/157 counts) leave under 2.5 deg, the 10-bit ADC 0.3"}),
+                    "the rig's pots through a two-point line: the Grove sensor's offset and non-linearity "
+                    "(docs/chip-model.md, -90/0/+90 deg = 875/520/157 counts) leave under 2.5 deg, the 10-bit ADC 0.3"}),
     [](const ::testing::TestParamInfo<StudentCase>& i) { return std::string(i.param.sketch); });
 
 // §10.3's mistake: a fixed dt of 10 ms paced by delay(10) while the pass itself costs more: the sum integrates each
