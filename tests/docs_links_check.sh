@@ -17,14 +17,18 @@ anchors() {
 
 # Every link target of a Markdown file: LINE<TAB>TARGET, code blocks and code spans left out.
 links() {
-  awk '/^```/ { fence = !fence; next } !fence { print NR "\t" $0 }' "$1" |
-    sed -e 's/``[^`]*``//g' -e 's/`[^`]*`//g' |
-    while IFS=$'\t' read -r line text; do
-      grep -oE '\]\([^) ]+( "[^"]*")?\)' <<<"$text" | sed -E 's/^\]\(([^) ]+).*/\1/' |
-        while IFS= read -r target; do printf '%s\t%s\n' "$line" "$target"; done
-    done
+  awk '/^```/ { fence = !fence; next }
+       !fence {
+         s = $0; gsub(/``[^`]*``/, "", s); gsub(/`[^`]*`/, "", s)
+         while (match(s, /\]\([^) ]+( "[^"]*")?\)/)) {
+           target = substr(s, RSTART + 2, RLENGTH - 3); sub(/ .*/, "", target)
+           print NR "\t" target
+           s = substr(s, RSTART + RLENGTH)
+         }
+       }' "$1"
 }
 
+declare -A anchors_of  # page -> its anchors, one a line, computed once
 files=(README.md)
 while IFS= read -r f; do files+=("$f"); done < <(find docs -name '*.md' | sort)
 bad=0 count=0
@@ -48,14 +52,16 @@ for f in "${files[@]}"; do
         continue
       fi
     fi
-    if [ -n "$fragment" ]; then
-      if [[ "$page" != *.md ]] || [ -d "$page" ]; then
-        echo "$f:$line: $target (a #fragment on something that is not a Markdown page)"
-        bad=1
-      elif ! anchors "$page" | grep -qxF -- "$fragment"; then
-        echo "$f:$line: $target (no heading of $page has the anchor #$fragment)"
-        bad=1
-      fi
+    [ -n "$fragment" ] || continue
+    if [[ "$page" != *.md ]] || [ -d "$page" ]; then
+      echo "$f:$line: $target (a #fragment on something that is not a Markdown page)"
+      bad=1
+      continue
+    fi
+    [ -n "${anchors_of[$page]+set}" ] || anchors_of[$page]="$(anchors "$page")"
+    if ! grep -qxF -- "$fragment" <<<"${anchors_of[$page]}"; then
+      echo "$f:$line: $target (no heading of $page has the anchor #$fragment)"
+      bad=1
     fi
   done < <(links "$f")
 done
