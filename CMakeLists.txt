@@ -140,6 +140,7 @@ add_library(imubench_app STATIC
   app/verbs/grade.cc
   app/verbs/simreal.cc
   app/verbs/simreal_scoring.cc
+  app/verbs/campaign.cc
   app/outputs/sinks.cc
   app/outputs/video.cc
   app/outputs/sketch_score.cc
@@ -154,7 +155,7 @@ set_source_files_properties(app/pipeline/pil_run.cc app/pipeline/sketch_build.cc
 add_executable(imubench app/cli/main.cc
   app/cli/verb_run.cc app/cli/verb_replay.cc app/cli/verb_score.cc app/cli/verb_simreal.cc app/cli/verb_bench.cc
   app/cli/verb_sweep.cc app/cli/verb_report_all.cc app/cli/verb_grade.cc app/cli/verb_resolve.cc app/cli/verb_schema.cc
-  app/cli/verb_list.cc
+  app/cli/verb_list.cc app/cli/verb_campaign.cc
   app/cli/bench.cc app/cli/pil_bench.cc app/cli/cli_lang.cc)
 find_package(benchmark REQUIRED)
 target_link_libraries(imubench PRIVATE imubench_app CLI11::CLI11 nlohmann_json::nlohmann_json benchmark::benchmark)

@@ -64,7 +64,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   localiseApp(app);
   const std::vector<Verb> verbs = {addRunVerb(app),    addReplayVerb(app),    addScoreVerb(app),   addSimRealVerb(app),
-                                   addBenchVerb(app),  addSweepVerb(app),     addReportAllVerb(app), addGradeVerb(app),
+                                   addBenchVerb(app),  addSweepVerb(app),     addReportAllVerb(app), addGradeVerb(app), addCampaignVerb(app),
                                    addResolveVerb(app), addSchemaVerb(app), addListVerb(app)};
   localiseVerbs(app);
   if (argc > 1 && argv[1][0] != '-') {

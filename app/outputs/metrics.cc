@@ -104,4 +104,25 @@ void markUnscored(std::vector<EstimatorMetrics>& m, const std::string& why) {
   }
 }
 
+const std::vector<std::string>& metricNames() {
+  static const std::vector<std::string> names = {"tilt_rms_deg",   "tilt_max_deg",  "heading_rms_deg",
+                                                 "total_rms_deg",  "final_tilt_deg", "roll_rms_deg",
+                                                 "pitch_rms_deg",  "yaw_rms_deg"};
+  return names;
+}
+
+bool isMetricName(const std::string& name) {
+  const auto& n = metricNames();
+  return std::find(n.begin(), n.end(), name) != n.end();
+}
+
+double metricByName(const EstimatorMetrics& m, const std::string& name) {
+  const double* v[] = {&m.tilt_rms_deg,  &m.tilt_max_deg, &m.heading_rms_deg, &m.total_rms_deg,
+                       &m.final_tilt_deg, &m.roll_rms_deg, &m.pitch_rms_deg,   &m.yaw_rms_deg};
+  const auto& n = metricNames();
+  for (size_t i = 0; i < n.size(); ++i)
+    if (n[i] == name) return *v[i];
+  return NAN;
+}
+
 }  // namespace imubench

@@ -62,4 +62,10 @@ class MetricsAccumulator {
   std::vector<bool> has_heading_;
 };
 
+// The metrics a batch (sweep, campaign) can rank by, in this order, and one of them by name (NaN for an unknown name:
+// check isMetricName first).
+const std::vector<std::string>& metricNames();
+bool isMetricName(const std::string& name);
+double metricByName(const EstimatorMetrics& m, const std::string& name);
+
 }  // namespace imubench
