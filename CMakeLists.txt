@@ -136,6 +136,9 @@ add_library(imubench_app STATIC
   app/outputs/markdown_html.cc
   app/verbs/batch.cc
   app/verbs/grade.cc
+  app/verbs/worksheet.cc
+  app/verbs/worksheet_files.cc
+  app/verbs/worksheet_grade.cc
   app/verbs/simreal.cc
   app/verbs/simreal_scoring.cc
   app/outputs/sinks.cc
@@ -151,7 +154,7 @@ set_source_files_properties(app/pipeline/pil_run.cc app/pipeline/sketch_build.cc
 
 add_executable(imubench app/cli/main.cc
   app/cli/verb_run.cc app/cli/verb_replay.cc app/cli/verb_score.cc app/cli/verb_simreal.cc app/cli/verb_bench.cc
-  app/cli/verb_sweep.cc app/cli/verb_report_all.cc app/cli/verb_grade.cc app/cli/verb_resolve.cc app/cli/verb_schema.cc
+  app/cli/verb_sweep.cc app/cli/verb_report_all.cc app/cli/verb_grade.cc app/cli/verb_worksheet.cc app/cli/verb_resolve.cc app/cli/verb_schema.cc
   app/cli/verb_list.cc
   app/cli/bench.cc app/cli/pil_bench.cc)
 find_package(benchmark REQUIRED)

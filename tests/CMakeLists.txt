@@ -20,7 +20,8 @@ add_executable(imubench_tests
   test_course.cc
   test_serial_table.cc
   test_sketch.cc
-  test_outputs.cc)
+  test_outputs.cc
+  test_worksheet.cc)
 target_link_libraries(imubench_tests PRIVATE imubench_app imubench_avr GTest::gtest_main)
 # The sketches test_pil.cc runs on the emulated Uno.
 target_compile_definitions(imubench_tests PRIVATE IMUBENCH_FIRMWARE_DIR="${CMAKE_BINARY_DIR}/firmware")
@@ -38,6 +39,9 @@ add_test(NAME bad_inputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bad_input_test
 add_test(NAME output_safety COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/output_safety_test.sh $<TARGET_FILE:imubench> ${PROJECT_SOURCE_DIR})
 # README "Layout": app/'s includes point one way (cli -> outputs -> pipeline -> config -> sim/sensors/estimators).
 add_test(NAME layout COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layout_check.sh ${PROJECT_SOURCE_DIR})
+# imubench worksheet and grade --worksheets end to end: no answer in a student's files, the key's values are the run's,
+# one wrong cell flagged, neighbours' devices differ, bad input refused with file and line.
+add_test(NAME worksheet COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/worksheet_test.sh $<TARGET_FILE:imubench> ${PROJECT_SOURCE_DIR})
 add_test(NAME readme_schema COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/readme_schema_check.sh $<TARGET_FILE:imubench> ${PROJECT_SOURCE_DIR})
 add_subdirectory(fuzz)
 # report.html in headless Chromium (skipped, exit 77, when none is installed); the screenshot stays in report_html/.

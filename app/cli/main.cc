@@ -1,5 +1,5 @@
 // imubench: the command-line interface. Verbs (one file each, app/cli/verb_*.cc): run, replay, score, simreal, bench,
-// sweep, report-all, grade, resolve, schema, list.
+// sweep, report-all, grade, worksheet, resolve, schema, list.
 // Exit codes: 0 done, 2 bad input (scenario, --set, output directory, usage), 1 a failure inside the run, 128 + signal
 // when stopped by SIGINT/SIGTERM.
 #include <CLI/CLI.hpp>
@@ -43,6 +43,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   const std::vector<Verb> verbs = {addRunVerb(app),    addReplayVerb(app),    addScoreVerb(app),   addSimRealVerb(app),
                                    addBenchVerb(app),  addSweepVerb(app),     addReportAllVerb(app), addGradeVerb(app),
+                                   addWorksheetVerb(app),
                                    addResolveVerb(app), addSchemaVerb(app), addListVerb(app)};
   if (argc > 1 && argv[1][0] != '-') {
     bool known = false;

@@ -13,7 +13,7 @@ Verb addGradeVerb(CLI::App& app) {
                                                 "grade.csv, grade.md, grade.xlsx, index.html");
   grade->add_option("dir", g->dir, "The class: one folder per student (DIR/alice/alice.ino, DIR/bob/bob.ino, ...)")
       ->required();
-  grade->add_option("--scenario", g->scenario, "Scenario file every sketch runs on")->required();
+  grade->add_option("--scenario", g->scenario, "Scenario file every sketch runs on (required without --worksheets)");
   grade->add_option("--set", g->sets, "Override a scenario key: key.path=value (e.g. 'outputs.serial={angles: {roll: "
                                       "roulis, pitch: tangage}}')");
   grade->add_option("--jobs", g->jobs, "Parallel runs (default: all cores)");
@@ -22,6 +22,9 @@ Verb addGradeVerb(CLI::App& app) {
   grade->add_option("--out", g->out, "Output directory (grade.csv, grade.md, grade.xlsx, index.html, runs/NAME/)")
       ->required();
   grade->add_flag("--force", g->force, "Replace an existing non-empty output directory that imubench wrote");
+  grade->add_flag("--worksheets", g->worksheets, "DIR holds the students' filled worksheets (DIR/NAME/worksheet.csv): "
+                                                 "grade them against --key instead of building sketches");
+  grade->add_option("--key", g->key, "With --worksheets: the answer keys imubench worksheet wrote (OUT/key)");
   return {grade, [g] { return runGrade(*g); }};
 }
 

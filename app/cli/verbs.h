@@ -24,6 +24,7 @@ Verb addBenchVerb(CLI::App& app);
 Verb addSweepVerb(CLI::App& app);
 Verb addReportAllVerb(CLI::App& app);
 Verb addGradeVerb(CLI::App& app);
+Verb addWorksheetVerb(CLI::App& app);
 Verb addResolveVerb(CLI::App& app);
 Verb addSchemaVerb(CLI::App& app);
 Verb addListVerb(CLI::App& app);

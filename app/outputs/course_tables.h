@@ -39,6 +39,9 @@ struct CourseTableData {
   std::vector<std::string> header;  // in the run's language, units in brackets
   std::vector<std::vector<TableCell>> rows;
   std::string note;                 // one paragraph, in the run's language (Markdown allowed: `code`)
+  // Language-free names of the rows and columns (empty where a table has none): a worksheet's cell is
+  // "id.row_id.col_id", e.g. verification.pitch_p45.Ax (app/verbs/worksheet.h).
+  std::vector<std::string> row_ids, col_ids;
 };
 
 // One row of the course's verification table (§8.5.1), in its order: the rotation's axis ('X' roll, 'Y' pitch, '0'

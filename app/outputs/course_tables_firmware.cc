@@ -56,6 +56,7 @@ void CourseTables::calibrationTable(const SimStats& st, std::vector<CourseTableD
     t.title = tr(l, "Calibration (étalonnage, §6.4)", "Étalonnage (§6.4)");
     t.header = {tr(l, "axis", "axe"), tr(l, "offset [LSB]", "offset [LSB]"), tr(l, "offset", "offset"),
                 tr(l, "unit", "unité"), tr(l, "status", "état")};
+    t.col_ids = {"axis", "offset_lsb", "offset", "unit", "status"};
     const char* names[6] = {"Gx", "Gy", "Gz", "Ax", "Ay", "Az"};
     const bool done = st.calibration_end_s >= 0;
     for (int k = 0; k < 6; ++k) {
@@ -81,6 +82,7 @@ void CourseTables::calibrationTable(const SimStats& st, std::vector<CourseTableD
                                             : tr(l, "mean at rest", "moyenne au repos")));
       }
       t.rows.push_back(row);
+      t.row_ids.push_back(names[k]);
     }
     t.note = std::to_string(s_.calibration_samples) +
              tr(l, " samples averaged at rest at the start (the course's etalonnage(), which takes 1000; "

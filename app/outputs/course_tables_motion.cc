@@ -153,6 +153,15 @@ void CourseTables::verificationTable(const SimStats&, std::vector<CourseTableDat
               tr(l, "ROULIS error [°]", "erreur ROULIS [°]"),
               tr(l, "TANGAGE expected [°]", "TANGAGE attendu [°]"), tr(l, "TANGAGE acc [°]", "TANGAGE acc [°]"),
               tr(l, "TANGAGE error [°]", "erreur TANGAGE [°]")};
+  t.col_ids = {"position", "Ax_expected", "Ax", "Ay_expected", "Ay", "Az_expected", "Az", "roll_expected", "roll",
+               "roll_error", "pitch_expected", "pitch", "pitch_error"};
+  // A row's language-free name: the course's rotation (pitch_p45, roll_m60, flat), another hold's rounded true angles.
+  auto signedName = [](long v) { return (v < 0 ? "m" : "p") + std::to_string(v < 0 ? -v : v); };
+  auto uniqueId = [&t](std::string id) {
+    std::string u = id;
+    for (int n = 2; std::find(t.row_ids.begin(), t.row_ids.end(), u) != t.row_ids.end(); ++n) u = id + "_" + std::to_string(n);
+    t.row_ids.push_back(u);
+  };
   ErrorSums sums;
   std::vector<bool> used(hs.size(), false);
   int visited = 0;
@@ -173,12 +182,14 @@ void CourseTables::verificationTable(const SimStats&, std::vector<CourseTableDat
       label = std::string(tr(l, "about ", "rotation autour de ")) + cr.axis + (cr.angle_deg > 0 ? " +" : " ") +
               std::to_string(cr.angle_deg) + "°";
     t.rows.push_back(verificationRow(label, roll, pitch, found, sums));
+    uniqueId(cr.axis == '0' ? std::string("flat") : std::string(cr.axis == 'X' ? "roll_" : "pitch_") + signedName(cr.angle_deg));
   }
   // The course's rows only when the run visited some of them besides the initial position (a table turn or a
   // wedge visits one or none); every other hold after, in time order.
   if (visited < 2) {
     for (size_t i = 0; i < used.size(); ++i) used[i] = false;
     t.rows.clear();
+    t.row_ids.clear();
     sums = ErrorSums();
   }
   for (size_t i = 0; i < hs.size(); ++i)
@@ -186,6 +197,11 @@ void CourseTables::verificationTable(const SimStats&, std::vector<CourseTableDat
       const std::string label = std::string(tr(l, "roll ", "roulis ")) + f1(l, hs[i].true_roll) + "°, " +
                                 tr(l, "pitch ", "tangage ") + f1(l, hs[i].true_pitch) + "°";
       t.rows.push_back(verificationRow(label, hs[i].true_roll, hs[i].true_pitch, &hs[i], sums));
+      auto angle = [](double d) {
+        const long v = std::lround(d);
+        return (v < 0 ? "m" : "") + std::to_string(v < 0 ? -v : v);
+      };
+      uniqueId("hold_r" + angle(hs[i].true_roll) + "_p" + angle(hs[i].true_pitch));  // hold_r0_p60, hold_rm30_p0
     }
   std::vector<TableCell> rms = {TableCell::txt(tr(l, "RMS (defined cells)", "RMS (cases définies)"))};
   for (int k = 0; k < 8; ++k) rms.push_back(TableCell::none(" "));
@@ -193,7 +209,10 @@ void CourseTables::verificationTable(const SimStats&, std::vector<CourseTableDat
   rms.push_back(TableCell::none(" "));
   rms.push_back(TableCell::none(" "));
   rms.push_back(TableCell::num(sums.n2[1] ? std::sqrt(sums.sum2[1] / sums.n2[1]) : NAN, 2));
-  if (!hs.empty()) t.rows.push_back(rms);
+  if (!hs.empty()) {
+    t.rows.push_back(rms);
+    t.row_ids.push_back("rms");
+  }
   t.note = verificationNote(hs, skipped);
   out.push_back(t);
 }
@@ -290,6 +309,11 @@ void CourseTables::segmentsTable(const SimStats&, std::vector<CourseTableData>& 
       t.header.push_back(tr(l, "true change [°]", "variation vraie [°]"));
     }
     t.header.push_back(tr(l, "means over", "moyennes sur"));
+    t.col_ids = {"index", "motion", "from", "to", "Gx_mean", "Gy_mean", "Gz_mean", "true_rate_z", "axis", "turned_gyro",
+                 "turned_true", "roll", "pitch"};
+    for (size_t k = 0; k < sketch_.size(); ++k)
+      for (const char* c : {"_end", "_change", "_true_change"}) t.col_ids.push_back("sketch" + std::to_string(k) + c);
+    t.col_ids.push_back("over");
     const std::string before = sketch_.empty() ? tr(l, "before calibration", "avant l'étalonnage") : "";
     const std::string moving = tr(l, "moving", "en mouvement");
     for (size_t i = 0; i < segments_.size(); ++i) {
@@ -356,6 +380,7 @@ void CourseTables::segmentsTable(const SimStats&, std::vector<CourseTableData>& 
       }
       row.push_back(over.empty() ? TableCell::none() : TableCell::txt(over));
       t.rows.push_back(row);
+      t.row_ids.push_back("seg" + std::to_string(i) + "_" + motionKindName(g.kind));  // seg1_rate
     }
     t.note = std::string(tr(l, "Means over each segment's steady part (without the motion's blend edges, ",
                             "Moyennes sur la partie établie de chaque segment (sans les raccords du mouvement, ")) +

@@ -168,6 +168,10 @@ Overlay VideoRecorder::overlay(const TruthSample& t) const {
   const Lang L = s_.lang;
   Overlay o;
   o.title = "t = " + number(L, t.t, 2) + " s";
+  if (answer_free_) {
+    o.legend = tr(L, "X red  Y green  Z blue", "X rouge  Y vert  Z bleu");
+    return o;
+  }
   o.header.label = tr(L, "deg", "degrés");
   o.header.cells[0] = tr(L, "roll", "ROULIS");
   o.header.cells[1] = tr(L, "pitch", "TANGAGE");

@@ -64,6 +64,9 @@ class VideoRecorder {
   double fps() const;  // frames rendered (and encoded) per second of wall time
   // The side panel of the frame at truth t (tests read it).
   Overlay overlay(const TruthSample& t) const;
+  // A student's worksheet video (imubench worksheet): the panel keeps only the time and the axes' colours, no angle,
+  // no warning, no LCD, nothing that holds an answer.
+  void answerFree(bool on) { answer_free_ = on; }
 
  private:
   void open(World& w);
@@ -72,6 +75,7 @@ class VideoRecorder {
 
   const Scenario& s_;
   std::string path_;
+  bool answer_free_ = false;
   std::unique_ptr<Renderer> renderer_;
   std::unique_ptr<VideoEncoder> encoder_;
   size_t ghost_, at_index_, ge_index_;

@@ -431,6 +431,9 @@ std::mutex build_mutex;
 }  // namespace
 
 int runGrade(const GradeOptions& o) {
+  if (o.worksheets) return runWorksheetGrade(o);
+  if (!o.key.empty()) throw ScenarioError("grade: --key is for --worksheets (the students' filled worksheets)");
+  if (o.scenario.empty()) throw ScenarioError("grade: --scenario FILE is required (or --worksheets --key DIR/key)");
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<std::string> notes;
   const std::vector<GradeStudent> students = listClass(o.dir, notes);

@@ -25,6 +25,10 @@ struct GradeOptions {
   std::string lang;               // --lang: every run's outputs.lang and the tables' language (empty: the scenario's)
   std::string out;                // the output folder
   bool force = false;             // replace an existing non-empty OUT that imubench wrote
+  // --worksheets: DIR holds the students' filled worksheet.csv (DIR/NAME/worksheet.csv), graded against the answer
+  // keys imubench worksheet wrote in `key` (KEY/NAME/key.csv) instead of building sketches (worksheet_grade.cc).
+  bool worksheets = false;
+  std::string key;
 };
 
 // One student folder of the class, as found.
@@ -48,5 +52,9 @@ std::string firstBuildError(const std::string& message, const std::string& strip
 // The whole verb: exit code 0 when the class was graded (even if sketches failed to build). Throws ScenarioError
 // (bad DIR, bad scenario or --set) or OutputError (OUT refused) before any work.
 int runGrade(const GradeOptions& o);
+// The --worksheets mode: OUT/grade.csv (student, cell, value, expected, tolerance, unit, ok, reason), grade.md,
+// grade.xlsx, index.html. Throws ScenarioError naming the file (and line) for a missing key, a hand-in folder no key
+// has, a malformed key.csv or worksheet.csv, before anything is written.
+int runWorksheetGrade(const GradeOptions& o);
 
 }  // namespace imubench

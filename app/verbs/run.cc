@@ -139,6 +139,7 @@ void writeRunReports(const RunDir& dir, const Scenario& s, RunSinks& sinks, RunR
   if (sketch) sinks.table.addSketch(res.sketch);  // the student's printed angles in the course's tables
   extras.tables = sinks.table.tables(res.stats, res.metrics);
   writeTablesXlsx(dir.file("tables.xlsx"), extras.tables);
+  res.tables = extras.tables;
   if (!s.report) return;
   const std::string md = reportMarkdown(s, res.stats, res.metrics, extras) + pilReport(res.stats) +
                          (sketch ? sketchReport(s, res.stats, sc) : "");
@@ -164,6 +165,7 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& o) {
   RunDir dir(o.out.empty() ? defaultOutPath(s.name) : o.out, o.force, o.out.empty());
   writeFile(dir.file("scenario.yaml"), toYaml(s));
   RunSinks sinks(s, dir);
+  sinks.video.answerFree(o.answer_free_video);
   // Without ffmpeg the run is made without its video (a warning), not thrown away at its first frame.
   const bool ffmpeg = !(s.video.enabled && o.video) || inPath("ffmpeg");
   RunResult res;

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "app/outputs/course_tables.h"
 #include "app/outputs/metrics.h"
 #include "app/outputs/sinks.h"  // the CSV columns
 #include "app/outputs/sketch_score.h"
@@ -16,6 +17,7 @@ struct RunOptions {
   std::string out;     // run directory; empty: runs/<name>-<UTC timestamp> under the current directory
   bool force = false;  // replace an existing non-empty directory
   bool video = true;   // false (--no-video): no video.mp4 and no GL context, whatever the scenario says
+  bool answer_free_video = false;  // a student's worksheet video: the panel without angles, warnings or LCD
 };
 
 struct RunResult {
@@ -29,6 +31,7 @@ struct RunResult {
   double render_fps = 0;  // frames rendered (and encoded) per second of wall time
   double stepping_wall_s = 0;  // from the first physics step until every CSV was written and closed (the bench)
   SketchScore sketch;          // firmware.sketch: its printed angles against the truth
+  std::vector<CourseTableData> tables;  // the course's tables of the run (tables.xlsx, report.md)
 };
 
 // Runs the scenario and writes every output of the contract (README "Output of imubench run") into a run directory
