@@ -92,7 +92,7 @@ CellGrade gradeCell(const KeyCell& k, const HandedCell* h, bool handed_in, Lang 
   g.ok = std::fabs(err) <= k.tolerance + 1e-9 * std::max(1.0, std::fabs(k.value));
   if (!g.ok) {
     char b2[160];
-    std::snprintf(b2, sizeof(b2), tr(l, "off by %s %s (more than the tolerance)", "écart de %s %s (plus que la tolérance)"),
+    std::snprintf(b2, sizeof(b2), tr(l, "off by %s %s, beyond the tolerance", "écart de %s %s, au-delà de la tolérance"),
                   number(l, err, 4).c_str(), k.unit.c_str());
     g.reason = b2;
   }
@@ -129,8 +129,8 @@ std::string gradeMd(const GradeOptions& o, const std::vector<StudentGrade>& stud
   std::ostringstream md;
   md << "# " << tr(l, "imubench grade: worksheets", "imubench grade : fiches de TP") << "\n\n"
      << tr(l, "Hand-ins", "Rendus") << " `" << o.dir << "`, " << tr(l, "keys", "corrigés") << " `" << o.key << "`. "
-     << tr(l, "A cell is right when it is within the key's tolerance of the key's value (key.csv).",
-           "Une cellule est juste si elle est à moins de la tolérance du corrigé de sa valeur (key.csv).")
+     << tr(l, "A cell is right when it differs from the key's value by no more than its tolerance (key.csv).",
+           "Une cellule est juste quand son écart à la valeur du corrigé ne dépasse pas sa tolérance (key.csv).")
      << "\n\n| " << tr(l, "student", "élève") << " | " << tr(l, "right", "justes") << " | "
      << tr(l, "score", "score") << " | " << tr(l, "wrong or missing cells", "cellules fausses ou manquantes") << " |\n|---|---|---|---|\n";
   for (const auto& st : students)
@@ -269,9 +269,16 @@ int runWorksheetGrade(const GradeOptions& o) {
   gradeXlsx(dir.file("grade.xlsx"), students, lang);
   writeFile(dir.file("index.html"), gradeHtml(o, students, lang));
   dir.commit();
+  size_t width = 7;
+  auto columns = [](const std::string& s) {  // a name's width on a terminal: its UTF-8 characters
+    size_t n = 0;
+    for (unsigned char c : s) n += (c & 0xC0) != 0x80;
+    return n;
+  };
+  for (const auto& st : students) width = std::max(width, columns(st.name));
   for (const auto& st : students)
-    std::printf("%-24s %zu/%zu%s\n", st.name.c_str(), st.ok, st.cells.size(),
-                st.handed_in ? "" : tr(lang, "  (not handed in)", "  (non rendu)"));
+    std::printf("%s%s  %zu/%zu%s\n", st.name.c_str(), std::string(width - columns(st.name), ' ').c_str(), st.ok,
+                st.cells.size(), st.handed_in ? "" : tr(lang, "  (not handed in)", "  (non rendu)"));
   std::printf(tr(lang, "grade directory: %s (grade.csv, grade.md, grade.xlsx, index.html)\n",
                  "dossier des notes : %s (grade.csv, grade.md, grade.xlsx, index.html)\n"),
               dir.finalPath().c_str());
