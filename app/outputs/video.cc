@@ -237,7 +237,7 @@ void VideoRecorder::frame(World& w, const TruthSample& t) {
   if (!renderer_) open(w);
   const Overlay o = overlay(t);
   double gq[4], gp[3];
-  const bool show_ghost = have_est_ && ghost_ < last_est_.q.size();
+  const bool show_ghost = have_est_ && ghost_ < last_est_.q.size() && !answer_free_;
   if (show_ghost) {
     const ImuQuaternion& q = last_est_.q[ghost_];
     gq[0] = q.w;

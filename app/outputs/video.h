@@ -65,7 +65,7 @@ class VideoRecorder {
   // The side panel of the frame at truth t (tests read it).
   Overlay overlay(const TruthSample& t) const;
   // A student's worksheet video (imubench worksheet): the panel keeps only the time and the axes' colours, no angle,
-  // no warning, no LCD, nothing that holds an answer.
+  // no warning, no LCD, no ghost board, nothing that holds an answer.
   void answerFree(bool on) { answer_free_ = on; }
 
  private:
