@@ -62,6 +62,39 @@ check "the xlsx's sheets are protected, its answer cells unlocked" \
 check "worksheet.html: its script runs under the page's CSP nonce, nothing inline without it" \
   bash -c "grep -q \"script-src 'nonce-\" '$tmp/w/students/Alice/worksheet.html' && ! grep -q 'unsafe-inline.*script\|onclick=' '$tmp/w/students/Alice/worksheet.html'"
 
+# The page's script (under its CSP nonce) saves the filled cells as worksheet.csv: run in node against a minimal DOM
+# (no browser here), a decimal comma quoted, every cell in the page's order, the header first.
+html="$tmp/w/students/Alice/worksheet.html"
+if command -v node >/dev/null 2>&1; then
+  nonce=$(grep -o "script-src 'nonce-[0-9a-f]*'" "$html" | sed "s/.*nonce-//; s/'//")
+  check "the script tag carries the CSP's nonce" grep -q "<script nonce=\"$nonce\">" "$html"
+  sed -n '/<script nonce=/,/<\/script>/p' "$html" | sed 's/<script nonce="[0-9a-f]*">//; s/<\/script>//' >"$tmp/page.js"
+  grep -o 'data-cell="[^"]*"' "$html" | sed 's/data-cell="//; s/"$//' >"$tmp/cells.txt"
+  cat >"$tmp/dom.js" <<'JS'
+const fs = require('fs');
+const cells = fs.readFileSync(process.argv[3], 'utf8').trim().split('\n');
+const inputs = cells.map((c, i) => ({ dataset: { cell: c }, value: i === 0 ? '0,71' : i === 1 ? ' 45 ' : '',
+                                      addEventListener() {} }));
+let onSave = null, saved = null, name = null;
+global.localStorage = { getItem: () => null, setItem() {} };
+global.Blob = function (parts) { this.text = parts.join(''); };
+global.URL = { createObjectURL: (b) => { saved = b.text; return 'blob:x'; } };
+global.document = {
+  body: { dataset: { student: 'Alice', scenario: 's' }, appendChild() {} },
+  querySelectorAll: () => inputs,
+  getElementById: (id) => (id === 'save' ? { addEventListener: (e, f) => { onSave = f; } } : null),
+  createElement: () => ({ click() { name = this.download; }, remove() {} }),
+};
+eval(fs.readFileSync(process.argv[2], 'utf8'));
+onSave();
+const want = ['cell,value', cells[0] + ',"0,71"', cells[1] + ',45'].concat(cells.slice(2).map((c) => c + ',')).join('\n') + '\n';
+if (name !== 'worksheet.csv' || saved !== want) { console.log('saved as', name, JSON.stringify(saved)); process.exit(1); }
+JS
+  check "worksheet.html saves the filled worksheet.csv" node "$tmp/dom.js" "$tmp/page.js" "$tmp/cells.txt"
+else
+  echo "note: node not in PATH: worksheet.html's script not run"
+fi
+
 # The key's values are the run's: the mean of ax_g over the last second of the hold at pitch +45° (t 6.5-7.5 s in
 # s5_1_wedges.yaml), recomputed from the key's own imu.csv; and the physics: -sin 45° within the zero-g level's 4 sigma.
 k="$tmp/w/key/Alice"

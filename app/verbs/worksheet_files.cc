@@ -96,18 +96,18 @@ std::string instructions(const CourseTableData& t, const StudentSheet& sh) {
   if (t.id == "verification") {
     std::string calib;
     if (sh.s.calibration_samples > 0 && sh.s.calibrate_accel)
-      calib = tr(l, " after your calibration offsets (§6.4: real value = (raw − offset) × sensitivity)",
-                 " après vos offsets d'étalonnage (§6.4 : valeur réelle = (brute − offset) × sensibilité)");
+      calib = tr(l, ", after your calibration offsets (§6.4: real value = (raw − offset) × sensitivity)",
+                 ", après vos offsets d'étalonnage (§6.4 : valeur réelle = (brute − offset) × sensibilité)");
     else
-      calib = tr(l, " as the driver converted them (no calibration of the accelerometer)",
-                 " telles que le pilote les convertit (sans étalonnage de l'accéléromètre)");
-    return tr(l, "For each position the rig held, the mean of Ax, Ay, Az [g] over the last second of the hold",
-              "Pour chaque position tenue par le banc, la moyenne de Ax, Ay, Az [g] sur la dernière seconde de l'arrêt") +
+      calib = tr(l, ", as the driver converted them (the accelerometer is not calibrated)",
+                 ", valeurs telles que le pilote les convertit (accéléromètre non étalonné)");
+    return tr(l, "For each position the rig held: the mean of Ax, Ay, Az [g] over the last second of the hold",
+              "Pour chaque position tenue par le banc : la moyenne de Ax, Ay, Az [g] sur la dernière seconde de l'arrêt") +
            calib +
-           tr(l, ", then ROULIS and TANGAGE [°] computed from them with the course's formulas (§8.5, choice 1: "
-                 "ROULIS then TANGAGE). A dash: nothing to fill (a position not visited, or an angle undefined there).",
-              ", puis ROULIS et TANGAGE [°] calculés à partir de ces moyennes avec les formules du cours (§8.5, choix "
-              "n°1 : ROULIS puis TANGAGE). Un tiret : rien à remplir (position non visitée, ou angle indéfini).");
+           tr(l, "; then ROULIS and TANGAGE [°] computed from these means with the course's formulas (§8.5, choice 1: "
+                 "ROULIS then TANGAGE). A dash: nothing to fill in (the angle is undefined in that position, §8.4).",
+              " ; puis ROULIS et TANGAGE [°] calculés à partir de ces moyennes avec les formules du cours (§8.5, choix "
+              "n°1 : ROULIS puis TANGAGE). Un tiret : rien à remplir (angle indéfini dans cette position, §8.4).");
   }
   if (t.id == "segments")
     return tr(l, "For each turn at constant rate: the mean angular rate [°/s] about the axis that turns, over the turn, "
@@ -120,10 +120,10 @@ std::string instructions(const CourseTableData& t, const StudentSheet& sh) {
     char b[512];
     std::snprintf(b, sizeof(b),
                   tr(l, "The offsets etalonnage() computes (§6.4): the mean of the %d samples read at rest at the start "
-                        "(the firmware had them at t = %s s), Az's rectified so that the chip reads +1 g at rest; in "
+                        "(the firmware had read them by t = %s s), Az's rectified so that the chip reads +1 g at rest; in "
                         "LSB, then in the unit (offset × the sensitivity of the full scale set, §6.2).",
                      "Les offsets que calcule etalonnage() (§6.4) : la moyenne des %d échantillons lus au repos au "
-                     "démarrage (le firmware les avait à t = %s s), celui de Az rectifié pour que la puce indique +1 g "
+                     "démarrage (le firmware les a lus avant t = %s s), celui de Az rectifié pour que la puce indique +1 g "
                      "au repos ; en LSB, puis dans l'unité (offset × la sensibilité de la pleine échelle réglée, §6.2)."),
                   sh.s.calibration_samples, number(l, sh.stats.calibration_end_s, 2).c_str());
     return b;
@@ -262,9 +262,9 @@ void writeWorksheetXlsx(const std::string& path, const StudentSheet& sh) {
   worksheet_write_string(intro, 2, 0, seedText(sh).c_str(), nullptr);
   worksheet_write_string(intro, 3, 0,
                          tr(l, "Your data: measurements.csv (the chip's samples as the driver converted them), "
-                               "measurements.png, the video.",
+                               "measurements.png, and the video when there is one.",
                             "Vos données : measurements.csv (les échantillons de la puce convertis par le pilote), "
-                            "measurements.png, la vidéo."),
+                            "measurements.png, et la vidéo s'il y en a une."),
                          nullptr);
   worksheet_write_string(intro, 4, 0,
                          tr(l, "Fill the yellow cells of each sheet (the sheets are protected: only those can be "
