@@ -121,20 +121,20 @@ mkdir -p "$tmp/hand/Alice" "$tmp/hand/Élodie"
   sed 's/^\(verification.flat.Ax;.*\)$/\1 g/' >"$tmp/hand/Élodie/worksheet.csv"
 "$bin" grade "$tmp/hand" --worksheets --key "$tmp/w/key" --lang en --out "$tmp/g" >"$tmp/stdout" 2>"$tmp/stderr" || fail "grade: $(cat "$tmp/stderr")"
 g="$tmp/g/grade.csv"
-check "grade.csv header" bash -c "head -1 '$g' | grep -qx 'student,cell,value,expected,tolerance,unit,ok,reason'"
+check "grade.csv header" bash -c "head -1 '$g' | grep -qx 'student,cell,value,expected,tolerance,ok,unit,reason'"
 check "Alice: exactly the changed cell flagged" \
-  bash -c "[ \"\$(awk -F, '\$1 == \"Alice\" && \$7 == 0 { print \$2 }' '$g')\" = verification.flat.Az ]"
+  bash -c "[ \"\$(awk -F, '\$1 == \"Alice\" && \$6 == 0 { print \$2 }' '$g')\" = verification.flat.Az ]"
 check "Élodie: every cell right (decimal comma, ';', units read)" \
   bash -c "grep -q '^Élodie *25/25\$' '$tmp/stdout' && [ \"\$(grep -c '^Élodie,' '$g')\" = 25 ]"
 check "Bob: not handed in, every cell 0 with the reason" \
-  bash -c "[ \"\$(grep -c '^Bob,.*,0,no worksheet.csv handed in' '$g')\" = 25 ]"
+  bash -c "[ \"\$(grep -c '^Bob,.*,0,[^,]*,no worksheet.csv handed in' '$g')\" = 25 ]"
 for f in grade.md grade.xlsx index.html; do check "grade/$f" test -s "$tmp/g/$f"; done
 check "index.html: a row per student" bash -c "[ \"\$(grep -c '^<tr><td>' '$tmp/g/index.html')\" = 3 ]"
 # An empty and an unreadable cell: ok 0 with a reason, not an error.
 sed -i 's/^\(verification.flat.Ay\),.*/\1,/; s/^\(verification.flat.Ax\),.*/\1,zéro virgule/' "$tmp/hand/Alice/worksheet.csv"
 "$bin" grade "$tmp/hand" --worksheets --key "$tmp/w/key" --lang en --out "$tmp/g2" >/dev/null 2>&1 || fail "grade with empty cells"
-check "empty cell: ok 0, left empty" grep -q '^Alice,verification.flat.Ay,,.*,0,left empty' "$tmp/g2/grade.csv"
-check "unreadable cell: ok 0, not a number" grep -q '^Alice,verification.flat.Ax,zéro virgule,.*,0,unreadable' "$tmp/g2/grade.csv"
+check "empty cell: ok 0, left empty" grep -q '^Alice,verification.flat.Ay,,.*,0,g,left empty' "$tmp/g2/grade.csv"
+check "unreadable cell: ok 0, not a number" grep -q '^Alice,verification.flat.Ax,zéro virgule,.*,0,g,unreadable' "$tmp/g2/grade.csv"
 
 # 3. Every other TP: cells of their kind, no answer in the student's files, key values from the run.
 "$bin" worksheet "$tp/s5_1_full_scale.yaml" --student Alice "${lean[@]}" --out "$tmp/fs" >/dev/null 2>&1 || fail "worksheet s5_1_full_scale"

@@ -52,7 +52,7 @@ std::string firstBuildError(const std::string& message, const std::string& strip
 // The whole verb: exit code 0 when the class was graded (even if sketches failed to build). Throws ScenarioError
 // (bad DIR, bad scenario or --set) or OutputError (OUT refused) before any work.
 int runGrade(const GradeOptions& o);
-// The --worksheets mode: OUT/grade.csv (student, cell, value, expected, tolerance, unit, ok, reason), grade.md,
+// The --worksheets mode: OUT/grade.csv (student, cell, value, expected, tolerance, ok, unit, reason), grade.md,
 // grade.xlsx, index.html. Throws ScenarioError naming the file (and line) for a missing key, a hand-in folder no key
 // has, a malformed key.csv or worksheet.csv, before anything is written.
 int runWorksheetGrade(const GradeOptions& o);

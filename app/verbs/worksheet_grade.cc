@@ -106,11 +106,11 @@ std::string num(double v) {
 }
 
 std::string gradeCsv(const std::vector<StudentGrade>& students) {
-  std::string s = "student,cell,value,expected,tolerance,unit,ok,reason\n";
+  std::string s = "student,cell,value,expected,tolerance,ok,unit,reason\n";
   for (const auto& st : students)
     for (const auto& c : st.cells)
       s += csvCell(st.name) + "," + c.cell + "," + csvCell(c.value) + "," + num(c.expected) + "," + num(c.tolerance) +
-           "," + csvCell(c.unit) + "," + (c.ok ? "1" : "0") + "," + csvCell(c.reason) + "\n";
+           "," + (c.ok ? "1" : "0") + "," + csvCell(c.unit) + "," + csvCell(c.reason) + "\n";
   return s;
 }
 
@@ -169,7 +169,7 @@ void gradeXlsx(const std::string& path, const std::vector<StudentGrade>& student
     worksheet_write_number(a, row, 2, static_cast<double>(students[r].cells.size()), nullptr);
     worksheet_write_string(a, row, 3, wrongList(students[r]).c_str(), nullptr);
   }
-  const char* hb[8] = {"student", "cell", "value", "expected", "tolerance", "unit", "ok", "reason"};
+  const char* hb[8] = {"student", "cell", "value", "expected", "tolerance", "ok", "unit", "reason"};
   for (int c = 0; c < 8; ++c) worksheet_write_string(b, 0, static_cast<lxw_col_t>(c), hb[c], bold);
   lxw_row_t row = 1;
   for (const auto& st : students)
@@ -179,8 +179,8 @@ void gradeXlsx(const std::string& path, const std::vector<StudentGrade>& student
       worksheet_write_string(b, row, 2, c.value.c_str(), nullptr);  // as typed: text, never a formula
       worksheet_write_number(b, row, 3, c.expected, nullptr);
       worksheet_write_number(b, row, 4, c.tolerance, nullptr);
-      worksheet_write_string(b, row, 5, c.unit.c_str(), nullptr);
-      worksheet_write_number(b, row, 6, c.ok ? 1 : 0, nullptr);
+      worksheet_write_number(b, row, 5, c.ok ? 1 : 0, nullptr);
+      worksheet_write_string(b, row, 6, c.unit.c_str(), nullptr);
       worksheet_write_string(b, row, 7, c.reason.c_str(), nullptr);
       ++row;
     }
