@@ -8,6 +8,8 @@
 #include <fstream>
 
 #include "app/config/scenario.h"
+#include "app/util/parallel.h"
+#include "app/util/run_dir.h"
 #include "app/verbs/worksheet.h"
 #include "sensors/chip_errors.h"
 
@@ -168,6 +170,12 @@ TEST(Worksheet, HandedInFilesAreReadOrRefusedWithTheirLine) {
   ASSERT_EQ(h.size(), 2u);
   EXPECT_EQ(h[0].value, "0,031");
   EXPECT_EQ(h[1].value, "");
+  // The decimal comma typed in a text editor, unquoted: everything after the id's comma is the value.
+  const std::string bare = tempFile("ws_bare.csv", "cell,value\nverification.flat.Ax,0,031\nverification.flat.Ay,-0,02,,\n");
+  h = readWorksheetCsv(bare, key);
+  ASSERT_EQ(h.size(), 2u);
+  EXPECT_EQ(h[0].value, "0,031");
+  EXPECT_EQ(h[1].value, "-0,02");
   // As a French spreadsheet saves it: ';' between fields, a decimal comma.
   const std::string fr = tempFile("ws_fr.csv", "cell;value\r\nverification.flat.Ax;0,031\r\nverification.flat.Ay;-0,02;;\r\n");
   h = readWorksheetCsv(fr, key);
@@ -177,7 +185,7 @@ TEST(Worksheet, HandedInFilesAreReadOrRefusedWithTheirLine) {
     const char* text;
     const char* message;
   } bad[] = {{"cell,valeur\n", ":1: expected the header 'cell,value'"},
-             {"cell,value\nverification.flat.Ax,0,031\n", ":2: expected 2 fields"},
+             {"cell,value\nverification.flat.Ax 0.031\n", ":2: expected 'cell,value'"},
              {"cell,value\nverification.flat.Ax,1\nverification.flat.Az,1\n", ":3: key 'cell': 'verification.flat.Az'"},
              {"cell,value\nverification.flat.Ax,1\nverification.flat.Ax,2\n", ":3: key 'cell': 'verification.flat.Ax' is "
                                                                               "already on line 2"},
@@ -205,4 +213,22 @@ TEST(Worksheet, EveryTpScenarioIsValid) {
     ++n;
   }
   EXPECT_GE(n, 5);
+}
+
+TEST(Worksheet, ParallelRunsInOneFolderNeverRemoveEachOther) {
+  // worksheet (key/NAME) and grade (runs/NAME) start a run per student in one folder, in parallel: a run starting
+  // there removes stale partial folders, and must never take a sibling's partial folder, whose marker exists but is
+  // not locked (nor written) yet, for a dead writer's.
+  const std::filesystem::path parent = std::filesystem::temp_directory_path() / "imubench_ws_parallel";
+  std::filesystem::remove_all(parent);
+  std::filesystem::create_directories(parent);
+  const size_t n = 256;
+  parallelFor(n, 8, [&](size_t i) {
+    RunDir d((parent / ("student" + std::to_string(i))).string(), false);
+    writeFile(d.file("key.csv"), "cell,value,tolerance,unit\n");
+    d.commit();
+  });
+  for (size_t i = 0; i < n; ++i)
+    EXPECT_TRUE(std::filesystem::exists(parent / ("student" + std::to_string(i)) / "key.csv")) << i;
+  std::filesystem::remove_all(parent);
 }

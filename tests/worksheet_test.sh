@@ -54,6 +54,8 @@ for n in Alice Élodie; do
     bash -c "diff <(echo cell,value; tail -n +2 '$tmp/w/key/$n/key.csv' | cut -d, -f1 | sed 's/\$/,/') '$tmp/w/students/$n/worksheet.csv'"
   no_answer_in "$tmp/w/students/$n" "$tmp/w/key/$n/key.csv" && pass || fail "an answer in students/$n"
 done
+check "index.html: the teacher's page links each student's worksheet and key" \
+  bash -c "grep -q 'students/%C3%89lodie/worksheet.html' '$tmp/w/index.html' && grep -q 'key/Alice/key.csv' '$tmp/w/index.html'"
 check "seed stated on the worksheet (FNV-1a of the name)" \
   grep -q "graine $(awk -F, '$1 == "Alice" { print $2 }' "$tmp/w/class.csv")" "$tmp/w/students/Alice/worksheet.html"
 check "the xlsx's sheets are protected, its answer cells unlocked" \
@@ -110,13 +112,13 @@ ay_a=$(keyval "$tmp/w/key/Alice/key.csv" verification.flat.Ay); ay_e=$(keyval "$
 not_near() { ! near "$@"; }
 check "Alice's and Élodie's devices differ (flat Ay $ay_a vs $ay_e)" not_near "$ay_a" "$ay_e" 0.0111
 
-# 2. Grading: Alice hands in her key with one cell changed; Élodie hers as a French spreadsheet saves it (';', decimal
+# 2. Grading: Alice hands in her key with one cell changed (and one with an unquoted decimal comma); Élodie hers as a French spreadsheet saves it (';', decimal
 # comma, a unit after a number); Bob has a key and hands in nothing.
 "$bin" worksheet "$tp/s5_1_wedges.yaml" --student Bob "${lean[@]}" --out "$tmp/wb" >/dev/null 2>&1 || fail "worksheet Bob"
 cp -r "$tmp/wb/key/Bob" "$tmp/w/key/Bob"
 mkdir -p "$tmp/hand/Alice" "$tmp/hand/Élodie"
 { echo cell,value; tail -n +2 "$tmp/w/key/Alice/key.csv" | cut -d, -f1,2; } |
-  sed 's/^\(verification.flat.Az\),.*/\1,0.900/' >"$tmp/hand/Alice/worksheet.csv"
+  sed 's/^\(verification.flat.Az\),.*/\1,0.900/; s/^\(verification.flat.Ay\),\(-*\)0\.\(.*\)$/\1,\20,\3/' >"$tmp/hand/Alice/worksheet.csv"
 { echo 'cell;value'; tail -n +2 "$tmp/w/key/Élodie/key.csv" | awk -F, '{ v = $2; sub(/\./, ",", v); print $1 ";" v }'; } |
   sed 's/^\(verification.flat.Ax;.*\)$/\1 g/' >"$tmp/hand/Élodie/worksheet.csv"
 "$bin" grade "$tmp/hand" --worksheets --key "$tmp/w/key" --lang en --out "$tmp/g" >"$tmp/stdout" 2>"$tmp/stderr" || fail "grade: $(cat "$tmp/stderr")"
@@ -183,8 +185,8 @@ mkdir -p "$tmp/hand2/Zoé"; echo cell,value >"$tmp/hand2/Zoé/worksheet.csv"
 bad "hand-in of a student without a key" "hand2/Zoé: no key for the student 'Zoé'" -- \
   "$bin" grade "$tmp/hand2" --worksheets --key "$tmp/w/key" --out "$tmp/bad"
 bad "missing key folder" "$tmp/nokey: no such folder" -- "$bin" grade "$tmp/hand" --worksheets --key "$tmp/nokey" --out "$tmp/bad"
-printf 'cell,value\nverification.flat.Ax,0.1\nverification.flat.Ay,0,02\n' >"$tmp/hand/Alice/worksheet.csv"
-bad "malformed worksheet.csv" "hand/Alice/worksheet.csv:3: expected 2 fields" -- \
+printf 'cell,value\nverification.flat.Ax,0.1\nverification.flat.Ay 0.02\n' >"$tmp/hand/Alice/worksheet.csv"
+bad "malformed worksheet.csv" "hand/Alice/worksheet.csv:3: expected 'cell,value'" -- \
   "$bin" grade "$tmp/hand" --worksheets --key "$tmp/w/key" --out "$tmp/bad"
 printf 'cell,value\nverification.flat.Axx,0.1\n' >"$tmp/hand/Alice/worksheet.csv"
 bad "unknown cell" "hand/Alice/worksheet.csv:2: key 'cell': 'verification.flat.Axx'" -- \

@@ -156,14 +156,18 @@ std::string firstDifference(const std::string& before, const std::string& after)
   return "something";
 }
 
-// Whether the writer of a partial directory is gone: its marker's flock is free. A partial without a marker is one
-// being created (its marker follows within microseconds) or one whose writer died at that instant: removed only once
-// it is a day old.
+// Whether the writer of a partial directory is gone: its marker's flock is free. A partial without a marker, or with
+// a marker still empty, is one being created (the writer creates the marker, then locks it, then writes its content:
+// an empty marker may not be locked yet — two runs starting in the same folder at the same instant, as grade's and
+// worksheet's parallel runs do) or one whose writer died at that instant: removed only once it is a day old.
 bool writerGone(const fs::path& partial) {
   const int fd = ::open((partial / kOutputMarker).c_str(), O_RDONLY | O_NOFOLLOW | O_CLOEXEC | O_NONBLOCK);
-  if (fd < 0) {
-    struct stat st {};
+  struct stat st {};
+  if (fd < 0)
     return errno == ENOENT && ::lstat(partial.c_str(), &st) == 0 && std::time(nullptr) - st.st_mtime > 86400;
+  if (::fstat(fd, &st) == 0 && st.st_size == 0) {
+    ::close(fd);
+    return std::time(nullptr) - st.st_mtime > 86400;
   }
   const bool free = ::flock(fd, LOCK_SH | LOCK_NB) == 0;
   ::close(fd);

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -14,6 +15,8 @@
 #include <sstream>
 
 #include "app/config/scenario.h"
+#include "app/outputs/markdown_html.h"  // htmlEscape
+#include "app/outputs/report_page.h"    // the pages' style sheet and CSP
 #include "app/util/parallel.h"
 #include "app/util/progress.h"
 #include "app/util/run_dir.h"
@@ -376,15 +379,15 @@ std::vector<HandedCell> readWorksheetCsv(const std::string& path, const std::vec
     const std::string where = path + ":" + std::to_string(i + 1);
     if (trim(lines[i]).empty()) continue;
     if (!splitCsvLine(lines[i], sep, f)) throw ScenarioError(where + ": a quote is not closed");
-    // A spreadsheet may add empty columns: "a,b,,"; anything more is not a worksheet row.
+    // A spreadsheet may add empty columns: "a,b,,". A cell's id holds no separator, so what follows the first one is
+    // the value: "verification.flat.Ax,0,031" is the decimal comma a student types in a text editor, unquoted.
     while (f.size() > 2 && trim(f.back()).empty()) f.pop_back();
-    if (f.size() == 1) f.push_back("");
-    if (f.size() != 2)
-      throw ScenarioError(where + ": expected 2 fields (cell,value), found " + std::to_string(f.size()) +
-                          (sep == ',' ? " (a decimal comma must be quoted: \"0,71\")" : ""));
+    if (f.size() < 2)
+      throw ScenarioError(where + ": expected 'cell" + std::string(1, sep) + "value' (the cell's id, a '" +
+                          std::string(1, sep) + "', the value), found '" + lines[i] + "'");
     HandedCell h;
     h.cell = trim(f[0]);
-    h.value = f[1];
+    for (size_t k = 1; k < f.size(); ++k) h.value += (k > 1 ? std::string(1, sep) : std::string()) + f[k];
     h.line = static_cast<int>(i + 1);
     if (!known.count(h.cell))
       throw ScenarioError(where + ": key 'cell': '" + h.cell + "' is not a cell of this worksheet's key");
@@ -398,6 +401,51 @@ std::vector<HandedCell> readWorksheetCsv(const std::string& path, const std::vec
 }
 
 namespace {
+
+// A path segment as a URL: every byte outside the unreserved set percent-encoded.
+std::string urlSegment(const std::string& s) {
+  std::string o;
+  for (unsigned char c : s) {
+    if (std::isalnum(c) || c == '-' || c == '.' || c == '_' || c == '~') {
+      o += static_cast<char>(c);
+    } else {
+      char b[4];
+      std::snprintf(b, sizeof(b), "%%%02X", c);
+      o += b;
+    }
+  }
+  return o;
+}
+
+// OUT/index.html, the teacher's page: every student's device, worksheet and key, and how to grade.
+std::string teacherIndex(const Scenario& base, const WorksheetOptions& o, const std::vector<std::string>& names,
+                         const std::vector<size_t>& cells) {
+  const Lang l = base.lang;
+  std::ostringstream h;
+  const std::string title = std::string(tr(l, "imubench worksheet: ", "imubench worksheet : ")) + base.name;
+  h << "<!DOCTYPE html>\n<html lang=\"" << langName(l) << "\">\n<head>\n<meta charset=\"utf-8\">\n"
+    << report_page::kNoScriptCsp << "<title>" << htmlEscape(title) << "</title>\n<style>" << report_page::kStyle
+    << "</style>\n</head>\n<body>\n<h1>" << htmlEscape(title) << "</h1>\n<p>" << htmlEscape(base.description)
+    << "</p>\n<p>"
+    << tr(l, "Hand out each student's folder students/NAME/ only: key/ holds the answers. Grading, once the worksheet.csv "
+             "files are collected one folder per student in HANDIN:",
+          "Ne distribuez que le dossier students/NOM/ de chaque élève : key/ contient les réponses. Correction, une fois "
+          "les fichiers worksheet.csv rangés dans un dossier par élève dans RENDUS :")
+    << "</p>\n<pre>imubench grade " << tr(l, "HANDIN", "RENDUS") << " --worksheets --key " << htmlEscape(o.out)
+    << "/key --out " << tr(l, "GRADES", "NOTES") << "</pre>\n<table>\n<thead><tr><th>" << tr(l, "student", "élève")
+    << "</th><th>" << tr(l, "seed (FNV-1a of the name)", "graine (FNV-1a du nom)") << "</th><th>"
+    << tr(l, "cells", "cases") << "</th><th>" << tr(l, "worksheet", "fiche") << "</th><th>"
+    << tr(l, "key", "corrigé") << "</th></tr></thead>\n<tbody>\n";
+  for (size_t i = 0; i < names.size(); ++i) {
+    const std::string u = urlSegment(names[i]);
+    h << "<tr><td>" << htmlEscape(names[i]) << "</td><td>" << studentSeed(names[i]) << "</td><td>" << cells[i]
+      << "</td><td><a href=\"students/" << u << "/worksheet.html\">worksheet.html</a></td><td><a href=\"key/" << u
+      << "/key.csv\">key.csv</a>" << (base.report ? " · <a href=\"key/" + u + "/report.html\">report.html</a>" : "")
+      << "</td></tr>\n";
+  }
+  h << "</tbody>\n</table>\n</body>\n</html>\n";
+  return h.str();
+}
 
 const std::vector<std::string>& knownSheets() {
   static const std::vector<std::string> v = {"verification", "segments", "calibration", "range"};
@@ -494,6 +542,7 @@ int runWorksheet(const WorksheetOptions& o) {
   std::string cls = "student,seed\n";
   for (const auto& n : names) cls += csvCell(n) + "," + std::to_string(studentSeed(n)) + "\n";
   writeFile(dir.file("class.csv"), cls);
+  writeFile(dir.file("index.html"), teacherIndex(base, o, names, cell_counts));
   dir.commit();
   std::printf(tr(lang, "%s: %zu students, %zu answer cells each\n", "%s : %zu élèves, %zu cellules à remplir chacun\n"),
               base.name.c_str(), names.size(), cell_counts.front());

@@ -4,6 +4,7 @@
 // student's name (studentSeed: FNV-1a 64 of the name's UTF-8 bytes, top bit cleared; stated on the worksheet), so two
 // neighbours get two devices and the teacher's key matches each one. OUT (one RunDir, complete or absent) holds
 //   class.csv               student, seed: the devices handed out
+//   index.html              the teacher's page: each student's seed, worksheet and key, the grading command
 //   students/NAME/          what the student receives, and nothing that gives an answer away: worksheet.csv
 //                           (`cell,value`, one row per answer cell, value empty), worksheet.xlsx (the sheet
 //                           protected, the answer cells unlocked, a sheet that is worksheet.csv once filled),
@@ -97,9 +98,10 @@ struct HandedCell {
   std::string cell, value;  // the value as typed
   int line = 0;
 };
-// A student's worksheet.csv: header `cell,value` (or `cell;value`, as a French spreadsheet saves it), one row per cell.
-// ScenarioError "FILE:LINE: ..." for a wrong header, a row without two fields, a cell the key does not have, a cell
-// given twice. A value left empty is kept (graded as not answered).
+// A student's worksheet.csv: header `cell,value` (or `cell;value`, as a French spreadsheet saves it), one row per cell;
+// everything after the first separator is the value (an unquoted decimal comma: "id,0,71" is 0,71). ScenarioError
+// "FILE:LINE: ..." for a wrong header, a row without a separator, a cell the key does not have, a cell given twice, a
+// quote left open. A value left empty is kept (graded as not answered).
 std::vector<HandedCell> readWorksheetCsv(const std::string& path, const std::vector<KeyCell>& key);
 
 // The whole verb: exit 0 when every student's worksheet and key were written.
