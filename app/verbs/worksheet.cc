@@ -496,6 +496,7 @@ int runWorksheet(const WorksheetOptions& o) {
   fs::create_directories(dir.file("students"));
   fs::create_directories(dir.file("key"));
   std::vector<size_t> cell_counts(names.size(), 0);
+  std::vector<std::vector<std::string>> warnings(names.size());  // each run's own warnings
   std::atomic<size_t> done{0};
   const ProgressLine line(stderr);
   parallelFor(names.size(), o.jobs, [&](size_t i) {
@@ -506,6 +507,7 @@ int runWorksheet(const WorksheetOptions& o) {
     ro.out = dir.file("key/" + name);
     ro.video = o.video;
     RunResult res = runScenario(s, ro);
+    warnings[i] = res.stats.warnings;
     std::vector<CourseTableData> tables = res.tables;
     CourseTableData range;
     if ((o.sheets.empty() || std::find(o.sheets.begin(), o.sheets.end(), "range") != o.sheets.end()) &&
@@ -544,6 +546,15 @@ int runWorksheet(const WorksheetOptions& o) {
   writeFile(dir.file("class.csv"), cls);
   writeFile(dir.file("index.html"), teacherIndex(base, o, names, cell_counts));
   dir.commit();
+  // The runs' warnings (a missing ffmpeg, a plot not drawn), once each with the students who had them.
+  std::vector<std::pair<std::string, std::string>> seen;
+  for (size_t i = 0; i < names.size(); ++i)
+    for (const auto& w : warnings[i]) {
+      auto it = std::find_if(seen.begin(), seen.end(), [&](const auto& p) { return p.first == w; });
+      if (it == seen.end()) seen.emplace_back(w, names[i]);
+      else it->second += ", " + names[i];
+    }
+  for (const auto& w : seen) std::fprintf(stderr, "imubench: warning: %s (%s)\n", w.first.c_str(), w.second.c_str());
   std::printf(tr(lang, "%s: %zu students, %zu answer cells each\n", "%s : %zu élèves, %zu cellules à remplir chacun\n"),
               base.name.c_str(), names.size(), cell_counts.front());
   std::printf(tr(lang, "hand out %s/students/NAME/ (worksheet.html, worksheet.xlsx, worksheet.csv, measurements.csv); "
