@@ -144,23 +144,30 @@ TEST(Worksheet, TolerancesAreTheCoursePhysics) {
   cal.rows.push_back({TableCell::txt("Gz"), TableCell::num(143.27, 2), TableCell::num(10.0289, 4), TableCell::txt("°/s"),
                       TableCell::txt("mean")});
   cal.row_ids.push_back("Gz");
-  std::vector<AnswerCell> c = answerCells({verification(), cal}, {});
-  ASSERT_EQ(c.size(), 6u);
+  const std::vector<AnswerCell> cells = answerCells({verification(), cal}, {});
+  ASSERT_EQ(cells.size(), 6u);
+  EXPECT_EQ(cells[0].id, "calibration.Gz.offset_lsb") << "the offsets first: the other values are computed after them";
+  auto at = [&](const std::string& id) {
+    for (const auto& a : cells)
+      if (a.id == id) return a;
+    ADD_FAILURE() << "no cell " << id;
+    return AnswerCell();
+  };
   // An accelerometer reading: at least the half unit of the 2 decimals Serial.print shows (0.005 g), and well under
   // the datasheet's zero-g level (±40 mg typ.), so a neighbour's device does not pass for one's own.
-  EXPECT_GE(c[0].tolerance, 0.005);
-  EXPECT_LT(c[0].tolerance, 0.040);
+  EXPECT_GE(at("verification.roll_p90.Ax").tolerance, 0.005);
+  EXPECT_LT(at("verification.roll_p90.Ax").tolerance, 0.040);
   // ±2 % of a reading of 1 g on top.
-  EXPECT_NEAR(c[1].tolerance, 0.01 + 0.02 * 0.998, 1e-4 + 1e-12);
-  EXPECT_GE(c[1].tolerance, 0.01 + 0.02 * 0.998);
-  EXPECT_DOUBLE_EQ(c[3].tolerance, 1.0);  // an angle: ±1°
+  EXPECT_NEAR(at("verification.roll_p90.Ay").tolerance, 0.01 + 0.02 * 0.998, 1e-4 + 1e-12);
+  EXPECT_GE(at("verification.roll_p90.Ay").tolerance, 0.01 + 0.02 * 0.998);
+  EXPECT_DOUBLE_EQ(at("verification.roll_p90.roll").tolerance, 1.0);  // an angle: ±1°
   // An offset: ±(3 LSB + 2 %); in °/s the same 3 LSB times the sensitivity (70 mdps/LSB at ±2000 dps) + 2 %.
-  EXPECT_EQ(c[4].id, "calibration.Gz.offset_lsb");
-  EXPECT_NEAR(c[4].tolerance, 3 + 0.02 * 143.27, 1e-3);
-  EXPECT_EQ(c[5].unit, "°/s");
-  EXPECT_NEAR(c[5].tolerance, 3 * 0.070 + 0.02 * 10.0289, 1e-4);
+  EXPECT_NEAR(at("calibration.Gz.offset_lsb").tolerance, 3 + 0.02 * 143.27, 1e-3);
+  const AnswerCell unit = at("calibration.Gz.offset");
+  EXPECT_EQ(unit.unit, "°/s");
+  EXPECT_NEAR(unit.tolerance, 3 * 0.070 + 0.02 * 10.0289, 1e-4);
   // Below the zero-rate level's spread (±10 dps typ.): two devices' offsets are told apart.
-  EXPECT_LT(c[5].tolerance, 10.0);
+  EXPECT_LT(unit.tolerance, 10.0);
 }
 
 TEST(Worksheet, HandedInFilesAreReadOrRefusedWithTheirLine) {

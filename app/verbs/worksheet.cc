@@ -151,7 +151,12 @@ void addCell(std::vector<AnswerCell>& out, const CourseTableData& t, size_t ti, 
 
 std::vector<AnswerCell> answerCells(const std::vector<CourseTableData>& tables, const std::vector<std::string>& sheets) {
   std::vector<AnswerCell> out;
-  for (size_t ti = 0; ti < tables.size(); ++ti) {
+  // In the order of the work: the offsets first (the other tables' values are after them), then the readings.
+  std::vector<size_t> order;
+  for (const char* id : {"calibration", "verification", "segments", "range"})
+    for (size_t ti = 0; ti < tables.size(); ++ti)
+      if (tables[ti].id == id) order.push_back(ti);
+  for (size_t ti : order) {
     const CourseTableData& t = tables[ti];
     if (!sheets.empty() && std::find(sheets.begin(), sheets.end(), t.id) == sheets.end()) continue;
     if (t.row_ids.size() != t.rows.size() || t.col_ids.empty()) continue;

@@ -117,15 +117,19 @@ std::string instructions(const CourseTableData& t, const StudentSheet& sh) {
               "tourne, pendant la rotation, après vos offsets du gyromètre (§6.4), et l'angle parcouru [°] : la somme "
               "des G·Δt sur toute la rotation (§9.2, §9.4), repos avant et après compris.");
   if (t.id == "calibration") {
-    char b[512];
+    char b[640];
     std::snprintf(b, sizeof(b),
                   tr(l, "The offsets etalonnage() computes (§6.4): the mean of the %d samples read at rest at the start "
-                        "(the firmware had read them by t = %s s), Az's rectified so that the chip reads +1 g at rest; in "
-                        "LSB, then in the unit (offset × the sensitivity of the full scale set, §6.2).",
+                        "(the firmware had read them by t = %s s)%s; in LSB, then in the unit (offset × the sensitivity "
+                        "of the full scale set, §6.2).",
                      "Les offsets que calcule etalonnage() (§6.4) : la moyenne des %d échantillons lus au repos au "
-                     "démarrage (le firmware les a lus avant t = %s s), celui de Az rectifié pour que la puce indique +1 g "
-                     "au repos ; en LSB, puis dans l'unité (offset × la sensibilité de la pleine échelle réglée, §6.2)."),
-                  sh.s.calibration_samples, number(l, sh.stats.calibration_end_s, 2).c_str());
+                     "démarrage (le firmware les a lus avant t = %s s)%s ; en LSB, puis dans l'unité (offset × la "
+                     "sensibilité de la pleine échelle réglée, §6.2)."),
+                  sh.s.calibration_samples, number(l, sh.stats.calibration_end_s, 2).c_str(),
+                  sh.s.calibrate_accel ? tr(l, ", Az's rectified so that the chip reads +1 g at rest",
+                                            ", celui de Az rectifié pour que la puce indique +1 g au repos")
+                                       : tr(l, ", the gyro's only (the accelerometer is not calibrated here)",
+                                            ", ceux du gyromètre seulement (l'accéléromètre n'est pas étalonné ici)"));
     return b;
   }
   if (t.id == "range")
