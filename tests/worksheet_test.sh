@@ -185,6 +185,8 @@ mkdir -p "$tmp/hand2/Zoé"; echo cell,value >"$tmp/hand2/Zoé/worksheet.csv"
 bad "hand-in of a student without a key" "hand2/Zoé: no key for the student 'Zoé'" -- \
   "$bin" grade "$tmp/hand2" --worksheets --key "$tmp/w/key" --out "$tmp/bad"
 bad "missing key folder" "$tmp/nokey: no such folder" -- "$bin" grade "$tmp/hand" --worksheets --key "$tmp/nokey" --out "$tmp/bad"
+bad "--key naming the worksheet's folder" "w/key/key.csv: missing (expected the answer key imubench worksheet wrote; --key names" -- \
+  "$bin" grade "$tmp/hand" --worksheets --key "$tmp/w" --out "$tmp/bad"
 printf 'cell,value\nverification.flat.Ax,0.1\nverification.flat.Ay 0.02\n' >"$tmp/hand/Alice/worksheet.csv"
 bad "malformed worksheet.csv" "hand/Alice/worksheet.csv:3: expected 'cell,value'" -- \
   "$bin" grade "$tmp/hand" --worksheets --key "$tmp/w/key" --out "$tmp/bad"

@@ -560,7 +560,7 @@ int runWorksheet(const WorksheetOptions& o) {
       else it->second += ", " + names[i];
     }
   for (const auto& w : seen) std::fprintf(stderr, "imubench: warning: %s (%s)\n", w.first.c_str(), w.second.c_str());
-  std::printf(tr(lang, "%s: %zu students, %zu answer cells each\n", "%s : %zu élèves, %zu cellules à remplir chacun\n"),
+  std::printf(tr(lang, "%s: %zu students, %zu answer cells each\n", "%s : %zu élèves, %zu cases à remplir chacun\n"),
               base.name.c_str(), names.size(), cell_counts.front());
   std::printf(tr(lang, "hand out %s/students/NAME/ (worksheet.html, worksheet.xlsx, worksheet.csv, measurements.csv); "
                        "keep %s/key/ for grading: imubench grade HANDIN --worksheets --key %s/key --out OUT\n",

@@ -130,15 +130,15 @@ std::string gradeMd(const GradeOptions& o, const std::vector<StudentGrade>& stud
   md << "# " << tr(l, "imubench grade: worksheets", "imubench grade : fiches de TP") << "\n\n"
      << tr(l, "Hand-ins", "Rendus") << " `" << o.dir << "`, " << tr(l, "keys", "corrigés") << " `" << o.key << "`. "
      << tr(l, "A cell is right when it differs from the key's value by no more than its tolerance (key.csv).",
-           "Une cellule est juste quand son écart à la valeur du corrigé ne dépasse pas sa tolérance (key.csv).")
+           "Une case est juste quand son écart à la valeur du corrigé ne dépasse pas sa tolérance (key.csv).")
      << "\n\n| " << tr(l, "student", "élève") << " | " << tr(l, "right", "justes") << " | "
-     << tr(l, "score", "score") << " | " << tr(l, "wrong or missing cells", "cellules fausses ou manquantes") << " |\n|---|---|---|---|\n";
+     << tr(l, "score", "score") << " | " << tr(l, "wrong or missing cells", "cases fausses ou manquantes") << " |\n|---|---|---|---|\n";
   for (const auto& st : students)
     md << "| " << markdownCell(st.name) << " | " << st.ok << "/" << st.cells.size() << " | " << percent(l, st) << " | "
        << markdownCell(st.handed_in ? wrongList(st) : tr(l, "not handed in", "non rendu")) << " |\n";
   for (const auto& st : students) {
     if (st.ok == st.cells.size() || !st.handed_in) continue;
-    md << "\n## " << markdownCell(st.name) << "\n\n| " << tr(l, "cell", "cellule") << " | "
+    md << "\n## " << markdownCell(st.name) << "\n\n| " << tr(l, "cell", "case") << " | "
        << tr(l, "value", "valeur") << " | " << tr(l, "expected", "attendu") << " | " << tr(l, "tolerance", "tolérance")
        << " | " << tr(l, "why", "motif") << " |\n|---|---|---|---|---|\n";
     for (const auto& c : st.cells)
@@ -154,12 +154,12 @@ void gradeXlsx(const std::string& path, const std::vector<StudentGrade>& student
   lxw_format* bold = workbook_add_format(wb);
   format_set_bold(bold);
   lxw_worksheet* a = workbook_add_worksheet(wb, tr(l, "students", "eleves"));
-  lxw_worksheet* b = workbook_add_worksheet(wb, tr(l, "cells", "cellules"));
+  lxw_worksheet* b = workbook_add_worksheet(wb, tr(l, "cells", "cases"));
   if (!a || !b) {
     workbook_close(wb);
     throw std::runtime_error(path + ": cannot add the sheets");
   }
-  const char* ha[4] = {tr(l, "student", "élève"), tr(l, "right", "justes"), tr(l, "cells", "cellules"),
+  const char* ha[4] = {tr(l, "student", "élève"), tr(l, "right", "justes"), tr(l, "cells", "cases"),
                        tr(l, "wrong or missing", "fausses ou manquantes")};
   for (int c = 0; c < 4; ++c) worksheet_write_string(a, 0, static_cast<lxw_col_t>(c), ha[c], bold);
   for (size_t r = 0; r < students.size(); ++r) {
@@ -199,7 +199,7 @@ std::string gradeHtml(const GradeOptions& o, const std::vector<StudentGrade>& st
     << tr(l, "Hand-ins", "Rendus") << " <code>" << htmlEscape(o.dir) << "</code>, " << tr(l, "keys", "corrigés")
     << " <code>" << htmlEscape(o.key) << "</code>.</p>\n<table>\n<thead><tr><th>" << tr(l, "student", "élève")
     << "</th><th>" << tr(l, "right", "justes") << "</th><th>" << tr(l, "score", "score") << "</th><th>"
-    << tr(l, "wrong or missing cells", "cellules fausses ou manquantes") << "</th></tr></thead>\n<tbody>\n";
+    << tr(l, "wrong or missing cells", "cases fausses ou manquantes") << "</th></tr></thead>\n<tbody>\n";
   for (const auto& st : students)
     h << "<tr><td>" << htmlEscape(st.name) << "</td><td>" << st.ok << "/" << st.cells.size() << "</td><td>"
       << htmlEscape(percent(l, st)) << "</td><td class=\"text\">"
@@ -226,7 +226,13 @@ int runWorksheetGrade(const GradeOptions& o) {
   for (const auto& n : folders(o.key, nullptr)) {
     const std::string k = (fs::path(o.key) / n / "key.csv").string();
     std::error_code ec;
-    if (!fs::exists(k, ec)) throw ScenarioError(k + ": missing (expected the answer key imubench worksheet wrote)");
+    if (!fs::exists(k, ec)) {
+      const bool whole = fs::exists(fs::path(o.key) / "key", ec) && fs::exists(fs::path(o.key) / "students", ec);
+      throw ScenarioError(k + ": missing (expected the answer key imubench worksheet wrote" +
+                          (whole ? "; --key names the worksheet's key folder: --key " + (fs::path(o.key) / "key").string()
+                                 : std::string()) +
+                          ")");
+    }
     keys[n] = readKeyCsv(k);
   }
   if (keys.empty()) throw ScenarioError(o.key + ": no student's key in it (expected DIR/key/NAME/key.csv)");
