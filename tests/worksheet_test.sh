@@ -12,6 +12,8 @@ pass() { passes=$((passes+1)); }
 fail() { echo "FAIL: $*"; fails=$((fails+1)); }
 check() { local what="$1"; shift; if "$@"; then pass; else fail "$what"; fi; }
 tp="$src/scenarios/tp"
+# The xlsx is a zip: without unzip its answers could not be searched, and the test would prove nothing.
+command -v unzip >/dev/null 2>&1 || { echo "FAIL: unzip not in PATH (apt-get install unzip; the launcher installs it)"; exit 1; }
 lean=(--no-video --set outputs.plots=false --set outputs.report=false)
 
 # The key's value of a cell.
@@ -26,7 +28,10 @@ no_answer_in() {  # STUDENT_DIR KEY_CSV
   local sdir="$1" key="$2" flat="$tmp/flat" n=0 leak=""
   rm -rf "$flat"; mkdir -p "$flat"
   cp -r "$sdir"/. "$flat/"
-  for x in "$flat"/*.xlsx; do [ -e "$x" ] && mkdir "$x.d" && unzip -q "$x" -d "$x.d" && rm "$x"; done
+  for x in "$flat"/*.xlsx; do
+    [ -e "$x" ] || continue
+    mkdir "$x.d" && unzip -q "$x" -d "$x.d" && rm "$x" || { echo "cannot unzip $x"; return 1; }
+  done
   while IFS=, read -r cell value _; do
     [ "$cell" = cell ] && continue
     [ ${#value} -ge 4 ] || continue
