@@ -1,5 +1,5 @@
 // imubench: the command-line interface. Verbs (one file each, app/cli/verb_*.cc): run, replay, score, simreal, bench,
-// sweep, report-all, grade, resolve, schema, list.
+// sweep, report-all, grade, worksheet, campaign, resolve, schema, list.
 // Exit codes: 0 done, 2 bad input (scenario, --set, output directory, usage), 1 a failure inside the run, 128 + signal
 // when stopped by SIGINT/SIGTERM.
 #include <CLI/CLI.hpp>
@@ -64,7 +64,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   localiseApp(app);
   const std::vector<Verb> verbs = {addRunVerb(app),    addReplayVerb(app),    addScoreVerb(app),   addSimRealVerb(app),
-                                   addBenchVerb(app),  addSweepVerb(app),     addReportAllVerb(app), addGradeVerb(app), addCampaignVerb(app),
+                                   addBenchVerb(app),  addSweepVerb(app),     addReportAllVerb(app), addGradeVerb(app),
+                                   addWorksheetVerb(app), addCampaignVerb(app),
                                    addResolveVerb(app), addSchemaVerb(app), addListVerb(app)};
   localiseVerbs(app);
   if (argc > 1 && argv[1][0] != '-') {

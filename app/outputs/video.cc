@@ -168,6 +168,10 @@ Overlay VideoRecorder::overlay(const TruthSample& t) const {
   const Lang L = s_.lang;
   Overlay o;
   o.title = "t = " + number(L, t.t, 2) + " s";
+  if (answer_free_) {
+    o.legend = tr(L, "X red  Y green  Z blue", "X rouge  Y vert  Z bleu");
+    return o;
+  }
   o.header.label = tr(L, "deg", "degrés");
   o.header.cells[0] = tr(L, "roll", "ROULIS");
   o.header.cells[1] = tr(L, "pitch", "TANGAGE");
@@ -233,7 +237,7 @@ void VideoRecorder::frame(World& w, const TruthSample& t) {
   if (!renderer_) open(w);
   const Overlay o = overlay(t);
   double gq[4], gp[3];
-  const bool show_ghost = have_est_ && ghost_ < last_est_.q.size();
+  const bool show_ghost = have_est_ && ghost_ < last_est_.q.size() && !answer_free_;
   if (show_ghost) {
     const ImuQuaternion& q = last_est_.q[ghost_];
     gq[0] = q.w;
