@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "app/config/yaml_check.h"
+#include "app/util/lang.h"
 
 namespace imubench {
 
@@ -159,7 +160,7 @@ void parseRows(const Ctx& c, const std::vector<Field<Obj>>& rows, const YAML::No
   checkKeys(c, map, path, keysOf(rows));
   for (const auto& f : rows) {
     const YAML::Node n = map[f.key];
-    if (!n && f.required) fail(c, map, joinPath(path, f.key), "missing (required)");
+    if (!n && f.required) fail(c, map, joinPath(path, f.key), msgText("missing (required)", "manquante (obligatoire)"));
     if (n) parseField(c, f, n, joinPath(path, f.key), obj);
   }
 }
@@ -186,8 +187,12 @@ void parseField(const Ctx& c, const Field<Obj>& f, const YAML::Node& n, const st
       const std::string t = asString(c, n, path);
       for (unsigned char ch : t)
         if (ch < 0x20 && ch != '\t')
-          fail(c, n, path, ch == '\n' || ch == '\r' ? "must be one line (it holds a line break)"
-                                                    : "holds a control character (byte " + std::to_string(ch) + ")");
+          fail(c, n, path,
+               ch == '\n' || ch == '\r'
+                   ? msgText("must be one line (it holds a line break)",
+                             "doit tenir sur une seule ligne (la valeur contient un saut de ligne)")
+                   : msgText("holds a control character (byte ", "contient un caractère de contrôle (octet ") +
+                         std::to_string(ch) + ")");
       f.set_text(obj, t);
       return;
     }

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "app/config/scenario.h"
+#include "app/util/lang.h"
 
 namespace imubench {
 
@@ -28,22 +29,22 @@ std::string joinPath(const std::string& parent, const std::string& key) {
          (s.path.rfind(path + ".", 0) == 0 && created)) &&
         (!blame || s.path.size() > blame->path.size()))
       blame = &s;
-  if (blame) throw ScenarioError(blame->label + ": key '" + path + "': " + msg);
+  if (blame) throw ScenarioError(blame->label + msgText(": key '", ": clé '") + path + msgText("': ", "' : ") + msg);
   std::ostringstream os;
   os << c.file;
   const YAML::Mark mark = at.Mark();
   if (mark.line >= 0) os << ':' << mark.line + 1 << ':' << mark.column + 1;
-  os << ": key '" << path << "': " << msg;
+  os << msgText(": key '", ": clé '") << path << msgText("': ", "' : ") << msg;
   throw ScenarioError(os.str());
 }
 
 std::string describe(const YAML::Node& n) {
   switch (n.Type()) {
-    case YAML::NodeType::Scalar: return "'" + n.Scalar() + "'";
-    case YAML::NodeType::Sequence: return "a list";
-    case YAML::NodeType::Map: return "a mapping";
-    case YAML::NodeType::Null: return "nothing";
-    default: return "an undefined value";
+    case YAML::NodeType::Scalar: return msgText("'", "« ") + n.Scalar() + msgText("'", " »");
+    case YAML::NodeType::Sequence: return msgText("a list", "une liste");
+    case YAML::NodeType::Map: return msgText("a mapping", "un dictionnaire");
+    case YAML::NodeType::Null: return msgText("nothing", "une valeur vide");
+    default: return msgText("an undefined value", "une valeur indéfinie");
   }
 }
 
@@ -76,7 +77,7 @@ std::string suggestion(const std::string& key, const std::vector<std::string>& a
       best = a;
     }
   }
-  return best.empty() ? "" : "did you mean '" + best + "'? ";
+  return best.empty() ? "" : msgText("did you mean '", "vouliez-vous dire « ") + best + msgText("'? ", " » ? ");
 }
 
 // A mapping whose keys must all be in `allowed`; duplicate keys are errors too.
@@ -88,24 +89,29 @@ void checkKeys(const Ctx& c, const YAML::Node& map, const std::string& path, con
     if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
       const std::string hint = suggestion(key, allowed);
       fail(c, it->first, kp,
-           "unknown key" + (hint.empty() ? " " : "; " + hint) + "(expected one of: " + joinNames(allowed) + ")");
+           msgText("unknown key", "clé inconnue") + (hint.empty() ? " " : msgText("; ", " ; ") + hint) +
+               msgText("(expected one of: ", "(clés possibles : ") + joinNames(allowed) + ")");
     }
-    if (!seen.insert(key).second) fail(c, it->first, kp, "duplicate key");
+    if (!seen.insert(key).second) fail(c, it->first, kp, msgText("duplicate key", "clé en double"));
   }
 }
 
 YAML::Node requireMap(const Ctx& c, const YAML::Node& n, const std::string& path) {
-  if (!n.IsMap()) fail(c, n, path, "expected a mapping, got " + describe(n));
+  if (!n.IsMap())
+    fail(c, n, path,
+         msgText("expected a mapping, got ", "un dictionnaire (clé: valeur) est attendu, pas ") + describe(n));
   return n;
 }
 
 double asNumber(const Ctx& c, const YAML::Node& n, const std::string& path, double lo, double hi, bool open_lo) {
   double v = 0;
   const NumberParse r = n.IsScalar() ? parseNumber(n.Scalar(), v) : NumberParse::Bad;
-  if (r == NumberParse::Bad) fail(c, n, path, "expected a number, got " + describe(n));
+  if (r == NumberParse::Bad)
+    fail(c, n, path, msgText("expected a number, got ", "un nombre est attendu, pas ") + describe(n));
   if (r == NumberParse::Range || v < lo || v > hi || (open_lo && v == lo)) {
     std::ostringstream os;
-    os << "value " << n.Scalar() << " is out of range (" << (open_lo ? "> " : ">= ") << lo << " and <= " << hi << ")";
+    os << msgText("value ", "la valeur ") << n.Scalar() << msgText(" is out of range (", " est hors limites (")
+       << (open_lo ? "> " : ">= ") << lo << msgText(" and <= ", " et <= ") << hi << ")";
     fail(c, n, path, os.str());
   }
   return v;
@@ -114,20 +120,23 @@ double asNumber(const Ctx& c, const YAML::Node& n, const std::string& path, doub
 long long asInteger(const Ctx& c, const YAML::Node& n, const std::string& path, long long lo, long long hi) {
   long long v = 0;
   const NumberParse r = n.IsScalar() ? parseInteger(n.Scalar(), v) : NumberParse::Bad;
-  if (r == NumberParse::Bad) fail(c, n, path, "expected an integer, got " + describe(n));
+  if (r == NumberParse::Bad)
+    fail(c, n, path, msgText("expected an integer, got ", "un entier est attendu, pas ") + describe(n));
   if (r == NumberParse::Range || v < lo || v > hi)
-    fail(c, n, path, "value " + n.Scalar() + " is out of range (" + std::to_string(lo) + " to " + std::to_string(hi) + ")");
+    fail(c, n, path,
+         msgText("value ", "la valeur ") + n.Scalar() + msgText(" is out of range (", " est hors limites (de ") +
+             std::to_string(lo) + msgText(" to ", " à ") + std::to_string(hi) + ")");
   return v;
 }
 
 std::string asString(const Ctx& c, const YAML::Node& n, const std::string& path) {
-  if (!n.IsScalar()) fail(c, n, path, "expected a string, got " + describe(n));
+  if (!n.IsScalar()) fail(c, n, path, msgText("expected a string, got ", "un texte est attendu, pas ") + describe(n));
   return n.Scalar();
 }
 
 YAML::Node required(const Ctx& c, const YAML::Node& map, const std::string& key, const std::string& path) {
   const YAML::Node n = map[key];
-  if (!n) fail(c, map, joinPath(path, key), "missing (required)");
+  if (!n) fail(c, map, joinPath(path, key), msgText("missing (required)", "manquante (obligatoire)"));
   return n;
 }
 
@@ -140,7 +149,8 @@ std::string joinNames(const std::vector<std::string>& names, const char* sep) {
 
 bool asBool(const Ctx& c, const YAML::Node& n, const std::string& path) {
   bool v = false;
-  if (!n.IsScalar() || !YAML::convert<bool>::decode(n, v)) fail(c, n, path, "expected true or false, got " + describe(n));
+  if (!n.IsScalar() || !YAML::convert<bool>::decode(n, v))
+    fail(c, n, path, msgText("expected true or false, got ", "true ou false est attendu, pas ") + describe(n));
   return v;
 }
 
@@ -149,8 +159,11 @@ size_t asChoice(const Ctx& c, const YAML::Node& n, const std::string& path, cons
   for (size_t i = 0; i < names.size(); ++i)
     if (v == names[i]) return i;
   std::string expected;  // "a", "a or b", "a, b or c"
-  for (size_t i = 0; i < names.size(); ++i) expected += (i == 0 ? "" : i + 1 == names.size() ? " or " : ", ") + names[i];
-  fail(c, n, path, "expected " + expected + ", got '" + v + "'");
+  for (size_t i = 0; i < names.size(); ++i)
+    expected += (i == 0 ? "" : i + 1 == names.size() ? msgText(" or ", " ou ") : ", ") + names[i];
+  fail(c, n, path,
+       messageLang() == Lang::fr ? "« " + v + " » n'est pas admis (au choix : " + expected + ")"
+                                 : "expected " + expected + ", got '" + v + "'");
 }
 
 NumberParse parseInteger(const std::string& text, long long& out) {
