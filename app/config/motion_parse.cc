@@ -41,7 +41,7 @@ const SetupJoint* findJoint(const SetupInfo& s, const std::string& name) {
 std::string jointList(const SetupInfo& s) {
   std::string out;
   for (const auto& j : s.joints) out += (out.empty() ? "" : ", ") + std::string(j.name);
-  return out.empty() ? "none" : out;
+  return out.empty() ? msgText("none", "aucune") : out;
 }
 
 // Unit suffixes a joint value may carry, per use, and their factor to SI.
@@ -58,8 +58,10 @@ const std::vector<Unit> kRateUnits = {{"dps", true, kDeg}, {"rpm", true, 2 * kPi
 std::vector<JointValue> jointValues(const Ctx& c, const YAML::Node& map, const std::string& path, const SetupInfo& setup,
                                     const std::vector<Unit>& units, double limit_hinge, double limit_slide) {
   requireMap(c, map, path);
-  if (map.size() == 0) fail(c, map, path, "names no joint (joints of setup '" + std::string(setup.name) + "': " +
-                                              jointList(setup) + ")");
+  if (map.size() == 0)
+    fail(c, map, path,
+         msgText("names no joint (joints of setup '", "ne nomme aucune articulation (articulations du montage « ") +
+             std::string(setup.name) + msgText("': ", " » : ") + jointList(setup) + ")");
   std::vector<JointValue> out;
   std::set<std::string> seen;
   for (auto it = map.begin(); it != map.end(); ++it) {
@@ -69,12 +71,16 @@ std::vector<JointValue> jointValues(const Ctx& c, const YAML::Node& map, const s
     std::string expected;
     for (const auto& u : units) expected += (expected.empty() ? "" : ", ") + std::string(u.suffix);
     if (us == std::string::npos)
-      fail(c, it->first, kp, "expected <joint>_<unit> (units: " + expected + ")");
+      fail(c, it->first, kp,
+           msgText("expected <joint>_<unit> (units: ", "forme attendue : <articulation>_<unité> (unités : ") +
+               expected + ")");
     const std::string joint = key.substr(0, us), unit = key.substr(us + 1);
     const SetupJoint* sj = findJoint(setup, joint);
     if (!sj)
-      fail(c, it->first, kp, "setup '" + std::string(setup.name) + "' has no joint '" + joint + "' (joints: " +
-                                 jointList(setup) + ")");
+      fail(c, it->first, kp,
+           msgText("setup '", "le montage « ") + std::string(setup.name) +
+               msgText("' has no joint '", " » n'a pas d'articulation « ") + joint +
+               msgText("' (joints: ", " » (articulations : ") + jointList(setup) + ")");
     const Unit* found = nullptr;
     for (const auto& u : units)
       if (unit == u.suffix && u.hinge == sj->hinge) found = &u;
@@ -82,10 +88,16 @@ std::vector<JointValue> jointValues(const Ctx& c, const YAML::Node& map, const s
       std::string ok;
       for (const auto& u : units)
         if (u.hinge == sj->hinge) ok += (ok.empty() ? "" : ", ") + std::string(u.suffix);
-      fail(c, it->first, kp, "unit '" + unit + "' does not fit " + (sj->hinge ? "hinge" : "slide") + " joint '" + joint +
-                                 "' (use " + ok + ")");
+      fail(c, it->first, kp,
+           msgText("unit '", "l'unité « ") + unit +
+               (sj->hinge
+                    ? msgText("' does not fit hinge joint '", " » ne convient pas à l'articulation pivot « ")
+                    : msgText("' does not fit slide joint '", " » ne convient pas à l'articulation glissière « ")) +
+               joint + msgText("' (use ", " » (utilisez ") + ok + ")");
     }
-    if (!seen.insert(joint).second) fail(c, it->first, kp, "joint '" + joint + "' given twice");
+    if (!seen.insert(joint).second)
+      fail(c, it->first, kp,
+           msgText("joint '", "l'articulation « ") + joint + msgText("' given twice", " » est donnée deux fois"));
     double limit = sj->hinge ? limit_hinge : limit_slide;
     if (std::string(found->suffix) == "rpm") limit = limit_hinge / 6.0;  // 1 rpm = 6 deg/s
     JointValue jv;
@@ -100,17 +112,27 @@ std::vector<JointValue> jointValues(const Ctx& c, const YAML::Node& map, const s
 
 std::vector<std::string> jointNames(const Ctx& c, const YAML::Node& list, const std::string& path, const SetupInfo& setup,
                                     const std::vector<std::string>* only = nullptr) {
-  if (!list.IsSequence()) fail(c, list, path, "expected a list of joint names, got " + describe(list));
+  if (!list.IsSequence())
+    fail(c, list, path,
+         msgText("expected a list of joint names, got ", "une liste de noms d'articulations est attendue, pas ") +
+             describe(list));
   std::vector<std::string> out;
   for (size_t i = 0; i < list.size(); ++i) {
     const std::string ip = joinPath(path, std::to_string(i));
     const std::string name = asString(c, list[i], ip);
     if (!findJoint(setup, name))
-      fail(c, list[i], ip, "setup '" + std::string(setup.name) + "' has no joint '" + name + "' (joints: " +
-                               jointList(setup) + ")");
+      fail(c, list[i], ip,
+           msgText("setup '", "le montage « ") + std::string(setup.name) +
+               msgText("' has no joint '", " » n'a pas d'articulation « ") + name +
+               msgText("' (joints: ", " » (articulations : ") + jointList(setup) + ")");
     if (only && std::find(only->begin(), only->end(), name) == only->end())
-      fail(c, list[i], ip, "joint '" + name + "' cannot be locked on setup '" + std::string(setup.name) + "'");
-    if (std::find(out.begin(), out.end(), name) != out.end()) fail(c, list[i], ip, "joint '" + name + "' listed twice");
+      fail(c, list[i], ip,
+           msgText("joint '", "l'articulation « ") + name +
+               msgText("' cannot be locked on setup '", " » ne peut pas être bloquée sur le montage « ") +
+               std::string(setup.name) + msgText("'", " »"));
+    if (std::find(out.begin(), out.end(), name) != out.end())
+      fail(c, list[i], ip,
+           msgText("joint '", "l'articulation « ") + name + msgText("' listed twice", " » figure deux fois"));
     out.push_back(name);
   }
   return out;
@@ -126,7 +148,8 @@ MotionSpec parseTrajectory(const Ctx& c, const YAML::Node& n, const std::string&
   MotionSpec m;
   m.kind = MotionKind::trajectory;
   const YAML::Node file = required(c, t, "file", kp);
-  if (!file.IsScalar() || file.Scalar().empty()) fail(c, file, joinPath(kp, "file"), "expected a file name");
+  if (!file.IsScalar() || file.Scalar().empty())
+    fail(c, file, joinPath(kp, "file"), msgText("expected a file name", "un nom de fichier est attendu"));
   std::string f = file.Scalar();
   if (f[0] != '/') {
     const size_t slash = c.file.rfind('/');
@@ -136,11 +159,16 @@ MotionSpec parseTrajectory(const Ctx& c, const YAML::Node& n, const std::string&
   if (t["cutoff_hz"]) m.trajectory.cutoff_hz = asNumber(c, t["cutoff_hz"], joinPath(kp, "cutoff_hz"), 0, 1000);
   if (const YAML::Node fr = t["frame"]) {
     if (!fr.IsScalar() || (fr.Scalar() != "nwu" && fr.Scalar() != "enu"))
-      fail(c, fr, joinPath(kp, "frame"), "expected nwu (the bench's frame) or enu (east-north-up), got " + describe(fr));
+      fail(c, fr, joinPath(kp, "frame"),
+           msgText("expected nwu (the bench's frame) or enu (east-north-up), got ",
+                   "nwu (le repère du banc) ou enu (est-nord-haut) est attendu, pas ") +
+               describe(fr));
     m.trajectory.frame = fr.Scalar();
   }
   if (const YAML::Node l = t["lever_arm_m"]) {
-    if (!l.IsSequence() || l.size() != 3) fail(c, l, joinPath(kp, "lever_arm_m"), "expected [x, y, z] in metres");
+    if (!l.IsSequence() || l.size() != 3)
+      fail(c, l, joinPath(kp, "lever_arm_m"),
+           msgText("expected [x, y, z] in metres", "[x, y, z] en mètres est attendu"));
     for (size_t k = 0; k < 3; ++k)
       m.trajectory.lever_arm_m[k] = asNumber(c, l[k], joinPath(kp, "lever_arm_m." + std::to_string(k)), -1, 1);
   }
@@ -156,7 +184,9 @@ MotionSpec parseTrajectory(const Ctx& c, const YAML::Node& n, const std::string&
     m.duration_s = asNumber(c, n["for_s"], joinPath(path, "for_s"), 0, info.end_s - m.from_s, true);
   else
     m.duration_s = info.end_s - m.from_s;
-  if (!(m.duration_s > 0)) fail(c, n["trajectory"], kp, "nothing of the file is left after from_s");
+  if (!(m.duration_s > 0))
+    fail(c, n["trajectory"], kp,
+         msgText("nothing of the file is left after from_s", "il ne reste rien du fichier après from_s"));
   return m;
 }
 
@@ -172,7 +202,8 @@ MotionSpec parseHandMotion(const Ctx& c, const YAML::Node& n, const std::string&
   const YAML::Node h = n["hand"];
   if (s.rest_every_s > 0 && s.rest_every_s <= s.rest_s + 1)
     fail(c, h["rest_every_s"] ? h["rest_every_s"] : h, joinPath(kp, "rest_every_s"),
-         "a rest every rest_every_s must leave time to move: more than rest_s + 1 s");
+         msgText("a rest every rest_every_s must leave time to move: more than rest_s + 1 s",
+                 "une pause toutes les rest_every_s doit laisser le temps de bouger : plus de rest_s + 1 s"));
   m.track = makeHandMotion(s, &m.hand_info);
   m.from_s = 0;
   return m;
@@ -185,15 +216,27 @@ MotionSpec parseSegment(const Ctx& c, const YAML::Node& n, const std::string& pa
   for (const auto& k : kinds)
     if (n[k]) {
       if (!kind.empty())
-        fail(c, n, path, "a segment is one of hold_s, move, rate, sine, free, trajectory, hand; this one has " + kind + " and " + k);
+        fail(c, n, path,
+             msgText(
+                 "a segment is one of hold_s, move, rate, sine, free, trajectory, hand; this one has ",
+                 "un segment est d'un seul type parmi hold_s, move, rate, sine, free, trajectory, hand ; celui-ci a ") +
+                 kind + msgText(" and ", " et ") + k);
       kind = k;
     }
-  if (kind.empty()) fail(c, n, path, "a segment needs one of hold_s, move, rate, sine, free, trajectory, hand");
+  if (kind.empty())
+    fail(c, n, path,
+         msgText("a segment needs one of hold_s, move, rate, sine, free, trajectory, hand",
+                 "un segment demande l'un de hold_s, move, rate, sine, free, trajectory, hand"));
   const bool hand = setup.kind == SetupKind::hand;
   if (hand && kind != "hold_s" && kind != "trajectory" && kind != "hand")
-    fail(c, n[kind], joinPath(path, kind), "the hand setup has no joints: its segments are hold_s, trajectory and hand");
+    fail(c, n[kind], joinPath(path, kind),
+         msgText("the hand setup has no joints: its segments are hold_s, trajectory and hand",
+                 "le montage hand n'a pas d'articulation : ses segments sont hold_s, trajectory et hand"));
   if (!hand && (kind == "trajectory" || kind == "hand"))
-    fail(c, n[kind], joinPath(path, kind), "a " + kind + " segment is a pose to follow: only the hand setup follows one");
+    fail(c, n[kind], joinPath(path, kind),
+         msgText("a ", "un segment ") + kind +
+             msgText(" segment is a pose to follow: only the hand setup follows one",
+                     " est une pose à suivre : seul le montage hand en suit une"));
   MotionSpec m;
   const double kMaxDuration = 1e6;
   if (kind == "hold_s") {
@@ -243,7 +286,8 @@ void parseSetup(const Ctx& c, const YAML::Node& n, const std::string&, Scenario&
     std::string list;
     for (const auto& st : setups()) list += (list.empty() ? "" : ", ") + std::string(st.name);
     fail(c, n.IsScalar() ? n : n["kind"], n.IsScalar() ? "setup" : "setup.kind",
-         "unknown setup '" + kind + "' (expected one of: " + list + ")");
+         msgText("unknown setup '", "montage inconnu « ") + kind + msgText("' (expected one of: ", " » (au choix : ") +
+             list + ")");
   }
   s.setup = info->kind;
   for (const auto& j : info->joints)
@@ -253,14 +297,21 @@ void parseSetup(const Ctx& c, const YAML::Node& n, const std::string&, Scenario&
                                        : JointControl::position);
   if (info->kind == SetupKind::wedge) {
     if (!map || !map["wedge_deg"])
-      fail(c, n, "setup.wedge_deg", "missing: setup 'wedge' needs wedge_deg (45, 60, 75 or 90)");
+      fail(c, n, "setup.wedge_deg",
+           msgText("missing: setup 'wedge' needs wedge_deg (45, 60, 75 or 90)",
+                   "manquante : le montage wedge demande wedge_deg (45, 60, 75 ou 90)"));
   }
   if (!map) return;
   if (const YAML::Node w = map["wedge_deg"]) {
-    if (info->kind != SetupKind::wedge) fail(c, w, "setup.wedge_deg", "only setup 'wedge' has a wedge angle");
+    if (info->kind != SetupKind::wedge)
+      fail(c, w, "setup.wedge_deg",
+           msgText("only setup 'wedge' has a wedge angle", "seul le montage wedge a un angle de cale"));
     const long long deg = asInteger(c, w, "setup.wedge_deg", 0, 90);
     if (std::find(std::begin(kWedgeAngles), std::end(kWedgeAngles), deg) == std::end(kWedgeAngles))
-      fail(c, w, "setup.wedge_deg", "the wedges have faces at 45, 60, 75 and 90 degrees, not " + w.Scalar());
+      fail(c, w, "setup.wedge_deg",
+           msgText("the wedges have faces at 45, 60, 75 and 90 degrees, not ",
+                   "les cales ont des faces à 45, 60, 75 et 90 degrés, pas ") +
+               w.Scalar());
     s.wedge_deg = static_cast<int>(deg);
   }
   if (const YAML::Node st = map["start"]) s.start = jointValues(c, st, "setup.start", *info, kPositionUnits, 3600, 0.4);
@@ -271,9 +322,11 @@ void parseSetup(const Ctx& c, const YAML::Node& n, const std::string&, Scenario&
     for (auto it = ctl.begin(); it != ctl.end(); ++it) {
       const std::string joint = it->first.Scalar();
       const std::string kp = joinPath("setup.control", joint);
-      if (!seen.insert(joint).second) fail(c, it->first, kp, "duplicate key");
+      if (!seen.insert(joint).second) fail(c, it->first, kp, msgText("duplicate key", "clé en double"));
       if (!findJoint(*info, joint))
-        fail(c, it->first, kp, "setup '" + kind + "' has no joint '" + joint + "' (joints: " + jointList(*info) + ")");
+        fail(c, it->first, kp,
+             msgText("setup '", "le montage « ") + kind + msgText("' has no joint '", " » n'a pas d'articulation « ") +
+                 joint + msgText("' (joints: ", " » (articulations : ") + jointList(*info) + ")");
       const JointControl mode = static_cast<JointControl>(asChoice(c, it->second, kp, {"position", "velocity"}));
       for (auto& pc : s.control)
         if (pc.first == joint) pc.second = mode;
@@ -284,7 +337,9 @@ void parseSetup(const Ctx& c, const YAML::Node& n, const std::string&, Scenario&
 void parseMotion(const Ctx& c, const YAML::Node& n, const std::string&, Scenario& s) {
   const YAML::Node& motion = n;
   const SetupInfo& setup = setupInfo(s.setup);
-  if (!motion.IsSequence()) fail(c, motion, "motion", "expected a list of segments, got " + describe(motion));
+  if (!motion.IsSequence())
+    fail(c, motion, "motion",
+         msgText("expected a list of segments, got ", "une liste de segments est attendue, pas ") + describe(motion));
   // Where each joint's reference will be (SI; unknown after a free segment), to check what the servos can follow: a
   // move or a sine whose reference peaks above the rate limit (10000 deg/s, 5 m/s) would leave the integrator behind.
   std::map<std::string, double> planned;
@@ -302,23 +357,32 @@ void parseMotion(const Ctx& c, const YAML::Node& n, const std::string&, Scenario
       const double unit = slide ? 1.0 : 180 / kPi;
       if (m.kind == MotionKind::move && !unknown.count(v.joint)) {
         peak = 1.875 * std::fabs(v.si - planned[v.joint]) / m.duration_s;  // minimum jerk: 15/8 of the mean speed
-        std::snprintf(buf, sizeof(buf), "this move's speed peaks at %.6g %s (15/8 of %.6g %s in %.4g s)", peak * unit,
-                      slide ? "m/s" : "deg/s", std::fabs(v.si - planned[v.joint]) * unit, slide ? "m" : "deg",
-                      m.duration_s);
+        std::snprintf(buf, sizeof(buf),
+                      msgText("this move's speed peaks at %.6g %s (15/8 of %.6g %s in %.4g s)",
+                              "la vitesse de ce segment move culmine à %.6g %s (15/8 de %.6g %s en %.4g s)"),
+                      peak * unit, slide ? "m/s" : "deg/s", std::fabs(v.si - planned[v.joint]) * unit,
+                      slide ? "m" : "deg", m.duration_s);
         char need[64];
-        std::snprintf(need, sizeof(need), "; give it for_s >= %.3g", 1.875 * std::fabs(v.si - planned[v.joint]) / limit);
+        std::snprintf(need, sizeof(need), msgText("; give it for_s >= %.3g", " ; donnez-lui for_s >= %.3g"),
+                      1.875 * std::fabs(v.si - planned[v.joint]) / limit);
         how = need;
       }
       if (m.kind == MotionKind::sine) {
         const double k = sinePeaks(m.freq_hz, m.duration_s, m.fade_s).speed;  // the fades' own peak (1.29 at T/4)
         peak = std::fabs(v.si) * 2 * kPi * m.freq_hz * k;
-        std::snprintf(buf, sizeof(buf), "this sine's speed peaks at %.6g %s (amplitude x 2 pi f x %.3f in its fades)",
-                      peak * unit, slide ? "m/s" : "deg/s", k);
-        how = "; lower its amplitude or frequency, or give it a longer fade_s";
+        std::snprintf(
+            buf, sizeof(buf),
+            msgText("this sine's speed peaks at %.6g %s (amplitude x 2 pi f x %.3f in its fades)",
+                    "la vitesse de ce segment sine culmine à %.6g %s (amplitude x 2 pi f x %.3f dans ses fondus)"),
+            peak * unit, slide ? "m/s" : "deg/s", k);
+        how = msgText("; lower its amplitude or frequency, or give it a longer fade_s",
+                      " ; baissez son amplitude ou sa fréquence, ou donnez-lui un fade_s plus long");
       }
       if (peak > limit * (1 + 1e-9))
-        fail(c, motion[i][motionKindName(m.kind)][v.key], "motion." + std::to_string(i) + "." + motionKindName(m.kind) + "." + v.key,
-             std::string(buf) + ", above the " + (slide ? "5 m/s" : "10000 deg/s") + " the servos follow" + how);
+        fail(c, motion[i][motionKindName(m.kind)][v.key],
+             "motion." + std::to_string(i) + "." + motionKindName(m.kind) + "." + v.key,
+             std::string(buf) + msgText(", above the ", ", au-delà des ") + (slide ? "5 m/s" : "10000 deg/s") +
+                 msgText(" the servos follow", " que suivent les asservissements") + how);
       if (m.kind == MotionKind::move) planned[v.joint] = v.si, unknown.erase(v.joint);
       if (m.kind == MotionKind::rate) planned[v.joint] += v.si * m.duration_s;
     }
@@ -329,7 +393,10 @@ void parseMotion(const Ctx& c, const YAML::Node& n, const std::string&, Scenario
       return std::find(m.free.begin(), m.free.end(), j) != m.free.end();
     };
     for (const auto& l : s.locked)
-      if (moves(l)) fail(c, motion[i], "motion." + std::to_string(i), "joint '" + l + "' is locked (setup.locked)");
+      if (moves(l))
+        fail(c, motion[i], "motion." + std::to_string(i),
+             msgText("joint '", "l'articulation « ") + l +
+                 msgText("' is locked (setup.locked)", " » est bloquée (setup.locked)"));
     s.motion.push_back(m);
   }
 }

@@ -48,13 +48,17 @@ std::string oneLine(const std::string& s) {
 void applySet(YAML::Node root, const std::string& raw, Ctx& c) {
   const std::string arg = oneLine(raw);  // as messages show it
   const auto eq = raw.find('=');
-  if (eq == std::string::npos || eq == 0) throw ScenarioError("--set " + arg + ": expected key.path=value");
+  if (eq == std::string::npos || eq == 0)
+    throw ScenarioError("--set " + arg + msgText(": expected key.path=value", ": forme attendue : clé.chemin=valeur"));
   const std::string path = raw.substr(0, eq), text = raw.substr(eq + 1);
   YAML::Node value;
   try {
     value = YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    if (!schemaKeyIsText(path)) throw ScenarioError("--set " + arg + ": the value is not valid YAML: " + e.msg);
+    if (!schemaKeyIsText(path))
+      throw ScenarioError("--set " + arg +
+                          msgText(": the value is not valid YAML: ", ": la valeur n'est pas du YAML valide : ") +
+                          e.msg);
   }
   if (schemaKeyIsText(path)) {
     // A text key takes the value as written ('#', ':' and all), unless it is one quoted YAML scalar.
@@ -62,14 +66,20 @@ void applySet(YAML::Node root, const std::string& raw, Ctx& c) {
                         yamlCommentAt(text) == std::string::npos;
     if (!quoted) value = YAML::Node(text);
   } else if (const size_t at = yamlCommentAt(text); at != std::string::npos) {
-    throw ScenarioError("--set " + arg + ": '" + oneLine(text.substr(at)) + "' would be read as a YAML comment and dropped; " +
-                        "quote the value (--set '" + oneLine(path) + "=\"…\"') or leave the comment out");
+    throw ScenarioError("--set " + arg + msgText(": '", ": « ") + oneLine(text.substr(at)) +
+                        msgText("' would be read as a YAML comment and dropped; ",
+                                " » serait lu comme un commentaire YAML et perdu ; ") +
+                        msgText("quote the value (--set '", "mettez la valeur entre guillemets (--set '") +
+                        oneLine(path) +
+                        msgText("=\"…\"') or leave the comment out", "=\"…\"') ou retirez le commentaire"));
   }
   std::vector<std::string> keys;
   for (size_t from = 0;;) {
     const size_t dot = path.find('.', from);
     const std::string k = path.substr(from, dot == std::string::npos ? std::string::npos : dot - from);
-    if (k.empty()) throw ScenarioError("--set " + arg + ": empty key in '" + path + "'");
+    if (k.empty())
+      throw ScenarioError("--set " + arg + msgText(": empty key in '", ": clé vide dans « ") + path +
+                          msgText("'", " »"));
     keys.push_back(k);
     if (dot == std::string::npos) break;
     from = dot + 1;
@@ -83,8 +93,10 @@ void applySet(YAML::Node root, const std::string& raw, Ctx& c) {
       const bool digits = k.size() <= 9 && k.find_first_not_of("0123456789") == std::string::npos;
       const size_t idx = digits ? std::stoul(k) : cur.size();
       if (!digits || idx >= cur.size())
-        throw ScenarioError("--set " + arg + ": '" + walked + "' is a list of " + std::to_string(cur.size()) +
-                            " items; '" + k + "' is not an index into it");
+        throw ScenarioError("--set " + arg + msgText(": '", ": « ") + walked +
+                            msgText("' is a list of ", " » est une liste de ") + std::to_string(cur.size()) +
+                            msgText(" items; '", " éléments ; « ") + k +
+                            msgText("' is not an index into it", " » n'en est pas un indice"));
       if (last) {
         cur[idx] = value;
       } else {
@@ -93,7 +105,9 @@ void applySet(YAML::Node root, const std::string& raw, Ctx& c) {
       }
     } else {
       if (!cur.IsMap() && !cur.IsNull())
-        throw ScenarioError("--set " + arg + ": '" + walked + "' is a single value, it has no key '" + k + "'");
+        throw ScenarioError("--set " + arg + msgText(": '", ": « ") + walked +
+                            msgText("' is a single value, it has no key '", " » est une valeur simple, sans clé « ") +
+                            k + msgText("'", " »"));
       if (last) {
         cur[k] = value;
       } else {
@@ -120,8 +134,12 @@ void checkCommandLine(const Ctx& c) {
     auto within = [](const std::string& a, const std::string& b) { return a == b || a.rfind(b + ".", 0) == 0; };
     for (const Ctx::Override* o : seen)
       if (within(o->path, s.path) || within(s.path, o->path))
-        throw ScenarioError(s.label + ": key '" + s.path + "' is also given by " + o->label +
-                            " (--seed and --duration are --set seed=, --set duration_s=): give it once");
+        throw ScenarioError(
+            s.label + msgText(": key '", ": clé '") + s.path + msgText("' is also given by ", "' : déjà donnée par ") +
+            o->label +
+            msgText(" (--seed and --duration are --set seed=, --set duration_s=): give it once",
+                    " (--seed et --duration valent --set seed=, --set duration_s=) : donnez-la une seule "
+                    "fois"));
     seen.push_back(&s);
     const std::string prefix = "estimators.";
     if (selection && s.path.rfind(prefix, 0) == 0) {
@@ -129,8 +147,9 @@ void checkCommandLine(const Ctx& c) {
       std::string list = "," + selection->label.substr(selection->label.find(' ') + 1) + ",";
       list.erase(std::remove_if(list.begin(), list.end(), [](char ch) { return ch == ' ' || ch == '\t'; }), list.end());
       if (list.find("," + name + ",") == std::string::npos)
-        throw ScenarioError(s.label + ": estimator '" + name + "' is not among " + selection->label +
-                            " (add it there, or leave this --set out)");
+        throw ScenarioError(s.label + msgText(": estimator '", ": l'estimateur « ") + name +
+                            msgText("' is not among ", " » ne fait pas partie de ") + selection->label +
+                            msgText(" (add it there, or leave this --set out)", " (ajoutez-le, ou retirez ce --set)"));
     }
   }
 }
@@ -164,8 +183,12 @@ void selectEstimators(YAML::Node root, const std::string& list, Ctx& c) {
     const auto a = name.find_first_not_of(" \t"), b = name.find_last_not_of(" \t");
     name = a == std::string::npos ? "" : name.substr(a, b - a + 1);
     if (name.empty() || list.find_first_not_of(" \t,") == std::string::npos)
-      throw ScenarioError(label + ": an empty estimator name (expected names separated by commas)");
-    if (!seen.insert(name).second) throw ScenarioError(label + ": estimator '" + name + "' listed twice");
+      throw ScenarioError(label +
+                          msgText(": an empty estimator name (expected names separated by commas)",
+                                  ": un nom d'estimateur vide (des noms séparés par des virgules sont attendus)"));
+    if (!seen.insert(name).second)
+      throw ScenarioError(label + msgText(": estimator '", ": l'estimateur « ") + name +
+                          msgText("' listed twice", " » figure deux fois"));
     YAML::Node params;
     if (old.IsMap())
       for (auto it = old.begin(); it != old.end(); ++it)

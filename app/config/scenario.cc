@@ -109,14 +109,21 @@ Scenario parse(const std::string& text, const std::string& source, const std::ve
       while (parser.HandleNextDocument(counter)) {
       }
     } catch (const SecondDocument& d) {
-      throw ScenarioError(source + ":" + std::to_string(d.mark.line + 1) +
-                          ": a second YAML document starts here (a scenario file holds one; no '---' or '...' inside it)");
+      throw ScenarioError(
+          source + ":" + std::to_string(d.mark.line + 1) +
+          msgText(": a second YAML document starts here (a scenario file holds one; no '---' or '...' "
+                  "inside it)",
+                  ": un second document YAML commence ici (un fichier de scénario n'en contient qu'un ; "
+                  "pas de « --- » ni de « ... » à l'intérieur)"));
     }
   } catch (const YAML::ParserException& e) {
     throw ScenarioError(source + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
-                        ": not valid YAML: " + e.msg);
+                        msgText(": not valid YAML: ", ": YAML invalide : ") + e.msg);
   }
-  if (!root.IsMap()) throw ScenarioError(source + ": a scenario is a YAML mapping of keys (name, description, ...)");
+  if (!root.IsMap())
+    throw ScenarioError(source + msgText(": a scenario is a YAML mapping of keys (name, description, ...)",
+                                         ": un scénario est un dictionnaire YAML de clés (name, "
+                                         "description, ...)"));
   if (!estimators.empty()) selectEstimators(root, estimators, c);
   for (const auto& arg : sets) {
     // "setup: rig" is short for "setup: { kind: rig }"; a --set below setup needs the long form.
@@ -150,8 +157,12 @@ Scenario parse(const std::string& text, const std::string& source, const std::ve
     s.estimators.clear();
     s.video.ghost = "none";
   } else if (s.estimators_none) {
-    throw ScenarioError(source + ": key 'estimators': none is for a student's sketch (firmware.sketch), which prints "
-                        "its own estimates; name the bench's estimators to run");
+    throw ScenarioError(source +
+                        msgText(": key 'estimators': none is for a student's sketch (firmware.sketch), which "
+                                "prints its own estimates; name the bench's estimators to run",
+                                ": clé 'estimators' : none est réservé au sketch d'un élève (firmware.sketch), "
+                                "qui imprime ses propres estimations ; nommez les estimateurs du banc à faire "
+                                "tourner"));
   }
   s.estimators_none = false;
   // The example sketch's ghost: one of its own estimators (else its first).
@@ -177,17 +188,29 @@ std::string readScenarioFile(const std::string& path) {
   // A scenario is a regular file or a pipe (`run <(...)`) of at most 1 MiB; never a directory or a device (/dev/zero).
   const size_t kMax = 1 << 20;
   struct stat st {};
-  if (::stat(path.c_str(), &st) != 0) throw ScenarioError(path + ": cannot read scenario file: " + std::strerror(errno));
+  if (::stat(path.c_str(), &st) != 0)
+    throw ScenarioError(path +
+                        msgText(": cannot read scenario file: ", ": impossible de lire le fichier de scénario : ") +
+                        std::strerror(errno));
   if (S_ISDIR(st.st_mode))
-    throw ScenarioError(path + ": is a directory, not a scenario file (e.g. scenarios/spin_36dps.yaml; `list` shows them)");
+    throw ScenarioError(path + msgText(": is a directory, not a scenario file (e.g. scenarios/spin_36dps.yaml; `list` "
+                                       "shows them)",
+                                       ": c'est un dossier, pas un fichier de scénario (par ex. "
+                                       "scenarios/spin_36dps.yaml ; `list` les montre)"));
   if (!S_ISREG(st.st_mode) && !S_ISFIFO(st.st_mode))
-    throw ScenarioError(path + ": not a regular file (a scenario is a YAML file)");
+    throw ScenarioError(path + msgText(": not a regular file (a scenario is a YAML file)",
+                                       ": n'est pas un fichier ordinaire (un scénario est un fichier YAML)"));
   if (S_ISREG(st.st_mode) && static_cast<unsigned long long>(st.st_size) > kMax)
-    throw ScenarioError(path + ": " + std::to_string(st.st_size) + " bytes; a scenario file is at most 1 MiB of YAML");
+    throw ScenarioError(path + msgText(": ", ": ") + std::to_string(st.st_size) +
+                        msgText(" bytes; a scenario file is at most 1 MiB of YAML",
+                                " octets ; un fichier de scénario fait au plus 1 MiB de YAML"));
   int fd = -1;
   while ((fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC)) < 0 && errno == EINTR)  // a FIFO's open waits for a writer
     if (stopRequested()) throw Interrupted("interrupted");
-  if (fd < 0) throw ScenarioError(path + ": cannot read scenario file: " + std::strerror(errno));
+  if (fd < 0)
+    throw ScenarioError(path +
+                        msgText(": cannot read scenario file: ", ": impossible de lire le fichier de scénario : ") +
+                        std::strerror(errno));
   std::string text;
   char buf[65536];
   for (;;) {
@@ -202,13 +225,16 @@ std::string readScenarioFile(const std::string& path) {
     if (n < 0) {
       const int err = errno;
       ::close(fd);
-      throw ScenarioError(path + ": error reading scenario file: " + std::strerror(err));
+      throw ScenarioError(path +
+                          msgText(": error reading scenario file: ", ": erreur de lecture du fichier de scénario : ") +
+                          std::strerror(err));
     }
     if (n == 0) break;
     text.append(buf, static_cast<size_t>(n));
     if (text.size() > kMax) {
       ::close(fd);
-      throw ScenarioError(path + ": more than 1 MiB; a scenario file is at most 1 MiB of YAML");
+      throw ScenarioError(path + msgText(": more than 1 MiB; a scenario file is at most 1 MiB of YAML",
+                                         ": plus de 1 MiB ; un fichier de scénario fait au plus 1 MiB de YAML"));
     }
   }
   ::close(fd);

@@ -18,7 +18,9 @@ void parseName(const Ctx& c, const YAML::Node& n, const std::string& path, S& s)
   s.name = asString(c, n, path);
   if (s.name.empty() || s.name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_.-") !=
                             std::string::npos)
-    fail(c, n, path, "use letters, digits, '_', '-' and '.' only (it names the run directory)");
+    fail(c, n, path,
+         msgText("use letters, digits, '_', '-' and '.' only (it names the run directory)",
+                 "lettres, chiffres, « _ », « - » et « . » seulement (il nomme le dossier du calcul)"));
 }
 
 const std::vector<Field<S>>& rootRows() {
@@ -52,7 +54,9 @@ const std::vector<Field<S>>& rootRows() {
 }  // namespace
 
 void parseRoot(const Ctx& c, const YAML::Node& root, S& s) {
-  if (!root.IsMap()) fail(c, root, "(top level)", "a scenario is a mapping, got " + describe(root));
+  if (!root.IsMap())
+    fail(c, root, "(top level)",
+         msgText("a scenario is a mapping, got ", "un scénario est un dictionnaire YAML, pas ") + describe(root));
   for (const auto& e : estimatorCatalogue()) s.estimators.push_back(defaultSpec(e));
   for (const auto& k : chipErrorKeys()) s.chip_errors.emplace_back(k.key, k.datasheet);
   s.registers = registerPresets().front().second;
@@ -65,13 +69,19 @@ void parseRoot(const Ctx& c, const YAML::Node& root, S& s) {
     if (!found) {
       if (root["outputs"] && root["outputs"]["video"] && root["outputs"]["video"].IsMap() && root["outputs"]["video"]["ghost"])
         fail(c, root["outputs"]["video"]["ghost"], "outputs.video.ghost",
-             "estimator '" + s.video.ghost + "' does not run in this scenario (estimators)");
+             msgText("estimator '", "l'estimateur « ") + s.video.ghost +
+                 msgText("' does not run in this scenario (estimators)",
+                         " » ne tourne pas dans ce scénario (estimators)"));
       s.video.ghost = s.estimators.back().name;  // the default's estimator is not run: pose the ghost by the last one
     }
   }
   const double steps = s.duration_s / s.timestep_s;
-  if (steps < 1) fail(c, root["duration_s"], "duration_s", "shorter than one physics step");
-  if (steps > 2e9) fail(c, root["duration_s"], "duration_s", "too many physics steps for this timestep");
+  if (steps < 1)
+    fail(c, root["duration_s"], "duration_s",
+         msgText("shorter than one physics step", "plus courte qu'un pas de la simulation physique"));
+  if (steps > 2e9)
+    fail(c, root["duration_s"], "duration_s",
+         msgText("too many physics steps for this timestep", "trop de pas de simulation pour ce physics.timestep_s"));
 }
 
 void emitRoot(YAML::Emitter& e, const S& s) {

@@ -16,7 +16,9 @@ namespace {
 using S = Scenario;
 
 std::string i2cRule(double a) {
-  return a == 0x6A || a == 0x6B ? "" : "the LSM6DS3 answers at 0x6A (SA0 low) or 0x6B (SA0 high)";
+  return a == 0x6A || a == 0x6B ? ""
+                                : msgText("the LSM6DS3 answers at 0x6A (SA0 low) or 0x6B (SA0 high)",
+                                          "le LSM6DS3 répond à l'adresse 0x6A (SA0 à 0) ou 0x6B (SA0 à 1)");
 }
 
 // chip.errors: { ideal: true, <key>: value, ... } over chipErrorKeys(); `ideal` zeroes every term but the correlation
@@ -56,7 +58,9 @@ void parsePreset(const Ctx& c, const YAML::Node& n, const std::string& path, S& 
       return;
     }
   }
-  fail(c, n, path, "unknown preset '" + name + "' (expected one of: " + joinNames(names) + ")");
+  fail(c, n, path,
+       msgText("unknown preset '", "préréglage inconnu « ") + name +
+           msgText("' (expected one of: ", " » (au choix : ") + joinNames(names) + ")");
 }
 
 // firmware.registers: { CTRL2_G: 0x4C, ... } over the writable CTRL registers; reserved bits and ODR codes the datasheet
@@ -74,17 +78,23 @@ void parseRegisters(const Ctx& c, const YAML::Node& r, const std::string& path, 
     const uint8_t reserved = reservedBits(static_cast<uint8_t>(registerAddress(kv.first))) & static_cast<uint8_t>(kv.second);
     char msg[200];
     if (reserved) {
-      std::snprintf(msg, sizeof(msg), "value 0x%02X sets reserved bits 0x%02X (they must be 0, datasheet §9)", kv.second,
-                    reserved);
+      std::snprintf(msg, sizeof(msg),
+                    msgText("value 0x%02X sets reserved bits 0x%02X (they must be 0, datasheet §9)",
+                            "la valeur 0x%02X met à 1 les bits réservés 0x%02X (ils doivent rester à 0, datasheet §9)"),
+                    kv.second, reserved);
       fail(c, v, kp, msg);
     }
     if (kv.first == "CTRL1_XL" && (kv.second >> 4) > 10) {
-      std::snprintf(msg, sizeof(msg), "ODR_XL %d is not in the datasheet's list (0 power-down, 1..10 = 13..6660 Hz)",
+      std::snprintf(msg, sizeof(msg),
+                    msgText("ODR_XL %d is not in the datasheet's list (0 power-down, 1..10 = 13..6660 Hz)",
+                            "ODR_XL %d ne figure pas dans la liste de la datasheet (0 : éteint, 1..10 = 13..6660 Hz)"),
                     kv.second >> 4);
       fail(c, v, kp, msg);
     }
     if (kv.first == "CTRL2_G" && (kv.second >> 4) > 8) {
-      std::snprintf(msg, sizeof(msg), "ODR_G %d is not in the datasheet's list (0 power-down, 1..8 = 13..1660 Hz)",
+      std::snprintf(msg, sizeof(msg),
+                    msgText("ODR_G %d is not in the datasheet's list (0 power-down, 1..8 = 13..1660 Hz)",
+                            "ODR_G %d ne figure pas dans la liste de la datasheet (0 : éteint, 1..8 = 13..1660 Hz)"),
                     kv.second >> 4);
       fail(c, v, kp, msg);
     }
@@ -122,7 +132,10 @@ void parsePresses(const Ctx& c, const YAML::Node& pr, const std::string& path, S
   for (const auto& i : items) {
     requireMap(c, i, path);
     checkKeys(c, i, path, keysOf(pressRows()));
-    if (!i["pin"] || !i["at_s"]) fail(c, i, path, "expected { pin: 2..13, at_s: ..., hold_s: ... }");
+    if (!i["pin"] || !i["at_s"])
+      fail(c, i, path,
+           msgText("expected { pin: 2..13, at_s: ..., hold_s: ... }",
+                   "forme attendue : { pin: 2..13, at_s: ..., hold_s: ... }"));
     S::Press p;
     parseRows(c, pressRows(), i, path, p);
     s.presses.push_back(p);
@@ -143,7 +156,8 @@ void emitPresses(YAML::Emitter& e, const S& s) {
 // gave it; made absolute so that the run's scenario.yaml reads back anywhere.
 std::string scenarioPath(const Ctx& c, const YAML::Node& n, const std::string& path) {
   const std::string v = asString(c, n, path);
-  if (v.empty()) fail(c, n, path, "expected a path, got an empty string");
+  if (v.empty())
+    fail(c, n, path, msgText("expected a path, got an empty string", "un chemin est attendu, pas un texte vide"));
   std::filesystem::path p(v);
   bool from_set = false;  // a --set's own value: relative to the current folder
   for (const auto& o : c.sets)
@@ -159,12 +173,20 @@ void parseSketch(const Ctx& c, const YAML::Node& n, const std::string& path, S& 
   if (n.IsScalar() && n.Scalar().empty()) return void(s.sketch.clear());  // "": the example sketch
   const std::string p = scenarioPath(c, n, path);
   if (p.find_first_of("\n\r") != std::string::npos)
-    fail(c, n, path, "a sketch path with a line break is not supported (the compiler's #line could not name it)");
+    fail(c, n, path,
+         msgText("a sketch path with a line break is not supported (the compiler's #line could not name it)",
+                 "un chemin de sketch ne peut pas contenir de saut de ligne (le #line du compilateur ne "
+                 "saurait pas le nommer)"));
   struct stat st {};
   if (::stat(p.c_str(), &st) != 0)
-    fail(c, n, path, "no such sketch: " + p + " (expected an .ino file or a sketch folder)");
+    fail(c, n, path,
+         msgText("no such sketch: ", "sketch introuvable : ") + p +
+             msgText(" (expected an .ino file or a sketch folder)",
+                     " (un fichier .ino ou un dossier de sketch est attendu)"));
   if (S_ISREG(st.st_mode) ? p.size() < 4 || p.compare(p.size() - 4, 4, ".ino") != 0 : !S_ISDIR(st.st_mode))
-    fail(c, n, path, p + ": expected an .ino file or a sketch folder (NAME/NAME.ino)");
+    fail(c, n, path,
+         p + msgText(": expected an .ino file or a sketch folder (NAME/NAME.ino)",
+                     ": un fichier .ino ou un dossier de sketch (NOM/NOM.ino) est attendu"));
   s.sketch = p;
   s.firmware_mode = FirmwareMode::pil;
 }
@@ -181,7 +203,8 @@ void parseLibraries(const Ctx& c, const YAML::Node& n, const std::string& path, 
     const std::string ip = n.IsSequence() ? joinPath(path, std::to_string(k)) : path;
     const std::string p = scenarioPath(c, items[k], ip);
     struct stat st {};
-    if (::stat(p.c_str(), &st) != 0 || !S_ISDIR(st.st_mode)) fail(c, items[k], ip, p + ": not a folder");
+    if (::stat(p.c_str(), &st) != 0 || !S_ISDIR(st.st_mode))
+      fail(c, items[k], ip, p + msgText(": not a folder", ": n'est pas un dossier"));
     s.libraries.push_back(p);
   }
 }

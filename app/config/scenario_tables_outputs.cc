@@ -16,7 +16,9 @@ EstimatorSpec parseEstimator(const Ctx& c, const YAML::Node& key, const YAML::No
   if (!info) {
     std::vector<std::string> names;
     for (const auto& e : estimatorCatalogue()) names.push_back(e.name);
-    fail(c, key, path, "unknown estimator '" + name + "' (expected one of: " + joinNames(names) + ")");
+    fail(c, key, path,
+         msgText("unknown estimator '", "estimateur inconnu « ") + name +
+             msgText("' (expected one of: ", " » (au choix : ") + joinNames(names) + ")");
   }
   EstimatorSpec spec = defaultSpec(*info);
   if (!params || params.IsNull()) return spec;
@@ -46,7 +48,9 @@ void parseEstimators(const Ctx& c, const YAML::Node& n, const std::string& path,
   if (n.IsScalar() && n.Scalar() == "none") return void(s.estimators_none = true);
   auto add = [&](EstimatorSpec spec, const YAML::Node& at, const std::string& ip) {
     for (const auto& e : s.estimators)
-      if (e.name == spec.name) fail(c, at, ip, "estimator '" + spec.name + "' listed twice");
+      if (e.name == spec.name)
+        fail(c, at, ip,
+             msgText("estimator '", "l'estimateur « ") + spec.name + msgText("' listed twice", " » figure deux fois"));
     s.estimators.push_back(std::move(spec));
   };
   if (n.IsSequence()) {
@@ -60,9 +64,12 @@ void parseEstimators(const Ctx& c, const YAML::Node& n, const std::string& path,
       add(parseEstimator(c, it->first, it->second, ip), it->first, ip);
     }
   } else {
-    fail(c, n, path, "expected a list of names or a mapping name -> parameters, got " + describe(n));
+    fail(c, n, path,
+         msgText("expected a list of names or a mapping name -> parameters, got ",
+                 "une liste de noms ou un dictionnaire nom -> paramètres est attendu, pas ") +
+             describe(n));
   }
-  if (s.estimators.empty()) fail(c, n, path, "names no estimator");
+  if (s.estimators.empty()) fail(c, n, path, msgText("names no estimator", "ne nomme aucun estimateur"));
 }
 
 void emitEstimators(YAML::Emitter& e, const S& s) {
@@ -123,12 +130,18 @@ void parseVideo(const Ctx& c, const YAML::Node& v, const std::string& path, S& s
     const std::vector<std::string> cams = {"front", "top", "free"};
     const std::string hint = suggestion(s.video.camera, cams);
     fail(c, v["camera"], joinPath(path, "camera"),
-         "unknown camera '" + s.video.camera + "'" + (hint.empty() ? " " : "; " + hint) + "(expected one of: " +
+         msgText("unknown camera '", "caméra inconnue « ") + s.video.camera + msgText("'", " »") +
+             (hint.empty() ? " " : msgText("; ", " ; ") + hint) + msgText("(expected one of: ", "(au choix : ") +
              joinNames(cams) + ")");
   }
   for (const char* key : {"width", "height"}) {
     const int px = key[0] == 'w' ? s.video.width : s.video.height;
-    if (px % 2) fail(c, v[key] ? v[key] : v, joinPath(path, key), "value " + std::to_string(px) + " is odd; frames are even (H.264 with yuv420p)");
+    if (px % 2)
+      fail(c, v[key] ? v[key] : v, joinPath(path, key),
+           msgText("value ", "la valeur ") + std::to_string(px) +
+               msgText(" is odd; frames are even (H.264 with yuv420p)",
+                       " est impaire ; les images ont des dimensions paires "
+                       "(H.264 en yuv420p)"));
   }
 }
 
@@ -149,11 +162,15 @@ void parsePlots(const Ctx& c, const YAML::Node& n, const std::string& path, S& s
   if (n["enabled"]) s.plots = asBool(c, n["enabled"], joinPath(path, "enabled"));
   if (const YAML::Node l = n["estimators"]) {
     const std::string lp = joinPath(path, "estimators");
-    if (!l.IsSequence()) fail(c, l, lp, "expected a list of estimator names, got " + describe(l));
+    if (!l.IsSequence())
+      fail(c, l, lp,
+           msgText("expected a list of estimator names, got ", "une liste de noms d'estimateurs est attendue, pas ") +
+               describe(l));
     for (size_t i = 0; i < l.size(); ++i) {
       const std::string ip = joinPath(lp, std::to_string(i));
       const std::string name = asString(c, l[i], ip);
-      if (!findEstimator(name)) fail(c, l[i], ip, "unknown estimator '" + name + "'");
+      if (!findEstimator(name))
+        fail(c, l[i], ip, msgText("unknown estimator '", "estimateur inconnu « ") + name + msgText("'", " »"));
       s.plot_estimators.push_back(name);
     }
   }
@@ -169,10 +186,11 @@ void emitPlots(YAML::Emitter& e, const S& s) {
 }
 
 Field<S> langRow() {
-  Field<S> f = defaultDoc(choice("lang", &S::lang, {"en", "fr"},
-                      "report, HUD, plots, tables and printed summary in English or French (run --lang); default from "
-                      "LC_ALL / LC_MESSAGES / LANG (fr* gives fr). CSV files never change; errors stay English"),
-                          "the locale's");
+  Field<S> f = defaultDoc(
+      choice("lang", &S::lang, {"en", "fr"},
+             "report, HUD, plots, tables and printed summary in English or French (run --lang); default from "
+             "LC_ALL / LC_MESSAGES / LANG (fr* gives fr). CSV files never change; errors follow --lang or the locale"),
+      "the locale's");
   f.set_number = [](S& s, double v) {
     s.lang = static_cast<Lang>(static_cast<int>(v));
     s.lang_given = true;
@@ -194,17 +212,24 @@ void parseSerial(const Ctx& c, const YAML::Node& n, const std::string& path, S& 
       s.serial_angles.*member = asString(c, a[key], joinPath(ap, key));
       const std::string& l = s.serial_angles.*member;
       if (l.empty() || l.front() == ' ' || l.back() == ' ' || l.front() == '\t' || l.back() == '\t')
-        fail(c, a[key], joinPath(ap, key), "a label as the sketch prints it, without spaces around it");
+        fail(c, a[key], joinPath(ap, key),
+             msgText("a label as the sketch prints it, without spaces around it",
+                     "une étiquette telle que le sketch l'imprime, sans espace autour"));
     }
   if (a["convention"]) {
     const std::string v = asString(c, a["convention"], joinPath(ap, "convention"));
     const std::vector<std::string> ok = {"course", "zyx", "madgwick", "choice1", "choice2", "choice3"};
     if (std::find(ok.begin(), ok.end(), v) == ok.end())
       fail(c, a["convention"], joinPath(ap, "convention"),
-           "unknown convention '" + v + "' (expected one of: " + joinNames(ok) + "); " + suggestion(v, ok));
+           msgText("unknown convention '", "convention inconnue « ") + v +
+               msgText("' (expected one of: ", " » (au choix : ") + joinNames(ok) + msgText("); ", ") ; ") +
+               suggestion(v, ok));
     s.serial_angles.convention = v;
   }
-  if (!s.serial_angles.any()) fail(c, a, ap, "map at least one of roll, pitch, yaw to a printed label");
+  if (!s.serial_angles.any())
+    fail(c, a, ap,
+         msgText("map at least one of roll, pitch, yaw to a printed label",
+                 "associez au moins un angle parmi roll, pitch, yaw à une étiquette imprimée"));
 }
 
 void emitSerial(YAML::Emitter& e, const S& s) {

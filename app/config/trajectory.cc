@@ -9,6 +9,7 @@
 
 #include <Eigen/Dense>
 
+#include "app/util/lang.h"
 #include "app/util/run_dir.h"
 #include "app/util/text.h"
 #include "sensors/filters.h"
@@ -86,7 +87,8 @@ PoseRows readPoseRows(LineReader& in) {
   std::string line;
   std::vector<std::string> header;
   if (!readCsvHeader(in, header))
-    throw TrajectoryError(file + ":1: empty file (a header with t_s and q_w.. was expected)");
+    throw TrajectoryError(file + msgText(":1: empty file (a header with t_s and q_w.. was expected)",
+                                         ":1: fichier vide (un en-tête avec t_s et q_w.. était attendu)"));
   auto column = [&](std::initializer_list<const char*> names) {
     for (const char* n : names)
       for (size_t i = 0; i < header.size(); ++i)
@@ -98,14 +100,15 @@ PoseRows readPoseRows(LineReader& in) {
                      column({"true_q_z", "q_z"})};
   const int cp[3] = {column({"true_pos_x_m", "pos_x_m"}), column({"true_pos_y_m", "pos_y_m"}),
                      column({"true_pos_z_m", "pos_z_m"})};
-  if (ct < 0) throw TrajectoryError(file + ":1: missing column 't_s'");
+  if (ct < 0) throw TrajectoryError(file + msgText(":1: missing column 't_s'", ":1: colonne « t_s » manquante"));
   for (int k = 0; k < 4; ++k)
     if (cq[k] < 0)
-      throw TrajectoryError(file + ":1: missing column '" + std::string("true_q_") + "wxyz"[k] + "' (or q_" + "wxyz"[k] +
-                            ")");
+      throw TrajectoryError(file + msgText(":1: missing column '", ":1: colonne « ") + std::string("true_q_") +
+                            "wxyz"[k] + msgText("' (or q_", " » manquante (ou q_") + "wxyz"[k] + ")");
   const bool has_pos = cp[0] >= 0 && cp[1] >= 0 && cp[2] >= 0;
   if (!has_pos && (cp[0] >= 0 || cp[1] >= 0 || cp[2] >= 0))
-    throw TrajectoryError(file + ":1: a position needs all three columns pos_x_m, pos_y_m, pos_z_m");
+    throw TrajectoryError(file + msgText(":1: a position needs all three columns pos_x_m, pos_y_m, pos_z_m",
+                                         ":1: une position demande les trois colonnes pos_x_m, pos_y_m, pos_z_m"));
   PoseRows rows;
   while (in.next(line)) {
     const uint64_t line_no = in.lineNumber();
@@ -115,27 +118,30 @@ PoseRows readPoseRows(LineReader& in) {
     auto number = [&](int col, bool nan_ok) {
       const std::string where = file + ":" + std::to_string(line_no) + ":" + std::to_string(col + 1) + " (" +
                                 header[static_cast<size_t>(col)] + "): ";
-      if (static_cast<size_t>(col) >= f.size()) throw TrajectoryError(where + "the row is too short");
+      if (static_cast<size_t>(col) >= f.size())
+        throw TrajectoryError(where + msgText("the row is too short", "la ligne est trop courte"));
       const std::string& s = f[static_cast<size_t>(col)];
       if (nan_ok && (s == "nan" || s == "NaN" || s == "NAN")) return std::nan("");
       char* end = nullptr;
       errno = 0;
       const double v = std::strtod(s.c_str(), &end);
       if (s.empty() || end != s.c_str() + s.size() || !std::isfinite(v))
-        throw TrajectoryError(where + "'" + s + "' is not a finite number");
+        throw TrajectoryError(where + msgText("'", "« ") + s +
+                              msgText("' is not a finite number", " » n'est pas un nombre fini"));
       return v;
     };
     const double ti = number(ct, false);
     if (!rows.t.empty() && !(ti > rows.t.back()))
       throw TrajectoryError(file + ":" + std::to_string(line_no) + ":" + std::to_string(ct + 1) +
-                            " (t_s): the time must increase");
+                            msgText(" (t_s): the time must increase", " (t_s): le temps doit croître"));
     std::array<double, 7> v{};
     for (int k = 0; k < 3; ++k) v[static_cast<size_t>(k)] = has_pos ? number(cp[k], true) : 0.0;
     for (int k = 0; k < 4; ++k) v[static_cast<size_t>(3 + k)] = number(cq[k], true);
     bool ok = true;
     for (double x : v) ok = ok && std::isfinite(x);
     if (ok && std::sqrt(v[3] * v[3] + v[4] * v[4] + v[5] * v[5] + v[6] * v[6]) < 0.5)
-      throw TrajectoryError(file + ":" + std::to_string(line_no) + ": the quaternion is not a rotation");
+      throw TrajectoryError(file + ":" + std::to_string(line_no) +
+                            msgText(": the quaternion is not a rotation", ": le quaternion n'est pas une rotation"));
     rows.t.push_back(ti);
     rows.pose.push_back(v);
     rows.valid.push_back(ok);
@@ -152,7 +158,8 @@ size_t bridgeGaps(const std::string& file, const PoseRows& r, std::vector<Eigen:
   for (size_t i = 0; i < n; ++i)
     if (r.valid[i]) first = std::min(first, i), last = i;
   if (first == n || first == last)
-    throw TrajectoryError(file + ": fewer than two rows with a whole pose (t_s, orientation, position)");
+    throw TrajectoryError(file + msgText(": fewer than two rows with a whole pose (t_s, orientation, position)",
+                                         ": moins de deux lignes avec une pose complète (t_s, orientation, position)"));
   p.assign(n, Eigen::Vector3d::Zero());
   q.assign(n, Eigen::Quaterniond::Identity());
   for (size_t i = 0; i < n; ++i)
