@@ -16,6 +16,7 @@
 #include <ctime>
 #include <memory>
 
+#include "app/util/lang.h"
 #include "app/util/run_dir.h"
 
 extern char** environ;
@@ -70,8 +71,8 @@ pid_t spawn(const std::vector<std::string>& argv, posix_spawn_file_actions_t* fa
   const int rc = ::posix_spawnp(&pid, args[0], fa, &attr, args.data(), environ);
   posix_spawnattr_destroy(&attr);
   if (rc != 0) {
-    if (rc == ENOENT) throw SpawnError(argv[0] + ": not found in PATH");
-    throw SpawnError(argv[0] + ": cannot start: " + std::strerror(rc));
+    if (rc == ENOENT) throw SpawnError(argv[0] + msgText(": not found in PATH", ": introuvable dans le PATH"));
+    throw SpawnError(argv[0] + msgText(": cannot start: ", ": impossible de le lancer : ") + std::strerror(rc));
   }
   return pid;
 }
@@ -194,9 +195,9 @@ bool pump(ChildPipes& p, const std::string& input, ProcessResult& r) {
 bool ProcessResult::ok() const { return WIFEXITED(status) && WEXITSTATUS(status) == 0; }
 
 std::string ProcessResult::describe() const {
-  if (WIFEXITED(status)) return "exit code " + std::to_string(WEXITSTATUS(status));
-  if (WIFSIGNALED(status)) return "killed by signal " + std::to_string(WTERMSIG(status));
-  return "status " + std::to_string(status);
+  if (WIFEXITED(status)) return msgText("exit code ", "code de sortie ") + std::to_string(WEXITSTATUS(status));
+  if (WIFSIGNALED(status)) return msgText("killed by signal ", "tué par le signal ") + std::to_string(WTERMSIG(status));
+  return msgText("status ", "état ") + std::to_string(status);
 }
 
 ProcessResult runProcess(const std::vector<std::string>& argv, const ProcessOptions& o) {

@@ -21,6 +21,7 @@
 #include <set>
 #include <sstream>
 #include <vector>
+#include "app/util/lang.h"
 
 namespace fs = std::filesystem;
 
@@ -153,7 +154,7 @@ std::string firstDifference(const std::string& before, const std::string& after)
     if (!a.count(l)) return pathOf(l);
   for (const auto& l : a)
     if (!b.count(l)) return pathOf(l);
-  return "something";
+  return msgText("something", "quelque chose");
 }
 
 // Whether the writer of a partial directory is gone: its marker's flock is free. A partial without a marker is one
@@ -196,13 +197,18 @@ std::string cutUtf8(const std::string& s, size_t n) {
 // A path the file system can take: every component within NAME_MAX, the whole within PATH_MAX.
 void checkNameLengths(const fs::path& p) {
   if (p.string().size() >= PATH_MAX)
-    throw OutputError(p.string().substr(0, 60) + "…: the path is " + std::to_string(p.string().size()) +
-                      " bytes long, more than the system allows (" + std::to_string(PATH_MAX - 1) + ")");
+    throw OutputError(
+        p.string().substr(0, 60) + msgText("…: the path is ", "…: le chemin fait ") +
+        std::to_string(p.string().size()) +
+        msgText(" bytes long, more than the system allows (", " octets, plus que ne le permet le système (") +
+        std::to_string(PATH_MAX - 1) + ")");
   for (const auto& c : p)
     if (c.string().size() > NAME_MAX)
-      throw OutputError(p.string() + ": the name '" + cutUtf8(c.string(), 40) + "…' is " +
-                        std::to_string(c.string().size()) + " bytes long, more than a file name may be (" +
-                        std::to_string(NAME_MAX) + "); choose a shorter --out");
+      throw OutputError(
+          p.string() + msgText(": the name '", ": le nom « ") + cutUtf8(c.string(), 40) +
+          msgText("…' is ", "… » fait ") + std::to_string(c.string().size()) +
+          msgText(" bytes long, more than a file name may be (", " octets, plus que ne le permet un nom de fichier (") +
+          std::to_string(NAME_MAX) + msgText("); choose a shorter --out", ") ; choisissez un --out plus court"));
 }
 
 // A word that makes a partial directory's name unique across processes that cannot see each other's PIDs.
@@ -216,7 +222,9 @@ std::string randomWord() {
 // A directory or file the run could not create: a full disk or quota is the machine's state (exit 1), anything else a
 // refused --out (exit 2).
 [[noreturn]] void throwCreateError(const std::string& what, int err) {
-  if (err == ENOSPC || err == EDQUOT) throw std::runtime_error(what + " (the disk is full: free some space and run again)");
+  if (err == ENOSPC || err == EDQUOT)
+    throw std::runtime_error(what + msgText(" (the disk is full: free some space and run again)",
+                                            " (le disque est plein : libérez de la place et relancez)"));
   throw OutputError(what);
 }
 
@@ -266,39 +274,58 @@ RunDir::RunDir(const std::string& final_path, bool force, bool claim) {
       std::error_code ec;
       const fs::path to = fs::read_symlink(p, ec);
       if (::stat(final_.c_str(), &st) != 0)
-        throw OutputError(errno == ELOOP ? final_ + ": a loop of symbolic links (through " + to.string() +
-                                               "); remove the link or point it at a directory"
-                                         : final_ + ": a symbolic link to " + to.string() +
-                                               ", which does not exist (remove the link or create its target)");
+        throw OutputError(
+            errno == ELOOP
+                ? final_ + msgText(": a loop of symbolic links (through ", ": une boucle de liens symboliques (par ") +
+                      to.string() +
+                      msgText("); remove the link or point it at a directory",
+                              ") ; supprimez le lien ou faites-le pointer vers un dossier")
+                : final_ + msgText(": a symbolic link to ", ": un lien symbolique vers ") + to.string() +
+                      msgText(", which does not exist (remove the link or create its target)",
+                              ", qui n'existe pas (supprimez le lien ou créez sa cible)"));
       // A link to a directory: the run goes where it points.
       p = fs::canonical(p, ec);
-      if (ec) throw OutputError(final_ + ": cannot resolve the symbolic link: " + ec.message());
+      if (ec)
+        throw OutputError(
+            final_ + msgText(": cannot resolve the symbolic link: ", ": impossible de résoudre le lien symbolique : ") +
+            ec.message());
       final_ = p.string();
     }
-    if (!S_ISDIR(st.st_mode)) throw OutputError(final_ + ": exists and is not a directory");
+    if (!S_ISDIR(st.st_mode))
+      throw OutputError(final_ + msgText(": exists and is not a directory", ": existe et n'est pas un dossier"));
     std::error_code ec;
     const bool empty = fs::is_empty(p, ec);
-    if (ec) throw OutputError(final_ + ": cannot read: " + ec.message());
+    if (ec) throw OutputError(final_ + msgText(": cannot read: ", ": lecture impossible : ") + ec.message());
     if (empty && !claim) {
       target_ = Target::Empty;
     } else if (claim) {
       // taken: the claim below finds a free name
     } else if (force) {
       if (!isMarker(p / kOutputMarker) && !isUnmarkedRun(p))
-        throw OutputError(final_ + ": exists, is not empty and is not a directory imubench wrote (it has no " +
-                          kOutputMarker + " written by imubench): --force replaces only imubench's own output; " +
-                          "choose another --out or empty it yourself");
+        throw OutputError(
+            final_ +
+            msgText(": exists, is not empty and is not a directory imubench wrote (it has no ",
+                    ": existe, n'est pas vide et n'est pas un dossier écrit par imubench (il n'a pas de ") +
+            kOutputMarker +
+            msgText(" written by imubench): --force replaces only imubench's own output; ",
+                    " écrit par imubench) : --force ne remplace que les sorties d'imubench ; ") +
+            msgText("choose another --out or empty it yourself", "choisissez un autre --out ou videz-le vous-même"));
       if (holdsCurrentDirectory(p))
-        throw OutputError(final_ + ": holds the current directory; --force will not replace it (run from elsewhere)");
+        throw OutputError(final_ +
+                          msgText(": holds the current directory; --force will not replace it (run from elsewhere)",
+                                  ": contient le dossier courant ; --force ne le remplacera pas (lancez depuis "
+                                  "ailleurs)"));
       target_ = Target::Replace;
       dev_ = st.st_dev;
       ino_ = st.st_ino;
       snapshot_ = snapshot(p);
     } else {
-      throw OutputError(final_ + ": exists and is not empty (use --force to replace it)");
+      throw OutputError(final_ + msgText(": exists and is not empty (use --force to replace it)",
+                                         ": existe et n'est pas vide (--force pour le remplacer)"));
     }
   } else if (errno == ELOOP) {
-    throw OutputError(final_ + ": a loop of symbolic links in the path");
+    throw OutputError(
+        final_ + msgText(": a loop of symbolic links in the path", ": une boucle de liens symboliques dans le chemin"));
   } else if (errno != ENOENT) {
     throw OutputError(final_ + ": " + std::strerror(errno));
   }
@@ -315,7 +342,9 @@ RunDir::RunDir(const std::string& final_path, bool force, bool claim) {
     fs::create_directories(p.parent_path(), ec);
     if (ec) {
       undo("", u);
-      throwCreateError(p.parent_path().string() + ": cannot create directory: " + ec.message(), ec.value());
+      throwCreateError(p.parent_path().string() +
+                           msgText(": cannot create directory: ", ": impossible de créer le dossier : ") + ec.message(),
+                       ec.value());
     }
   }
   if (claim) {
@@ -326,7 +355,9 @@ RunDir::RunDir(const std::string& final_path, bool force, bool claim) {
       if (errno != EEXIST || k > 999999) {
         const int err = errno;
         undo("", u);
-        throwCreateError(final_ + ": cannot create directory: " + std::strerror(err), err);
+        throwCreateError(
+            final_ + msgText(": cannot create directory: ", ": impossible de créer le dossier : ") + std::strerror(err),
+            err);
       }
     }
     u.created.push_back(final_);
@@ -342,7 +373,9 @@ RunDir::RunDir(const std::string& final_path, bool force, bool claim) {
     if (errno != EEXIST || attempt > 100) {
       const int err = errno;
       undo("", u);
-      throwCreateError(tmp_ + ": cannot create directory: " + std::strerror(err), err);
+      throwCreateError(
+          tmp_ + msgText(": cannot create directory: ", ": impossible de créer le dossier : ") + std::strerror(err),
+          err);
     }
   }
   {
@@ -356,10 +389,10 @@ RunDir::RunDir(const std::string& final_path, bool force, bool claim) {
   int err = 0;
   if (lock_fd_ < 0) {
     err = errno;
-    error = marker + ": cannot create: " + std::strerror(err);
+    error = marker + msgText(": cannot create: ", ": création impossible : ") + std::strerror(err);
   } else if (::flock(lock_fd_, LOCK_EX | LOCK_NB) != 0) {
     err = errno;
-    error = marker + ": cannot lock: " + std::strerror(err);
+    error = marker + msgText(": cannot lock: ", ": verrouillage impossible : ") + std::strerror(err);
   } else {
     char when[32];
     const std::time_t now = std::time(nullptr);
@@ -371,7 +404,7 @@ RunDir::RunDir(const std::string& final_path, bool force, bool claim) {
     const ssize_t w = ::write(lock_fd_, text.data(), text.size());
     if (w != static_cast<ssize_t>(text.size())) {
       err = w < 0 ? errno : ENOSPC;  // a short write: the disk is full
-      error = marker + ": write error: " + std::strerror(err);
+      error = marker + msgText(": write error: ", ": erreur d'écriture : ") + std::strerror(err);
     }
   }
   if (!error.empty()) {
@@ -402,19 +435,30 @@ std::string RunDir::file(const std::string& name) const { return (fs::path(tmp_)
 void RunDir::commit() {
   if (stopRequested()) throw Interrupted("interrupted");
   const std::string changed =
-      final_ + ": appeared or changed while the run was being written; it is left as it is and this run was discarded";
+      final_ +
+      msgText(
+          ": appeared or changed while the run was being written; it is left as it is and this run was discarded",
+          ": est apparu ou a changé pendant l'écriture du calcul ; il est laissé tel quel et ce calcul est abandonné");
   // The old directory moved to `old`: whether it is the one --force accepted, holding what it held then.
   auto unchanged = [this](const std::string& old, std::string& why) {
     struct stat st {};
     if (::lstat(old.c_str(), &st) != 0 || st.st_dev != dev_ || st.st_ino != ino_) {
-      why = final_ + ": was replaced by another directory while the run was being written; it is left as it is and " +
-            "this run was discarded";
+      why =
+          final_ + msgText(
+                       ": was replaced by another directory while the run was being written; it is left as it is and "
+                       "this run was discarded",
+                       ": a été remplacé par un autre dossier pendant l'écriture du calcul ; il est laissé tel quel et "
+                       "ce calcul est abandonné");
       return false;
     }
     const std::string now = snapshot(old);
     if (now == snapshot_) return true;
-    why = final_ + ": " + firstDifference(snapshot_, now) + " was written or removed in it while this run was being " +
-          "written; " + final_ + " is left as it is, with it, and this run was discarded (run again)";
+    why = final_ + ": " + firstDifference(snapshot_, now) +
+          msgText(" was written or removed in it while this run was being written; ",
+                  " y a été écrit ou supprimé pendant l'écriture de ce calcul ; ") +
+          final_ +
+          msgText(" is left as it is, with it, and this run was discarded (run again)",
+                  " est laissé tel quel, avec ce changement, et ce calcul est abandonné (relancez)");
     return false;
   };
   if (target_ == Target::Replace) {
@@ -433,7 +477,9 @@ void RunDir::commit() {
       // No RENAME_EXCHANGE here (NFS, old kernels): the old directory moves aside, is checked, then the run moves in.
       std::string aside = tmp_;
       aside.replace(aside.rfind(kPartial), sizeof(kPartial) - 1, ".old-run-");
-      if (renameFlags(final_, aside, 0) != 0) throw OutputError(final_ + ": cannot replace: " + std::strerror(errno));
+      if (renameFlags(final_, aside, 0) != 0)
+        throw OutputError(final_ + msgText(": cannot replace: ", ": remplacement impossible : ") +
+                          std::strerror(errno));
       std::string why;
       if (!unchanged(aside, why) || renameFlags(tmp_, final_, 0) != 0) {
         renameFlags(aside, final_, 0);  // put it back
@@ -444,7 +490,7 @@ void RunDir::commit() {
       target_ = Target::Empty;  // done
       committed_ = true;
     } else {
-      throw OutputError(final_ + ": cannot replace: " + std::strerror(errno));
+      throw OutputError(final_ + msgText(": cannot replace: ", ": remplacement impossible : ") + std::strerror(errno));
     }
   }
   if (target_ != Target::Replace && !committed_) {
@@ -454,7 +500,10 @@ void RunDir::commit() {
     if (rc != 0 && (errno == EINVAL || errno == ENOSYS)) rc = renameFlags(tmp_, final_, 0);
     if (rc != 0) {
       if (errno == EEXIST || errno == ENOTEMPTY || errno == ENOTDIR || errno == EISDIR) throw OutputError(changed);
-      throw OutputError(final_ + ": cannot move the run into place: " + std::strerror(errno));
+      throw OutputError(
+          final_ +
+          msgText(": cannot move the run into place: ", ": impossible de mettre en place le dossier du calcul : ") +
+          std::strerror(errno));
     }
   }
   committed_ = true;
@@ -467,25 +516,35 @@ void RunDir::commit() {
 void checkOutputFile(const std::string& path, const std::string& what) {
   struct stat st {};
   if (::stat(path.c_str(), &st) == 0) {
-    if (S_ISDIR(st.st_mode)) throw OutputError(what + " " + path + ": is a directory");
-    if (::access(path.c_str(), W_OK) != 0) throw OutputError(what + " " + path + ": cannot write: " + std::strerror(errno));
+    if (S_ISDIR(st.st_mode)) throw OutputError(what + " " + path + msgText(": is a directory", ": est un dossier"));
+    if (::access(path.c_str(), W_OK) != 0)
+      throw OutputError(what + " " + path + msgText(": cannot write: ", ": écriture impossible : ") +
+                        std::strerror(errno));
     return;
   }
   fs::path parent = fs::path(path).parent_path();
   if (parent.empty()) parent = ".";
   if (::stat(parent.c_str(), &st) != 0)
-    throw OutputError(what + " " + path + ": folder " + parent.string() + ": " + std::strerror(errno));
-  if (!S_ISDIR(st.st_mode)) throw OutputError(what + " " + path + ": " + parent.string() + " is not a directory");
+    throw OutputError(what + " " + path + msgText(": folder ", ": dossier ") + parent.string() + ": " +
+                      std::strerror(errno));
+  if (!S_ISDIR(st.st_mode))
+    throw OutputError(what + " " + path + ": " + parent.string() +
+                      msgText(" is not a directory", " n'est pas un dossier"));
   if (::access(parent.c_str(), W_OK | X_OK) != 0)
-    throw OutputError(what + " " + path + ": cannot create a file in " + parent.string() + ": " + std::strerror(errno));
+    throw OutputError(what + " " + path +
+                      msgText(": cannot create a file in ", ": impossible de créer un fichier dans ") +
+                      parent.string() + ": " + std::strerror(errno));
 }
 
 void writeFile(const std::string& path, const std::string& text) {
   std::FILE* f = std::fopen(path.c_str(), "wb");
-  if (!f) throw std::runtime_error(path + ": cannot create: " + std::strerror(errno));
+  if (!f)
+    throw std::runtime_error(path + msgText(": cannot create: ", ": création impossible : ") + std::strerror(errno));
   const bool wrote = std::fwrite(text.data(), 1, text.size(), f) == text.size() && std::fflush(f) == 0;
   const int err = errno;
-  if (std::fclose(f) != 0 || !wrote) throw std::runtime_error(path + ": write error: " + std::strerror(wrote ? errno : err));
+  if (std::fclose(f) != 0 || !wrote)
+    throw std::runtime_error(path + msgText(": write error: ", ": erreur d'écriture : ") +
+                             std::strerror(wrote ? errno : err));
 }
 
 }  // namespace imubench

@@ -9,6 +9,7 @@
 #include <cstring>
 #include <unordered_map>
 
+#include "app/util/lang.h"
 #include "app/util/run_dir.h"  // stopRequested, Interrupted
 
 namespace imubench {
@@ -18,12 +19,12 @@ namespace {
 constexpr size_t kChunk = 64 << 10;  // bytes taken from zlib at a time: a stop request is seen after at most this
 
 const char* kindOf(mode_t m) {
-  if (S_ISDIR(m)) return "a directory";
-  if (S_ISFIFO(m)) return "a FIFO";
-  if (S_ISCHR(m)) return "a character device";
-  if (S_ISBLK(m)) return "a block device";
-  if (S_ISSOCK(m)) return "a socket";
-  return "not a file";
+  if (S_ISDIR(m)) return msgText("a directory", "un dossier");
+  if (S_ISFIFO(m)) return msgText("a FIFO", "un tube nommé (FIFO)");
+  if (S_ISCHR(m)) return msgText("a character device", "un périphérique en mode caractère");
+  if (S_ISBLK(m)) return msgText("a block device", "un périphérique en mode bloc");
+  if (S_ISSOCK(m)) return msgText("a socket", "une socket");
+  return msgText("not a file", "pas un fichier");
 }
 
 std::string thousands(uint64_t v) {
@@ -34,22 +35,26 @@ std::string thousands(uint64_t v) {
 
 std::string sizeText(uint64_t bytes) {
   if (bytes % (1u << 20) == 0) return std::to_string(bytes >> 20) + " MiB";
-  return thousands(bytes) + " bytes";
+  return thousands(bytes) + msgText(" bytes", " octets");
 }
 
 // The bounds, as the messages state them.
 std::string boundsText(const InputLimits& l) {
-  return "an input is at most " + sizeText(l.max_bytes) + " of text once decompressed and " + thousands(l.max_lines) +
-         " lines (README, Robustness)";
+  return msgText("an input is at most ", "une entrée fait au plus ") + sizeText(l.max_bytes) +
+         msgText(" of text once decompressed and ", " de texte une fois décompressée et ") + thousands(l.max_lines) +
+         msgText(" lines (README, Robustness)", " lignes (README, Robustness)");
 }
 
 }  // namespace
 
 void requireRegularFile(const std::string& path, const std::string& what) {
   struct stat st {};
-  if (::stat(path.c_str(), &st) != 0) throw TextFileError(path + ": cannot read " + what + ": " + std::strerror(errno));
+  if (::stat(path.c_str(), &st) != 0)
+    throw TextFileError(path + msgText(": cannot read ", ": lecture impossible (") + what + msgText(": ", ") : ") +
+                        std::strerror(errno));
   if (!S_ISREG(st.st_mode))
-    throw TextFileError(path + ": not a regular file (expected a " + what + "): " + kindOf(st.st_mode));
+    throw TextFileError(path + msgText(": not a regular file (expected a ", ": n'est pas un fichier ordinaire (") +
+                        what + msgText("): ", ") : ") + kindOf(st.st_mode));
 }
 
 LineReader::LineReader(std::string name, const InputLimits& limits) : name_(std::move(name)), limits_(limits) {}
@@ -62,20 +67,25 @@ LineReader::LineReader(const std::string& path, const std::string& what, const I
   int fd = -1;
   while ((fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK | O_NOCTTY)) < 0 && errno == EINTR)
     if (stopRequested()) throw Interrupted("interrupted");
-  if (fd < 0) throw TextFileError(path + ": cannot read " + what + ": " + std::strerror(errno));
+  if (fd < 0)
+    throw TextFileError(path + msgText(": cannot read ", ": lecture impossible (") + what + msgText(": ", ") : ") +
+                        std::strerror(errno));
   struct stat st {};
   if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
     ::close(fd);
-    throw TextFileError(path + ": not a regular file (expected a " + what + ")");
+    throw TextFileError(path + msgText(": not a regular file (expected a ", ": n'est pas un fichier ordinaire (") +
+                        what + ")");
   }
   if (static_cast<uint64_t>(st.st_size) > limits_.max_bytes) {
     ::close(fd);
-    throw TextFileError(path + ": " + thousands(static_cast<uint64_t>(st.st_size)) + " bytes; " + boundsText(limits_));
+    throw TextFileError(path + ": " + thousands(static_cast<uint64_t>(st.st_size)) + msgText(" bytes; ", " octets ; ") +
+                        boundsText(limits_));
   }
   gz_ = gzdopen(fd, "rb");
   if (!gz_) {
     ::close(fd);
-    throw TextFileError(path + ": cannot read " + what + ": out of memory");
+    throw TextFileError(path + msgText(": cannot read ", ": lecture impossible (") + what +
+                        msgText(": out of memory", ") : mémoire insuffisante"));
   }
   gzbuffer(gz_, 128 << 10);
 }
@@ -83,7 +93,8 @@ LineReader::LineReader(const std::string& path, const std::string& what, const I
 LineReader LineReader::ofText(std::string text, std::string name, const InputLimits& limits) {
   LineReader r(std::move(name), limits);
   if (text.size() > limits.max_bytes)
-    throw TextFileError(r.name_ + ": " + thousands(text.size()) + " bytes; " + boundsText(limits));
+    throw TextFileError(r.name_ + ": " + thousands(text.size()) + msgText(" bytes; ", " octets ; ") +
+                        boundsText(limits));
   r.buf_ = std::move(text);
   r.eof_ = true;
   return r;
@@ -124,31 +135,38 @@ size_t LineReader::fill() {
     if (stopRequested()) throw Interrupted("interrupted");  // a read cut by the signal
     int code = Z_OK;
     const char* msg = gzerror(gz_, &code);
-    if (code == Z_ERRNO) fail(": read error: " + std::string(std::strerror(err)));
-    fail(": not a valid gzip file: " + std::string(msg ? msg : "?"));
+    if (code == Z_ERRNO) fail(msgText(": read error: ", ": erreur de lecture : ") + std::string(std::strerror(err)));
+    fail(msgText(": not a valid gzip file: ", ": fichier gzip invalide : ") + std::string(msg ? msg : "?"));
   }
   if (n == 0) {
     // A truncated stream ends like a short file, with Z_BUF_ERROR ("unexpected end of file") kept by zlib.
     int code = Z_OK;
     const char* msg = gzerror(gz_, &code);
-    if (code != Z_OK && code != Z_STREAM_END) fail(": truncated or corrupt gzip file: " + std::string(msg ? msg : "?"));
+    if (code != Z_OK && code != Z_STREAM_END)
+      fail(msgText(": truncated or corrupt gzip file: ", ": fichier gzip tronqué ou corrompu : ") +
+           std::string(msg ? msg : "?"));
     eof_ = true;
     return 0;
   }
   bytes_ += static_cast<uint64_t>(n);
   if (bytes_ > limits_.max_bytes)
-    fail(": more than " + sizeText(limits_.max_bytes) + " of text (decompressed); " + boundsText(limits_));
+    fail(msgText(": more than ", ": plus de ") + sizeText(limits_.max_bytes) +
+         msgText(" of text (decompressed); ", " de texte (décompressé) ; ") + boundsText(limits_));
   return static_cast<size_t>(n);
 }
 
 void LineReader::checkLine(const char* p, size_t n, uint64_t line) const {
   const std::string at = ":" + std::to_string(line);
-  if (line > limits_.max_lines) fail(at + ": more than " + thousands(limits_.max_lines) + " lines; " + boundsText(limits_));
+  if (line > limits_.max_lines)
+    fail(at + msgText(": more than ", ": plus de ") + thousands(limits_.max_lines) + msgText(" lines; ", " lignes ; ") +
+         boundsText(limits_));
   if (n > limits_.max_line_bytes)
-    fail(at + ": a line of more than " + sizeText(limits_.max_line_bytes) + " (not a text file?)");
+    fail(at + msgText(": a line of more than ", ": une ligne de plus de ") + sizeText(limits_.max_line_bytes) +
+         msgText(" (not a text file?)", " (pas un fichier texte ?)"));
   if (const void* z = std::memchr(p, '\0', n))
     fail(at + ":" + std::to_string(static_cast<const char*>(z) - p + 1) +
-         ": a NUL byte (not a text file; UTF-16 text must be saved as UTF-8)");
+         msgText(": a NUL byte (not a text file; UTF-16 text must be saved as UTF-8)",
+                 ": un octet NUL (pas un fichier texte ; un texte UTF-16 doit être enregistré en UTF-8)"));
 }
 
 bool LineReader::next(std::string& line) {
@@ -213,8 +231,9 @@ bool readCsvHeader(LineReader& in, std::vector<std::string>& names) {
     if (names[i].empty()) continue;
     const auto it = first.emplace(names[i], i);
     if (!it.second)
-      throw TextFileError(in.name() + ":1:" + std::to_string(i + 1) + ": column '" + names[i] + "' appears twice (columns " +
-                          std::to_string(it.first->second + 1) + " and " + std::to_string(i + 1) +
+      throw TextFileError(in.name() + ":1:" + std::to_string(i + 1) + msgText(": column '", ": la colonne « ") +
+                          names[i] + msgText("' appears twice (columns ", " » apparaît deux fois (colonnes ") +
+                          std::to_string(it.first->second + 1) + msgText(" and ", " et ") + std::to_string(i + 1) +
                           ")");
   }
   return true;
