@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "app/outputs/course_tables.h"
+#include "app/util/lang.h"
 
 namespace imubench {
 
@@ -34,7 +35,8 @@ std::string tableMarkdown(const CourseTableData& t, Lang lang) {
 
 lxw_workbook* newWorkbook(const std::string& path, const char* title) {
   lxw_workbook* wb = workbook_new(path.c_str());
-  if (!wb) throw std::runtime_error(path + ": cannot create the workbook");
+  if (!wb)
+    throw std::runtime_error(path + msgText(": cannot create the workbook", ": impossible de créer le classeur"));
   lxw_doc_properties props{};
   props.title = const_cast<char*>(title);
   props.created = 946684800;  // 2000-01-01: a fixed date, so the same input gives the same bytes
@@ -63,7 +65,7 @@ void writeTablesXlsx(const std::string& path, const std::vector<CourseTableData>
     lxw_worksheet* ws = workbook_add_worksheet(wb, t.id.substr(0, 31).c_str());
     if (!ws) {
       workbook_close(wb);
-      throw std::runtime_error(path + ": cannot add the sheet " + t.id);
+      throw std::runtime_error(path + msgText(": cannot add the sheet ", ": impossible d'ajouter la feuille ") + t.id);
     }
     worksheet_write_string(ws, 0, 0, plain(t.title).c_str(), bold);
     for (size_t c = 0; c < t.header.size(); ++c)
@@ -85,7 +87,8 @@ void writeTablesXlsx(const std::string& path, const std::vector<CourseTableData>
     worksheet_set_column(ws, 1, static_cast<lxw_col_t>(std::max<size_t>(1, t.header.size())), 16, nullptr);
   }
   const lxw_error e = workbook_close(wb);
-  if (e != LXW_NO_ERROR) throw std::runtime_error(path + ": write error (" + lxw_strerror(e) + ")");
+  if (e != LXW_NO_ERROR)
+    throw std::runtime_error(path + msgText(": write error (", ": erreur d'écriture (") + lxw_strerror(e) + ")");
 }
 
 }  // namespace imubench

@@ -6,12 +6,15 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "app/util/lang.h"
+
 namespace imubench {
 
 CsvWriter::CsvWriter(const std::string& path, const std::vector<std::string>& columns)
     : path_(path), ncols_(columns.size()) {
   f_ = std::fopen(path.c_str(), "wb");
-  if (!f_) throw std::runtime_error(path + ": cannot create: " + std::strerror(errno));
+  if (!f_)
+    throw std::runtime_error(path + msgText(": cannot create: ", ": création impossible : ") + std::strerror(errno));
   buf_.reset(new char[kBuffer + kField]);
   std::string header;
   for (size_t i = 0; i < columns.size(); ++i) {
@@ -20,7 +23,7 @@ CsvWriter::CsvWriter(const std::string& path, const std::vector<std::string>& co
   }
   header += '\n';
   if (std::fwrite(header.data(), 1, header.size(), f_) != header.size())
-    throw std::runtime_error(path_ + ": write error: " + std::strerror(errno));
+    throw std::runtime_error(path_ + msgText(": write error: ", ": erreur d'écriture : ") + std::strerror(errno));
 }
 
 CsvWriter::~CsvWriter() {
@@ -29,7 +32,7 @@ CsvWriter::~CsvWriter() {
 
 void CsvWriter::flush() {
   if (len_ && std::fwrite(buf_.get(), 1, len_, f_) != len_)
-    throw std::runtime_error(path_ + ": write error: " + std::strerror(errno));
+    throw std::runtime_error(path_ + msgText(": write error: ", ": erreur d'écriture : ") + std::strerror(errno));
   len_ = 0;
   check();
 }
@@ -118,7 +121,8 @@ void CsvWriter::append(const char* s, size_t n) {
   // Only a to_chars field can exceed kField (a double of up to 309 integer digits and 12 decimals fits in 512).
   if (len_ + n > kBuffer + kField) flush();
   if (n > kBuffer + kField) {
-    if (std::fwrite(s, 1, n, f_) != n) throw std::runtime_error(path_ + ": write error: " + std::strerror(errno));
+    if (std::fwrite(s, 1, n, f_) != n)
+      throw std::runtime_error(path_ + msgText(": write error: ", ": erreur d'écriture : ") + std::strerror(errno));
     return;
   }
   std::memcpy(buf_.get() + len_, s, n);
@@ -149,7 +153,8 @@ void CsvWriter::endRow() {
 }
 
 void CsvWriter::check() {
-  if (std::ferror(f_)) throw std::runtime_error(path_ + ": write error: " + std::strerror(errno));
+  if (std::ferror(f_))
+    throw std::runtime_error(path_ + msgText(": write error: ", ": erreur d'écriture : ") + std::strerror(errno));
 }
 
 void CsvWriter::close() {
@@ -157,7 +162,8 @@ void CsvWriter::close() {
   flush();
   const int rc = std::fclose(f_);
   f_ = nullptr;
-  if (rc != 0) throw std::runtime_error(path_ + ": write error: " + std::strerror(errno));
+  if (rc != 0)
+    throw std::runtime_error(path_ + msgText(": write error: ", ": erreur d'écriture : ") + std::strerror(errno));
 }
 
 }  // namespace imubench

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/outputs/csv.h"
+#include "app/util/lang.h"
 #include "app/util/text.h"
 #include "sim/attitude.h"
 
@@ -39,7 +40,9 @@ TruthColumns findTruthColumns(const std::vector<std::string>& header, const std:
   if (mask == "none") {
   } else if (!mask.empty()) {
     c.mask = find(mask);
-    if (c.mask < 0) throw ReplayError(path + ":1: missing mask column '" + mask + "' in the header (--mask)");
+    if (c.mask < 0)
+      throw ReplayError(path + msgText(":1: missing mask column '", ":1: colonne de masque « ") + mask +
+                        msgText("' in the header (--mask)", " » absente de l'en-tête (--mask)"));
     t.mask_column = mask;
   } else if ((c.mask = find("movement")) >= 0) {
     t.mask_column = "movement";
@@ -56,15 +59,20 @@ void addTruthRow(const std::vector<std::string>& f, const std::string& path, lon
   // A number, NaN (or an empty field: no value), never text or an infinity.
   auto number = [&](int col, const std::string& name) {
     if (static_cast<size_t>(col) >= f.size())
-      throw ReplayError(where(col, name) + ": the row has " + std::to_string(f.size()) + " fields");
+      throw ReplayError(where(col, name) + msgText(": the row has ", ": la ligne n'a que ") + std::to_string(f.size()) +
+                        msgText(" fields", " champs"));
     const std::string text = trimSpaces(f[col]);
     if (text.empty()) return std::nan("");
     char* end = nullptr;
     errno = 0;
     const double v = std::strtod(text.c_str(), &end);
     if (*end != '\0' || (errno == ERANGE && std::fabs(v) > 1.0))
-      throw ReplayError(where(col, name) + ": expected a number or nan, got '" + text + "'");
-    if (std::isinf(v)) throw ReplayError(where(col, name) + ": " + text + " is not a finite number");
+      throw ReplayError(where(col, name) +
+                        msgText(": expected a number or nan, got '", ": un nombre ou nan est attendu, pas « ") + text +
+                        msgText("'", " »"));
+    if (std::isinf(v))
+      throw ReplayError(where(col, name) + ": " + text +
+                        msgText(" is not a finite number", " n'est pas un nombre fini"));
     return v;
   };
   std::array<double, 4> q;
@@ -77,14 +85,17 @@ void addTruthRow(const std::vector<std::string>& f, const std::string& path, lon
   if (c.mask >= 0) {
     const double m = number(c.mask, t.mask_column);
     if (!(m == 0.0 || m == 1.0))
-      throw ReplayError(where(c.mask, t.mask_column) + ": a mask is 0 or 1, got '" + trimSpaces(f[c.mask]) + "'");
+      throw ReplayError(where(c.mask, t.mask_column) +
+                        msgText(": a mask is 0 or 1, got '", ": un masque vaut 0 ou 1, pas « ") +
+                        trimSpaces(f[c.mask]) + msgText("'", " »"));
     on = m == 1.0;
   }
   if (finite) {
     const double n = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
     if (std::fabs(n - 1.0) > 0.01)
-      throw ReplayError(where(c.q[0], "true_q_w..true_q_z") + ": the truth quaternion has norm " + std::to_string(n) +
-                        " (a rotation has 1)");
+      throw ReplayError(where(c.q[0], "true_q_w..true_q_z") +
+                        msgText(": the truth quaternion has norm ", ": le quaternion de vérité a pour norme ") +
+                        std::to_string(n) + msgText(" (a rotation has 1)", " (une rotation a 1)"));
     for (double& x : q) x /= n;
   } else {
     q = {NAN, NAN, NAN, NAN};
@@ -105,11 +116,17 @@ ReplayTruth parseReplayTruth(LineReader& in, const std::string& mask) try {
   if (!readCsvHeader(in, header)) return t;
   const TruthColumns c = findTruthColumns(header, path, mask, t);
   if (c.found == 0) {
-    if (!mask.empty() && mask != "none") throw ReplayError(path + ":1: --mask " + mask + " given but the file has no true_q_* columns");
+    if (!mask.empty() && mask != "none")
+      throw ReplayError(path + ":1: --mask " + mask +
+                        msgText(" given but the file has no true_q_* columns",
+                                " est donné mais le fichier n'a pas de colonnes true_q_*"));
     return t;
   }
   for (int k = 0; k < 4; ++k)
-    if (c.q[k] < 0) throw ReplayError(path + ":1: missing column '" + kTruthQ[k] + "' in the header (the truth needs all four)");
+    if (c.q[k] < 0)
+      throw ReplayError(path + msgText(":1: missing column '", ":1: colonne « ") + kTruthQ[k] +
+                        msgText("' in the header (the truth needs all four)",
+                                " » absente de l'en-tête (la vérité demande les quatre)"));
   t.present = true;
   std::string line;
   while (in.next(line)) {
@@ -123,7 +140,7 @@ ReplayTruth parseReplayTruth(LineReader& in, const std::string& mask) try {
 
 ReplayTruth readReplayTruth(const std::string& path, const std::string& mask) {
   try {
-    LineReader in(path, "CSV log");
+    LineReader in(path, msgText("CSV log", "journal CSV"));
     return parseReplayTruth(in, mask);
   } catch (const TextFileError& e) {
     throw ReplayError(e.what());
@@ -134,7 +151,8 @@ HeadingAlign parseHeadingAlign(const std::string& text) {
   if (text == "none" || text.empty()) return HeadingAlign::kNone;
   if (text == "first") return HeadingAlign::kFirst;
   if (text == "mean") return HeadingAlign::kMean;
-  throw ReplayError("--heading-align " + text + ": expected none, first or mean");
+  throw ReplayError("--heading-align " + text +
+                    msgText(": expected none, first or mean", ": none, first ou mean est attendu"));
 }
 
 const char* headingAlignName(HeadingAlign a) {

@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "sim/attitude.h"
+#include "app/util/lang.h"
 
 namespace imubench {
 
@@ -78,11 +79,16 @@ void FirmwareLoop::boot(double t) {
   if (begun == LSM6DS3_ERROR_BUS) {
     char msg[200];
     std::snprintf(msg, sizeof(msg),
-                  "%s: firmware.address 0x%02X: lsm6ds3Begin() got no acknowledge (the chip is at chip.address 0x%02X)",
+                  msgText("%s: firmware.address 0x%02X: lsm6ds3Begin() got no acknowledge (the chip is at chip.address "
+                          "0x%02X)",
+                          "%s: firmware.address 0x%02X: lsm6ds3Begin() n'a reçu aucun acquittement (la puce est à "
+                          "chip.address 0x%02X)"),
                   s_.source.c_str(), s_.firmware_address, s_.chip_address);
     throw ScenarioError(msg);
   }
-  if (begun != LSM6DS3_OK) throw SimError("lsm6ds3Begin() failed: WHO_AM_I " + std::to_string(dev_.whoAmI));
+  if (begun != LSM6DS3_OK)
+    throw SimError(msgText("lsm6ds3Begin() failed: WHO_AM_I ", "lsm6ds3Begin() a échoué : WHO_AM_I ") +
+                   std::to_string(dev_.whoAmI));
   booted_ = true;
   loop_t0_ = s_.clock == LoopClock::micros ? microsAt(t) : millisAt(t);
   loop_t0_exact_ = t;

@@ -19,6 +19,7 @@
 #include "app/pipeline/sketch_build.h"
 #include "estimators/calibration.h"
 #include "sim/attitude.h"
+#include "app/util/lang.h"
 
 namespace imubench {
 
@@ -69,7 +70,9 @@ std::string pilElf(const Scenario& s) {
                         (s.serial_every == kExampleSketchSerialEvery || s.serial_every == 1);
   if (defaults) {
     if (!exists(prebuilt))
-      throw SimError(prebuilt + ": the sketch's ELF is missing (./imubench builds it with the firmware target)");
+      throw SimError(prebuilt +
+                     msgText(": the sketch's ELF is missing (./imubench builds it with the firmware target)",
+                             ": l'ELF du sketch est absent (./imubench le construit avec la cible firmware)"));
     return prebuilt;
   }
   // The scenario's own build: F_ECH, CAL_SAMPLES, CAL_ACCEL and PRINT_EVERY on the command line, the rest as the
@@ -81,7 +84,8 @@ std::string pilElf(const Scenario& s) {
   const std::string elf = cache + "/ImubenchRig_" + key + ".elf";
   struct stat e {}, r {};
   const std::string recipe_path = dir + "/pil_recipe.txt";
-  if (::stat(recipe_path.c_str(), &r) != 0) throw SimError(recipe_path + ": missing (./imubench builds it)");
+  if (::stat(recipe_path.c_str(), &r) != 0)
+    throw SimError(recipe_path + msgText(": missing (./imubench builds it)", ": absent (./imubench le construit)"));
   if (::stat(elf.c_str(), &e) == 0 && e.st_mtime >= r.st_mtime) {
     struct stat p {};
     if (::stat(prebuilt.c_str(), &p) != 0 || e.st_mtime >= p.st_mtime) return elf;  // newer than the sketch's build
@@ -121,7 +125,9 @@ std::string pilElf(const Scenario& s) {
   ::unlink((tmp + ".o").c_str());
   ::unlink(log.c_str());
   ::unlink(tmp.c_str());
-  if (!ok) throw SimError("building the sketch for PIL (" + key + ") failed:\n" + msg);
+  if (!ok)
+    throw SimError(msgText("building the sketch for PIL (", "la construction du sketch pour le PIL (") + key +
+                   msgText(") failed:\n", ") a échoué :\n") + msg);
   return elf;
 }
 

@@ -12,6 +12,7 @@
 #include "app/pipeline/handoff.h"
 #include "app/pipeline/pil_run.h"
 #include "app/pipeline/virtual_bus.h"
+#include "app/util/lang.h"
 #include "app/util/run_dir.h"
 #include "sim/attitude.h"
 #include "sim/motion.h"
@@ -183,7 +184,10 @@ SimStats simulate(const Scenario& s, const SimHooks& hooks) {
     stepWithTruthAcceleration(w, truth);
     truth.temp_c = s.temperatureAt(truth.t);
     if (d->warning[mjWARN_BADQACC].number > 0)
-      throw SimError(w.model_path + ": the simulation became unstable at t = " + std::to_string(truth.t) + " s");
+      throw SimError(
+          w.model_path +
+          msgText(": the simulation became unstable at t = ", ": la simulation est devenue instable à t = ") +
+          std::to_string(truth.t) + " s");
     Batch& b = sensing.filling();
     b.truth.push_back(truth);
     for (; hooks.frame && truth.t + 1e-9 >= next_frame; next_frame += 1.0 / hooks.frame_hz) {
@@ -194,7 +198,9 @@ SimStats simulate(const Scenario& s, const SimHooks& hooks) {
     if ((i & 1023) == 0 && stopRequested()) throw Interrupted("interrupted");
   }
   sensing.finish();
-  if (!firmware.busOk() || !reader.busOk()) throw SimError("a bus read of the chip was not acknowledged");
+  if (!firmware.busOk() || !reader.busOk())
+    throw SimError(msgText("a bus read of the chip was not acknowledged",
+                           "une lecture de la puce sur le bus n'a pas été acquittée"));
   stats.steps = n;
   firmware.finish(stats);
   if (pil) pil->finish(stats);

@@ -17,6 +17,7 @@
 
 #include "app/config/scenario.h"
 #include "app/pipeline/simulate.h"
+#include "app/util/lang.h"
 #include "app/util/process.h"
 #include "app/util/text.h"
 
@@ -47,7 +48,7 @@ std::string readSource(const fs::path& p) {
   InputLimits limits;
   limits.max_bytes = kMaxSourceBytes;
   try {
-    return readTextFile(p.string(), "sketch source", limits);
+    return readTextFile(p.string(), msgText("sketch source", "source du sketch"), limits);
   } catch (const TextFileError& e) {
     refuse(e.what());
   }
@@ -83,7 +84,7 @@ std::vector<fs::path> listFiles(const fs::path& dir, bool recursive, std::initia
   auto take = [&](const fs::directory_entry& e) {
     if (!hasExt(e.path(), exts)) return;
     try {
-      requireRegularFile(e.path().string(), "sketch source");
+      requireRegularFile(e.path().string(), msgText("sketch source", "source du sketch"));
     } catch (const TextFileError& err) {
       refuse(err.what());
     }
@@ -114,7 +115,9 @@ const Recipe& recipe() {
     Recipe r;
     const std::string path = firmwareBuildDir() + "/firmware/arduino/sketch_recipe.txt";
     std::ifstream in(path);
-    if (!in) throw SimError(path + ": missing (./imubench builds it with the firmware target)");
+    if (!in)
+      throw SimError(path + msgText(": missing (./imubench builds it with the firmware target)",
+                                    ": absent (./imubench le construit avec la cible firmware)"));
     std::string line;
     while (std::getline(in, line)) {
       r.text += line + "\n";
@@ -129,7 +132,8 @@ const Recipe& recipe() {
       else if (k == "CORE") r.core.push_back(v);
       else if (k == "LIBS") r.core_libraries.push_back(v);
     }
-    if (r.cc.empty() || r.cxx.empty() || r.core.empty()) throw SimError(path + ": incomplete recipe");
+    if (r.cc.empty() || r.cxx.empty() || r.core.empty())
+      throw SimError(path + msgText(": incomplete recipe", ": recette incomplète"));
     return r;
   }();
   return r;
@@ -146,10 +150,12 @@ struct Sketch {
 };
 
 Sketch findSketch(const std::string& given) {
-  if (given.empty()) refuse("firmware.sketch: an empty path");
+  if (given.empty()) refuse(msgText("firmware.sketch: an empty path", "firmware.sketch: un chemin vide"));
   const fs::path p = fs::path(given).lexically_normal();
   struct stat st {};
-  if (::stat(p.c_str(), &st) != 0) refuse(given + ": no such sketch (expected an .ino file or a sketch folder)");
+  if (::stat(p.c_str(), &st) != 0)
+    refuse(given + msgText(": no such sketch (expected an .ino file or a sketch folder)",
+                           ": sketch introuvable (un fichier .ino ou un dossier de sketch est attendu)"));
   Sketch s;
   fs::path main;
   bool folder = false;
@@ -159,11 +165,15 @@ Sketch findSketch(const std::string& given) {
     main = s.dir / (s.name + ".ino");
     struct stat m {};
     if (::stat(main.c_str(), &m) != 0 || !S_ISREG(m.st_mode))
-      refuse(given + ": a sketch folder holds a .ino named like the folder (" + s.name + ".ino), as the Arduino IDE "
-             "keeps it");
+      refuse(given +
+             msgText(": a sketch folder holds a .ino named like the folder (",
+                     ": un dossier de sketch contient un .ino du nom du dossier (") +
+             s.name + msgText(".ino), as the Arduino IDE keeps it", ".ino), comme le range l'IDE Arduino"));
     folder = true;
   } else if (S_ISREG(st.st_mode)) {
-    if (p.extension() != ".ino") refuse(given + ": expected an .ino file or a sketch folder");
+    if (p.extension() != ".ino")
+      refuse(given + msgText(": expected an .ino file or a sketch folder",
+                             ": un fichier .ino ou un dossier de sketch est attendu"));
     main = p;
     s.dir = p.has_parent_path() ? p.parent_path() : fs::path(".");
     s.name = p.stem().string();
@@ -171,7 +181,7 @@ Sketch findSketch(const std::string& given) {
     folder = fs::path(s.dir).lexically_normal().filename() == s.name ||
              (s.dir == "." && fs::current_path().filename() == s.name);
   } else {
-    refuse(given + ": not a regular file or a folder");
+    refuse(given + msgText(": not a regular file or a folder", ": ni un fichier ordinaire ni un dossier"));
   }
   s.inos.push_back(main);
   if (folder) {
@@ -236,7 +246,8 @@ std::vector<Library> libraryCatalogue(const std::vector<std::string>& extra) {
   for (const auto& e : extra) {
     const fs::path d = fs::path(e).lexically_normal();
     std::error_code ec;
-    if (!fs::is_directory(d, ec)) refuse(e + ": firmware.libraries: not a folder");
+    if (!fs::is_directory(d, ec))
+      refuse(e + msgText(": firmware.libraries: not a folder", ": firmware.libraries: n'est pas un dossier"));
     if (looksLikeLibrary(d))
       out.push_back(libraryAt(d, (d.filename().empty() ? d.parent_path() : d).filename().string()));
     else
@@ -323,8 +334,10 @@ Prototypes prototypes(const std::string& merged_path) {
   const ProcessResult r = runProcess({"ctags", "-u", "--language-force=c++", "-f", "-", "--c++-kinds=svpf",
                                       "--fields=KSTtzns", merged_path},
                                      o);
-  if (!r.ok()) throw SimError("ctags (universal-ctags, for the sketch's function prototypes) failed: " + r.describe() +
-                              "\n" + r.err);
+  if (!r.ok())
+    throw SimError(msgText("ctags (universal-ctags, for the sketch's function prototypes) failed: ",
+                           "ctags (universal-ctags, pour les prototypes des fonctions du sketch) a échoué : ") +
+                   r.describe() + "\n" + r.err);
   struct Tag {
     std::string name, kind, signature, type, pattern;
     size_t line;
@@ -560,7 +573,8 @@ SketchBuild buildSketch(const std::string& path, const std::vector<std::string>&
       std::string log;
       for (size_t i = 0; i < l->sources.size(); ++i)
         if (!tool(compileArgs(l->sources[i], tmp / objectName(l->sources[i], i), incs), log))
-          refuse(path + ": the library " + l->name + " (" + l->root.string() + ") does not compile:\n" + log);
+          refuse(path + msgText(": the library ", ": la bibliothèque ") + l->name + " (" + l->root.string() +
+                 msgText(") does not compile:\n", ") ne compile pas :\n") + log);
     });
     for (size_t i = 0; i < l->sources.size(); ++i) objects.push_back((dir / objectName(l->sources[i], i)).string());
   }
@@ -589,7 +603,12 @@ SketchBuild buildSketch(const std::string& path, const std::vector<std::string>&
       ok = tool(compileArgs(sk.sources[i], o, incs), log) && ok;
       objs.push_back(o.string());
     }
-    if (!ok) refuse(path + ": the sketch does not compile for the Arduino Uno:\n" + log);
+    if (!ok)
+      refuse(path +
+             msgText(": the sketch does not compile for the Arduino Uno:\n",
+                     ": le sketch ne compile pas pour "
+                     "l'Arduino Uno :\n") +
+             log);
     std::vector<std::string> ld = {r.cc, "-Os", "-g", "-Wl,--gc-sections", "-mmcu=atmega328p", "-o",
                                    (tmp / (sk.name + ".elf")).string()};
     ld.insert(ld.end(), objs.begin(), objs.end());
@@ -600,21 +619,38 @@ SketchBuild buildSketch(const std::string& path, const std::vector<std::string>&
       // The linker script's regions: `text' is the flash, `data' the SRAM (.data, .bss).
       std::string fit;
       if (log.find("region `text'") != std::string::npos)
-        fit = "\n" + b.main_ino + ": error: the sketch does not fit in " + thousands(kFlashBytes) +
-              " bytes of flash (the Arduino IDE's \"Sketch too big\")";
+        fit = "\n" + b.main_ino +
+              msgText(": error: the sketch does not fit in ", ": erreur : le sketch ne tient pas dans ") +
+              thousands(kFlashBytes) +
+              msgText(" bytes of flash (the Arduino IDE's \"Sketch too big\")",
+                      " octets de flash (le « Sketch too big » de l'IDE Arduino)");
       else if (log.find("region `data'") != std::string::npos)
-        fit = "\n" + b.main_ino + ": error: the sketch does not fit in " + thousands(kRamBytes) +
-              " bytes of RAM: its global variables are too big (the Arduino IDE's \"Not enough memory\")";
-      refuse(path + ": the sketch does not link for the Arduino Uno:\n" + log + fit);
+        fit = "\n" + b.main_ino +
+              msgText(": error: the sketch does not fit in ", ": erreur : le sketch ne tient pas dans ") +
+              thousands(kRamBytes) +
+              msgText(" bytes of RAM: its global variables are too big (the Arduino IDE's \"Not enough memory\")",
+                      " octets de RAM : ses variables globales sont trop grosses (le « Not enough memory » de l'IDE "
+                      "Arduino)");
+      refuse(path +
+             msgText(": the sketch does not link for the Arduino Uno:\n",
+                     ": l'édition de liens du sketch échoue pour l'Arduino Uno :\n") +
+             log + fit);
     }
     long long flash = 0, ram = 0;
     sizes((tmp / (sk.name + ".elf")).string(), flash, ram);
     if (flash > kFlashBytes)
-      refuse(b.main_ino + ": error: the sketch does not fit in " + thousands(kFlashBytes) + " bytes of flash: it uses " +
-             thousands(flash) + " (program storage space; the Arduino IDE's \"Sketch too big\")");
+      refuse(b.main_ino + msgText(": error: the sketch does not fit in ", ": erreur : le sketch ne tient pas dans ") +
+             thousands(kFlashBytes) + msgText(" bytes of flash: it uses ", " octets de flash : il en utilise ") +
+             thousands(flash) +
+             msgText(" (program storage space; the Arduino IDE's \"Sketch too big\")",
+                     " (espace de stockage du programme ; le « Sketch too big » de l'IDE Arduino)"));
     if (ram > kRamBytes)
-      refuse(b.main_ino + ": error: the sketch does not fit in " + thousands(kRamBytes) + " bytes of RAM: its global " +
-             "variables use " + thousands(ram) + " (the Arduino IDE's \"Not enough memory\")");
+      refuse(
+          b.main_ino + msgText(": error: the sketch does not fit in ", ": erreur : le sketch ne tient pas dans ") +
+          thousands(kRamBytes) +
+          msgText(" bytes of RAM: its global variables use ", " octets de RAM : ses variables globales en utilisent ") +
+          thousands(ram) +
+          msgText(" (the Arduino IDE's \"Not enough memory\")", " (le « Not enough memory » de l'IDE Arduino)"));
     std::ofstream(tmp / "size.txt") << flash << " " << ram << "\n";
   });
   std::ifstream sz(dir / "size.txt");
