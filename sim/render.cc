@@ -7,6 +7,8 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "app/util/lang.h"
+
 namespace imubench {
 
 struct Renderer::Impl {
@@ -61,12 +63,16 @@ Renderer::Renderer(mjModel* m, const RenderSettings& s) : impl_(new Impl), s_(s)
     r.cam.distance = s.distance_m;
     const int body = mj_name2id(m, mjOBJ_BODY, s.track_body.c_str());
     if (s.camera == "track") {
-      if (body < 0) throw std::runtime_error("the model has no body '" + s.track_body + "' to track");
+      if (body < 0)
+        throw std::runtime_error(msgText("the model has no body '", "le modèle n'a pas de corps « ") + s.track_body +
+                                 msgText("' to track", " » à suivre"));
       r.cam.trackbodyid = body;
     }
   } else {
     const int id = mj_name2id(m, mjOBJ_CAMERA, s.camera.c_str());
-    if (id < 0) throw std::runtime_error("the model has no camera '" + s.camera + "' (outputs.video.camera)");
+    if (id < 0)
+      throw std::runtime_error(msgText("the model has no camera '", "le modèle n'a pas de caméra « ") + s.camera +
+                               msgText("' (outputs.video.camera)", " » (outputs.video.camera)"));
     r.cam.type = mjCAMERA_FIXED;
     r.cam.fixedcamid = id;
   }
@@ -317,7 +323,9 @@ VideoEncoder::VideoEncoder(const std::string& path, int width, int height, int f
         "libx264", "-preset", "veryfast", "-crf", "23", "-pix_fmt", "yuv420p", "-movflags", "+faststart",
         "file:" + path});
   } catch (const SpawnError& e) {
-    throw std::runtime_error(path + ": cannot encode the video: " + e.what() + " (install ffmpeg, or --no-video)");
+    throw std::runtime_error(path + msgText(": cannot encode the video: ", ": impossible d'encoder la vidéo : ") +
+                             e.what() +
+                             msgText(" (install ffmpeg, or --no-video)", " (installez ffmpeg, ou --no-video)"));
   }
 }
 
@@ -325,7 +333,8 @@ VideoEncoder::~VideoEncoder() = default;
 
 void VideoEncoder::write(const std::vector<unsigned char>& rgb) {
   if (rgb.size() != frame_bytes_) throw std::logic_error("video frame of the wrong size");
-  if (!ffmpeg_ || !ffmpeg_->write(rgb.data(), rgb.size())) throw std::runtime_error(path_ + ": ffmpeg stopped taking frames");
+  if (!ffmpeg_ || !ffmpeg_->write(rgb.data(), rgb.size()))
+    throw std::runtime_error(path_ + msgText(": ffmpeg stopped taking frames", ": ffmpeg n'accepte plus d'images"));
   ++frames_;
 }
 
@@ -333,7 +342,8 @@ void VideoEncoder::close() {
   if (!ffmpeg_) return;
   const ProcessResult r = ffmpeg_->finish();
   ffmpeg_.reset();
-  if (!r.ok()) throw std::runtime_error(path_ + ": ffmpeg failed (" + r.describe() + ")");
+  if (!r.ok())
+    throw std::runtime_error(path_ + msgText(": ffmpeg failed (", ": ffmpeg a échoué (") + r.describe() + ")");
 }
 
 }  // namespace imubench

@@ -64,8 +64,12 @@ double metricValue(const EstimatorMetrics& m, const std::string& key) {
   if (key == "roll_rms_deg") return m.roll_rms_deg;
   if (key == "pitch_rms_deg") return m.pitch_rms_deg;
   if (key == "yaw_rms_deg") return m.yaw_rms_deg;
-  throw ScenarioError("--metric " + key + ": expected tilt_rms_deg, tilt_max_deg, heading_rms_deg, total_rms_deg, "
-                      "final_tilt_deg, or roll_rms_deg, pitch_rms_deg, yaw_rms_deg (a sketch's printed angles)");
+  throw ScenarioError(
+      "--metric " + key +
+      msgText(": expected tilt_rms_deg, tilt_max_deg, heading_rms_deg, total_rms_deg, "
+              "final_tilt_deg, or roll_rms_deg, pitch_rms_deg, yaw_rms_deg (a sketch's printed angles)",
+              ": au choix : tilt_rms_deg, tilt_max_deg, heading_rms_deg, total_rms_deg, final_tilt_deg, "
+              "ou roll_rms_deg, pitch_rms_deg, yaw_rms_deg (les angles imprimés par un sketch)"));
 }
 
 }  // namespace
@@ -89,24 +93,36 @@ SweepGrid parseSweepGrid(const SweepOptions& o) {
     for (std::string part; std::getline(ss, part, ':');) range.push_back(part);
   }
   if (eq == std::string::npos || range.size() != 3)
-    throw ScenarioError("--param " + o.param + ": expected key.path=lo:hi:n (e.g. estimators.complementary.alpha=0.9:0.999:20)");
+    throw ScenarioError("--param " + o.param +
+                        msgText(": expected key.path=lo:hi:n (e.g. estimators.complementary.alpha=0.9:0.999:20)",
+                                ": forme attendue : clé.chemin=min:max:n (par ex. "
+                                "estimators.complementary.alpha=0.9:0.999:20)"));
   SweepGrid g;
   g.key = o.param.substr(0, eq);
   double lo = 0, hi = 0;
   long long& n = g.n;
   if (parseNumber(range[0], lo) != NumberParse::Ok || parseNumber(range[1], hi) != NumberParse::Ok ||
       parseInteger(range[2], n) != NumberParse::Ok)
-    throw ScenarioError("--param " + o.param + ": lo and hi must be numbers and n an integer (e.g. 0.9:0.999:20)");
-  if (n < 1 || n > 10000 || !(hi >= lo)) throw ScenarioError("--param " + o.param + ": need lo <= hi and 1 <= n <= 10000");
+    throw ScenarioError("--param " + o.param +
+                        msgText(": lo and hi must be numbers and n an integer (e.g. 0.9:0.999:20)",
+                                ": min et max doivent être des nombres et n un entier (par ex. 0.9:0.999:20)"));
+  if (n < 1 || n > 10000 || !(hi >= lo))
+    throw ScenarioError("--param " + o.param +
+                        msgText(": need lo <= hi and 1 <= n <= 10000", ": il faut min <= max et 1 <= n <= 10000"));
   if (o.seeds < 1 || o.seeds > 10000) throw ScenarioError("--seeds: 1..10000");
   if (n * o.seeds > 1000000)
-    throw ScenarioError("--param " + o.param + " --seeds " + std::to_string(o.seeds) + ": " + std::to_string(n * o.seeds) +
-                        " runs; a sweep is at most 1,000,000 runs");
+    throw ScenarioError(
+        "--param " + o.param + " --seeds " + std::to_string(o.seeds) + ": " + std::to_string(n * o.seeds) +
+        msgText(" runs; a sweep is at most 1,000,000 runs", " calculs ; un balayage fait au plus 1 000 000 calculs"));
   if (g.key == "seed")
-    throw ScenarioError("--param " + o.param + ": the seeds are --seeds N (every value runs on seeds 1..N); a --param " +
-                        "sweeps another key");
+    throw ScenarioError(
+        "--param " + o.param +
+        msgText(": the seeds are --seeds N (every value runs on seeds 1..N); a --param sweeps another key",
+                ": les graines se donnent par --seeds N (chaque valeur tourne sur les graines 1..N) ; un "
+                "--param balaie une autre clé"));
   if (g.key == "outputs.video" || g.key.rfind("outputs.video.", 0) == 0)
-    throw ScenarioError("--param " + o.param + ": a sweep's runs make no video");
+    throw ScenarioError("--param " + o.param +
+                        msgText(": a sweep's runs make no video", ": les calculs d'un balayage ne font pas de vidéo"));
   // The metric belongs to the estimator the parameter tunes (estimators.NAME.KEY), else to every estimator's first.
   if (g.key.rfind("estimators.", 0) == 0) g.estimator = g.key.substr(11, g.key.find('.', 11) - 11);
   // Only the tuned estimator runs (with the file's parameters), when the parameter is a known estimator's.
@@ -249,16 +265,25 @@ int runSweep(const SweepOptions& o) {
         const std::string label = axis == "roll" ? s.serial_angles.roll : axis == "pitch" ? s.serial_angles.pitch
                                 : axis == "yaw"  ? s.serial_angles.yaw : "";
         if (label.empty())
-          throw ScenarioError("--metric " + o.metric + ": a sketch's sweep scores one of its printed angles: --metric " +
-                              "roll_rms_deg, pitch_rms_deg or yaw_rms_deg, mapped by outputs.serial.angles");
+          throw ScenarioError(
+              "--metric " + o.metric +
+              msgText(": a sketch's sweep scores one of its printed angles: --metric roll_rms_deg, "
+                      "pitch_rms_deg or yaw_rms_deg, mapped by outputs.serial.angles",
+                      ": le balayage d'un sketch note un des angles qu'il imprime : --metric roll_rms_deg, "
+                      "pitch_rms_deg ou yaw_rms_deg, associés par outputs.serial.angles"));
       }
       if (g.estimator.empty()) {
-        if (s.estimators.empty()) throw ScenarioError(o.scenario + ": no estimator to sweep");
+        if (s.estimators.empty())
+          throw ScenarioError(o.scenario + msgText(": no estimator to sweep", ": aucun estimateur à balayer"));
         g.estimator = s.estimators.front().name;
       }
       if ((o.metric == "heading_rms_deg" || o.metric == "total_rms_deg") && !estimatorHasHeading(g.estimator))
-        throw ScenarioError("--metric " + o.metric + ": " + g.estimator +
-                            " has no heading (gravity alone says nothing about yaw); sweep tilt_rms_deg or another estimator");
+        throw ScenarioError(
+            "--metric " + o.metric + ": " + g.estimator +
+            msgText(" has no heading (gravity alone says nothing about yaw); sweep tilt_rms_deg or another "
+                    "estimator",
+                    " n'a pas de cap (la gravité seule ne dit rien du lacet) ; balayez tilt_rms_deg ou un "
+                    "autre estimateur"));
     }
   }
   RunDir dir(o.out.empty() ? defaultOutPath("sweep-" + name) : o.out, o.force, o.out.empty());
@@ -278,8 +303,12 @@ int runSweep(const SweepOptions& o) {
   line.done();
   const auto [best, best_mean] = writeSweepCsvs(dir, g, o, result);
   if (!std::isfinite(best_mean))  // every value has a run without a score: none is best (and nothing to plot)
-    throw ScenarioError("--param " + o.param + ": no value gave " + g.estimator + " a score on every seed (no estimate " +
-                        "after calibration, or a bus that returned garbage): no best value");
+    throw ScenarioError(
+        "--param " + o.param + msgText(": no value gave ", ": aucune valeur n'a donné à ") + g.estimator +
+        msgText(" a score on every seed (no estimate after calibration, or a bus that returned garbage): no "
+                "best value",
+                " un score sur chaque graine (pas d'estimation après la calibration, ou un bus qui a "
+                "renvoyé des données aberrantes) : pas de meilleure valeur"));
   std::string error;
   const Lang lang = scenarioAt(0, 1).lang;
   const bool drawn = plotSweep(dir, g, o, name, lang, error);
@@ -299,8 +328,12 @@ int runCatalogue(const CatalogueOptions& o) {
   std::error_code ec;
   for (std::filesystem::directory_iterator it(o.dir, ec), end; !ec && it != end; it.increment(ec))
     if (it->path().extension() == ".yaml") files.push_back(it->path());
-  if (ec) throw ScenarioError("--dir " + o.dir + ": cannot list scenarios: " + ec.message());
-  if (files.empty()) throw ScenarioError("--dir " + o.dir + ": no scenario files (*.yaml)");
+  if (ec)
+    throw ScenarioError("--dir " + o.dir +
+                        msgText(": cannot list scenarios: ", ": impossible de lister les scénarios : ") + ec.message());
+  if (files.empty())
+    throw ScenarioError("--dir " + o.dir +
+                        msgText(": no scenario files (*.yaml)", ": aucun fichier de scénario (*.yaml)"));
   std::sort(files.begin(), files.end());
   std::vector<Scenario> scenarios;
   std::vector<std::string> sets{"outputs.video=false"};

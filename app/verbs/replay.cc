@@ -36,7 +36,10 @@ ReplayResult runReplay(const std::string& input, double rate_hz, const std::vect
   const std::vector<ReplaySample> samples = readReplaySamples(input);
   ReplayTruth truth = readReplayTruth(input, options.mask);
   if (!truth.present && options.align != HeadingAlign::kNone)
-    throw ReplayError(input + ": --heading-align needs a truth (true_q_w, true_q_x, true_q_y, true_q_z columns)");
+    throw ReplayError(input +
+                      msgText(": --heading-align needs a truth (true_q_w, true_q_x, true_q_y, true_q_z columns)",
+                              ": --heading-align demande une vérité (colonnes true_q_w, true_q_x, true_q_y, "
+                              "true_q_z)"));
   if (truth.present && truth.q.size() != samples.size())
     throw std::logic_error(input + ": " + std::to_string(truth.q.size()) + " truth rows for " +
                            std::to_string(samples.size()) + " samples");

@@ -33,8 +33,11 @@ void checkAgainstModel(const Scenario& s, bool video) {
   if (mj_name2id(w.m.get(), mjOBJ_CAMERA, s.video.camera.c_str()) >= 0) return;
   std::string names;
   for (int i = 0; i < w.m->ncam; ++i) names += std::string(mj_id2name(w.m.get(), mjOBJ_CAMERA, i)) + ", ";
-  throw ScenarioError(s.source + ": key 'outputs.video.camera': the model " + setupInfo(s.setup).model_file +
-                      " has no camera '" + s.video.camera + "' (cameras: " + names + "free; or outputs.video.track)");
+  throw ScenarioError(s.source +
+                      msgText(": key 'outputs.video.camera': the model ", ": clé 'outputs.video.camera' : le modèle ") +
+                      setupInfo(s.setup).model_file + msgText(" has no camera '", " n'a pas de caméra « ") +
+                      s.video.camera + msgText("' (cameras: ", " » (caméras : ") + names +
+                      msgText("free; or outputs.video.track)", "free ; ou outputs.video.track)"));
 }
 
 // The PNGs (and allan.csv when the whole run is at rest), from the series kept in memory: the warnings go into the

@@ -34,7 +34,10 @@ std::vector<EstimatorSpec> resolveEstimatorList(const std::string& estimators, c
   if (!estimators.empty()) sets.push_back("estimators=[" + estimators + "]");
   for (const auto& s : sets_in) {
     if (s.rfind("estimators", 0) != 0)
-      throw ScenarioError("--set " + s + ": only estimators.* keys apply here (e.g. estimators.madgwick.beta=0.05)");
+      throw ScenarioError("--set " + s +
+                          msgText(": only estimators.* keys apply here (e.g. estimators.madgwick.beta=0.05)",
+                                  ": seules les clés estimators.* s'appliquent ici (par ex. "
+                                  "estimators.madgwick.beta=0.05)"));
     sets.push_back(s);
   }
   const Scenario sc = parseScenario("name: score\ndescription: score\nduration_s: 1\nsetup: table\nmotion: []\n", "score", sets);
@@ -71,20 +74,22 @@ std::vector<ScoreRow> scoreFolder(const ScoreOptions& o, std::vector<EstimatorSp
   const HeadingAlign align = parseHeadingAlign(o.heading_align);
   std::vector<fs::path> files;
   std::error_code ec;
-  if (!fs::is_directory(o.dir, ec)) throw ReplayError(o.dir + ": not a directory");
+  if (!fs::is_directory(o.dir, ec)) throw ReplayError(o.dir + msgText(": not a directory", ": n'est pas un dossier"));
   // Every .csv and .csv.gz of the folder is scored: one that is not a regular file (a FIFO, a directory, a link to
   // nothing) is refused with exit 2, never skipped, so that the mean is always over every file the folder holds.
   for (const auto& e : fs::directory_iterator(o.dir, ec)) {
     if (!isReplayFile(e.path())) continue;
     try {
-      requireRegularFile(e.path().string(), "CSV log");
+      requireRegularFile(e.path().string(), msgText("CSV log", "journal CSV"));
     } catch (const TextFileError& err) {
-      throw ReplayError(std::string(err.what()) + "; score reads every .csv and .csv.gz of the folder");
+      throw ReplayError(std::string(err.what()) + msgText("; score reads every .csv and .csv.gz of the folder",
+                                                          " ; score lit chaque .csv et .csv.gz du dossier"));
     }
     files.push_back(e.path());
   }
-  if (ec) throw ReplayError(o.dir + ": cannot list: " + ec.message());
-  if (files.empty()) throw ReplayError(o.dir + ": no .csv or .csv.gz file");
+  if (ec)
+    throw ReplayError(o.dir + msgText(": cannot list: ", ": impossible d'en lister le contenu : ") + ec.message());
+  if (files.empty()) throw ReplayError(o.dir + msgText(": no .csv or .csv.gz file", ": aucun fichier .csv ou .csv.gz"));
   std::sort(files.begin(), files.end());
   std::vector<std::string> names;
   for (const auto& s : specs) names.push_back(s.name);
@@ -94,7 +99,9 @@ std::vector<ScoreRow> scoreFolder(const ScoreOptions& o, std::vector<EstimatorSp
     const std::string path = files[i].string();
     const std::vector<ReplaySample> samples = readReplaySamples(path);
     const ReplayTruth truth = readReplayTruth(path, o.mask);
-    if (!truth.present) throw ReplayError(path + ": no truth (true_q_w, true_q_x, true_q_y, true_q_z columns)");
+    if (!truth.present)
+      throw ReplayError(path + msgText(": no truth (true_q_w, true_q_x, true_q_y, true_q_z columns)",
+                                       ": pas de vérité (colonnes true_q_w, true_q_x, true_q_y, true_q_z)"));
     if (truth.q.size() != samples.size()) throw std::logic_error(path + ": truth and sample rows differ");
     const std::vector<ImuQuaternion> q = runEstimators(samples, specs, o.rate_hz);
     ScoreRow& r = rows[i];
@@ -133,8 +140,11 @@ int runScore(const ScoreOptions& o) {
   }
   for (const auto& r : rows)
     if (!rows.empty() && n > 0 && !std::isfinite(r.scores[0].tilt_rms_deg))
-      std::fprintf(stderr, "imubench: warning: %s: nothing scored (no row with a truth%s): left out of the means\n",
-                   r.file.c_str(), o.mask == "none" ? "" : " inside the mask");
+      std::fprintf(stderr,
+                   msgText("imubench: warning: %s: nothing scored (no row with a truth%s): left out of the means\n",
+                           "imubench: avertissement : %s: rien n'est noté (aucune ligne avec une vérité%s) : fichier "
+                           "exclu des moyennes\n"),
+                   r.file.c_str(), o.mask == "none" ? "" : msgText(" inside the mask", " dans le masque"));
   // Markdown (also printed).
   std::ostringstream md;
   md << "Inclination RMS [deg] per file (rows with a finite truth" << (rows.empty() || o.mask == "none" ? "" : " and the mask")

@@ -66,8 +66,10 @@ FileResult scoreOne(const fs::path& path, unsigned seed, const SimRealOptions& o
   const std::string p = fs::absolute(path).string();
   std::vector<ReplaySample> real = readReplaySamples(p);
   const ReplayTruth truth = readReplayTruth(p, "");
-  if (!truth.present) throw ReplayError(p + ": no truth (true_q_w, true_q_x, true_q_y, true_q_z columns)");
-  if (real.size() < 3) throw ReplayError(p + ": fewer than three samples");
+  if (!truth.present)
+    throw ReplayError(p + msgText(": no truth (true_q_w, true_q_x, true_q_y, true_q_z columns)",
+                                  ": pas de vérité (colonnes true_q_w, true_q_x, true_q_y, true_q_z)"));
+  if (real.size() < 3) throw ReplayError(p + msgText(": fewer than three samples", ": moins de trois échantillons"));
   std::vector<double> dts;
   for (size_t i = 1; i < real.size(); ++i) dts.push_back(real[i].t - real[i - 1].t);
   std::nth_element(dts.begin(), dts.begin() + static_cast<std::ptrdiff_t>(dts.size() / 2), dts.end());
@@ -96,7 +98,9 @@ FileResult scoreOne(const fs::path& path, unsigned seed, const SimRealOptions& o
   };
   hooks.truth = [&](const TruthSample& t) { sim_truth.emplace_back(t.t, t.q); };
   simulate(sc, hooks);
-  if (chip.empty() || sim_truth.empty()) throw std::runtime_error(p + ": the simulated chip gave no sample");
+  if (chip.empty() || sim_truth.empty())
+    throw std::runtime_error(
+        p + msgText(": the simulated chip gave no sample", ": la puce simulée n'a donné aucun échantillon"));
   std::vector<ReplaySample> sim(real.size());
   ReplayTruth st = truth;
   size_t c = 0, k = 0;
@@ -143,7 +147,7 @@ FileResult scoreOne(const fs::path& path, unsigned seed, const SimRealOptions& o
 std::map<std::string, std::string> readKinds(const std::string& path) {
   std::map<std::string, std::pair<std::string, uint64_t>> kinds;  // entry -> kind, line
   try {
-    LineReader in(path, "kinds file");
+    LineReader in(path, msgText("kinds file", "fichier des types"));
     std::string line;
     while (in.next(line)) {
       const uint64_t n = in.lineNumber();
@@ -151,13 +155,19 @@ std::map<std::string, std::string> readKinds(const std::string& path) {
       if (line.empty() || line[0] == '#' || (n == 1 && line.rfind("file,", 0) == 0)) continue;
       const size_t comma = line.find(',');
       if (comma == std::string::npos || comma == 0 || comma + 1 >= line.size())
-        throw ReplayError(path + ":" + std::to_string(n) + ": expected 'file,kind'");
+        throw ReplayError(path + ":" + std::to_string(n) +
+                          msgText(": expected 'file,kind'", ": forme attendue : « file,kind »"));
       const std::string file = line.substr(0, comma), kind = line.substr(comma + 1);
       auto it = kinds.find(file);
       if (it != kinds.end()) {
-        std::fprintf(stderr, "imubench: warning: %s:%llu: '%s' is given a kind again (first at line %llu, '%s'): '%s' is used\n",
-                     path.c_str(), static_cast<unsigned long long>(n), file.c_str(),
-                     static_cast<unsigned long long>(it->second.second), it->second.first.c_str(), kind.c_str());
+        std::fprintf(
+            stderr,
+            msgText("imubench: warning: %s:%llu: '%s' is given a kind again (first at line %llu, '%s'): '%s' is "
+                    "used\n",
+                    "imubench: avertissement : %s:%llu: « %s » reçoit un type une seconde fois (d'abord ligne "
+                    "%llu, « %s ») : « %s » est retenu\n"),
+            path.c_str(), static_cast<unsigned long long>(n), file.c_str(),
+            static_cast<unsigned long long>(it->second.second), it->second.first.c_str(), kind.c_str());
         it->second = {kind, n};
       } else {
         kinds.emplace(file, std::make_pair(kind, n));
@@ -213,7 +223,7 @@ Prepared prepare(const SimRealOptions& o) {
   std::string yaml;
   p.specs = resolveEstimatorList(o.estimators, p.est_sets, &yaml);
   std::error_code ec;
-  if (!fs::is_directory(o.dir, ec)) throw ReplayError(o.dir + ": not a directory");
+  if (!fs::is_directory(o.dir, ec)) throw ReplayError(o.dir + msgText(": not a directory", ": n'est pas un dossier"));
   // Every .csv and .csv.gz is a recording: one that is not a regular file (a FIFO, a directory) is refused, never
   // skipped, as score does (a mean over fewer recordings than the folder holds would be reported as the folder's).
   for (const auto& e : fs::directory_iterator(o.dir, ec)) {
@@ -221,14 +231,17 @@ Prepared prepare(const SimRealOptions& o) {
     auto ends = [&](const char* s) { return n.size() > std::strlen(s) && n.compare(n.size() - std::strlen(s), std::strlen(s), s) == 0; };
     if (!(ends(".csv") || ends(".csv.gz")) || n == "kinds.csv") continue;
     try {
-      requireRegularFile(e.path().string(), "CSV log");
+      requireRegularFile(e.path().string(), msgText("CSV log", "journal CSV"));
     } catch (const TextFileError& err) {
-      throw ReplayError(std::string(err.what()) + "; simreal reads every .csv and .csv.gz of the folder");
+      throw ReplayError(std::string(err.what()) + msgText("; simreal reads every .csv and .csv.gz of the folder",
+                                                          " ; simreal lit chaque .csv et .csv.gz du dossier"));
     }
     p.files.push_back(e.path());
   }
-  if (ec) throw ReplayError(o.dir + ": cannot list: " + ec.message());
-  if (p.files.empty()) throw ReplayError(o.dir + ": no .csv or .csv.gz recording");
+  if (ec)
+    throw ReplayError(o.dir + msgText(": cannot list: ", ": impossible d'en lister le contenu : ") + ec.message());
+  if (p.files.empty())
+    throw ReplayError(o.dir + msgText(": no .csv or .csv.gz recording", ": aucun enregistrement .csv ou .csv.gz"));
   std::sort(p.files.begin(), p.files.end());
   const std::string kinds_file = !o.kinds.empty() ? o.kinds : (fs::path(o.dir) / "kinds.csv").string();
   std::error_code kec;
@@ -239,7 +252,10 @@ Prepared prepare(const SimRealOptions& o) {
     for (const auto& f : p.files)
       if (!kindOf(p.kinds, f.filename().string())) missing += (n_missing++ ? ", " : "") + f.filename().string();
     if (n_missing)
-      std::fprintf(stderr, "imubench: warning: %s: no kind for %zu recording%s of %s (counted as 'unknown'): %s\n",
+      std::fprintf(stderr,
+                   msgText("imubench: warning: %s: no kind for %zu recording%s of %s (counted as 'unknown'): %s\n",
+                           "imubench: avertissement : %s: aucun type pour %zu enregistrement%s de %s (type "
+                           "« unknown » retenu) : %s\n"),
                    kinds_file.c_str(), n_missing, n_missing == 1 ? "" : "s", o.dir.c_str(), missing.c_str());
   }
   return p;
@@ -251,7 +267,8 @@ std::vector<FileResult> scoreAll(const SimRealOptions& o, const Prepared& p) {
     rows[i] = scoreOne(p.files[i], static_cast<unsigned>(i + 1), o, p.specs, p.scenario_sets);
     const std::string* kind = kindOf(p.kinds, rows[i].file);
     rows[i].kind = kind ? *kind : "unknown";
-    std::fprintf(stderr, "imubench: simreal %s done\n", rows[i].file.c_str());
+    std::fprintf(stderr, msgText("imubench: simreal %s done\n", "imubench: simreal %s terminé\n"),
+                 rows[i].file.c_str());
   });
   return rows;
 }
