@@ -33,6 +33,8 @@ add_subdirectory(firmware)
 
 # The bad-input catalogue (each case: exit 2, one message naming file/line/key, no directory left).
 add_test(NAME bad_inputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bad_input_test.sh $<TARGET_FILE:imubench> ${PROJECT_SOURCE_DIR})
+# The same bad inputs in French (--lang fr, LANG=fr_FR.UTF-8): same exit code and place (file:line:col, key), no English.
+add_test(NAME french_messages COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/french_messages_test.sh $<TARGET_FILE:imubench> ${PROJECT_SOURCE_DIR})
 # Output directories under stress: a full disk (tmpfs, as root), a writer in another PID namespace, --force on look-alike
 # folders, names too long, two default names at once.
 add_test(NAME output_safety COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/output_safety_test.sh $<TARGET_FILE:imubench> ${PROJECT_SOURCE_DIR})
