@@ -209,7 +209,7 @@ void smoothPoses(double cutoff_hz, double fs, std::vector<Eigen::Vector3d>& p, s
 std::shared_ptr<const PoseSource> loadTrajectory(const TrajectorySpec& spec, TrajectoryInfo* info) {
   PoseRows rows;
   try {
-    LineReader in(spec.file, "trajectory file");
+    LineReader in(spec.file, msgText("trajectory file", "fichier de trajectoire"));
     rows = readPoseRows(in);
   } catch (const TextFileError& e) {
     throw TrajectoryError(e.what());
