@@ -168,6 +168,27 @@ scenario "$good"; case_ "sweep: a grid too large" yes \
 case_ "report-all: no scenario" yes "imubench: --dir $tmp/adir: no scenario files (*.yaml)" \
   "aucun fichier de scénario (*.yaml)" -- "$bin" report-all --dir "$tmp/adir"
 
+scenario "$good"'outputs: { video: { width: 641 } }
+'; case_ "odd video width" yes \
+  "imubench: $S:7:28: key 'outputs.video.width': value 641 is odd; frames are even (H.264 with yuv420p)" \
+  "la valeur 641 est impaire ; les images ont des dimensions paires (H.264 en yuv420p)" -- run
+scenario "$good"'---
+name: second
+'; case_ "a second YAML document" yes \
+  "imubench: $S:7: a second YAML document starts here (a scenario file holds one; no '---' or '...' inside it)" \
+  "un second document YAML commence ici (un fichier de scénario n'en contient qu'un ;" -- run
+scenario "$good"; case_ "--estimators naming one twice" yes "imubench: --estimators madgwick,madgwick: estimator 'madgwick' listed twice" \
+  "l'estimateur « madgwick » figure deux fois" -- run --estimators madgwick,madgwick
+scenario "$good"; case_ "sweep: an unknown metric" yes \
+  "imubench: --metric nosuch: expected tilt_rms_deg, tilt_max_deg, heading_rms_deg, total_rms_deg, final_tilt_deg, or roll_rms_deg, pitch_rms_deg, yaw_rms_deg (a sketch's printed angles)" \
+  "au choix : tilt_rms_deg, tilt_max_deg, heading_rms_deg, total_rms_deg, final_tilt_deg, ou roll_rms_deg" -- \
+  "$bin" sweep "$S" --param estimators.complementary.alpha=0.9:0.99:3 --metric nosuch --out "$tmp/out"
+printf 't_s,true_q_w,true_q_x,true_q_z\n0,1,0,0\n1,1,0,0\n' >"$tmp/pose.csv"
+printf 'name: t\ndescription: d\nduration_s: 1\nsetup: hand\nmotion:\n  - { trajectory: { file: pose.csv }, for_s: 1 }\n' >"$S"
+case_ "a pose file without a column" yes \
+  "imubench: $S:6:27: key 'motion.0.trajectory.file': $tmp/pose.csv:1: missing column 'true_q_y' (or q_y)" \
+  "$tmp/pose.csv:1: colonne « true_q_y » manquante (ou q_y)" -- run
+
 # replay, score, simreal: --lang fr where the verb has it, else LANG=fr_FR.UTF-8 alone.
 has_lang() { "$bin" "$1" --help 2>/dev/null | grep -q -- '--lang'; }
 rl=no; has_lang replay && rl=yes
@@ -182,6 +203,12 @@ case_ "replay: not a regular file" $rl \
   "imubench: /dev/null: not a regular file (expected a CSV log): a character device" \
   "n'est pas un fichier ordinaire (journal CSV) : un périphérique en mode caractère" -- \
   "$bin" replay --input /dev/null --rate 100 --out "$tmp/out"
+truncate -s 300M "$tmp/sparse.csv"
+case_ "replay: a file over the input bound" $rl \
+  "imubench: $tmp/sparse.csv: 314,572,800 bytes; an input is at most 256 MiB of text once decompressed and 1,048,576 lines (README, Robustness)" \
+  "314 572 800 octets ; une entrée fait au plus 256 MiB de texte une fois décompressée et 1 048 576 lignes" -- \
+  "$bin" replay --input "$tmp/sparse.csv" --rate 100 --out "$tmp/out"
+rm -f "$tmp/sparse.csv"
 case_ "score: not a directory" $sl "imubench: $tmp/r.csv: not a directory" "n'est pas un dossier" -- \
   "$bin" score "$tmp/r.csv" --rate 100
 

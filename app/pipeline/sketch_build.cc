@@ -516,7 +516,7 @@ void sizes(const std::string& elf, long long& flash, long long& ram) {
 
 std::string thousands(long long v) {
   std::string s = std::to_string(v);
-  for (int i = static_cast<int>(s.size()) - 3; i > 0; i -= 3) s.insert(static_cast<size_t>(i), ",");
+  for (int i = static_cast<int>(s.size()) - 3; i > 0; i -= 3) s.insert(static_cast<size_t>(i), msgText(",", " "));
   return s;
 }
 

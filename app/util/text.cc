@@ -29,7 +29,7 @@ const char* kindOf(mode_t m) {
 
 std::string thousands(uint64_t v) {
   std::string s = std::to_string(v);
-  for (int i = static_cast<int>(s.size()) - 3; i > 0; i -= 3) s.insert(static_cast<size_t>(i), ",");
+  for (int i = static_cast<int>(s.size()) - 3; i > 0; i -= 3) s.insert(static_cast<size_t>(i), msgText(",", " "));
   return s;
 }
 
