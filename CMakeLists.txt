@@ -44,7 +44,7 @@ add_library(imubench_sim STATIC
   sim/sine.cc
   sim/truth.cc)
 target_include_directories(imubench_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(imubench_sim PUBLIC mujoco_imported Eigen3::Eigen)
+target_link_libraries(imubench_sim PUBLIC mujoco_imported Eigen3::Eigen imubench_os)  # app/util/lang.h: messages
 
 # --- app/util: child programs without a shell, run directories, stop signals (sim/render and the app use them) -----------
 add_library(imubench_os STATIC app/util/process.cc app/util/run_dir.cc app/util/text.cc app/util/lang.cc

@@ -4,6 +4,8 @@
 #include <cstdlib>
 #include <mutex>
 
+#include "app/util/lang.h"
+
 namespace imubench {
 namespace {
 
@@ -11,7 +13,7 @@ std::mutex g_warn_mutex;
 std::vector<std::string> g_warnings;
 
 void onMujocoError(const char* msg) {
-  std::fprintf(stderr, "imubench: MuJoCo error: %s\n", msg);
+  std::fprintf(stderr, msgText("imubench: MuJoCo error: %s\n", "imubench: erreur MuJoCo : %s\n"), msg);
   std::exit(1);  // atexit handlers (the run directory's cleanup) still run
 }
 
@@ -60,7 +62,7 @@ World loadWorld(const std::string& model_path) {
     std::string msg = error;  // MuJoCo's message spans lines; keep one
     for (auto& ch : msg)
       if (ch == '\n') ch = ' ';
-    throw ModelError(model_path + ": cannot load model: " + msg);
+    throw ModelError(model_path + msgText(": cannot load model: ", ": impossible de charger le modèle : ") + msg);
   }
   w.d.reset(mj_makeData(w.m.get()));
   if (!w.d) throw SimError(model_path + ": cannot allocate mjData");

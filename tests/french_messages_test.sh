@@ -27,11 +27,11 @@ scenario() { printf '%s' "$1" >"$tmp/s.yaml"; }
 english='the of is not expected cannot got with must and or an to in has have no be are was does did you mean unknown
 missing value key file directory folder should only which this that from for at it its than more less use given listed
 twice empty found read write create exists allowed error warning needs need there their one'
-# The C library's strerror() texts a message may end with, and yaml-cpp's own message after "YAML invalide : " (they
-# stay as the libraries give them).
+# The C library's strerror() texts a message may end with, and yaml-cpp's and MuJoCo's own message after "YAML
+# invalide : " or "impossible de charger le modèle : " (they stay as the libraries give them).
 strip_strerror() {
   sed -E 's/(No such file or directory|Not a directory|Is a directory|Permission denied|File exists|Directory not empty)//g
-          s/(YAML invalide|YAML valide) : .*/\1/'
+          s/(YAML invalide|YAML valide|impossible de charger le modèle) : .*/\1/'
 }
 # What is left of a French line for the word check: no place, no quoted value, no identifier or path.
 prose() {
@@ -55,7 +55,8 @@ in_lang() { (unset LC_ALL LC_MESSAGES; export LANG="$1"; shift; "$@"); }
 keypath() { sed -nE "s/^[^ ]*: (key|clé) '([^']*)'.*/\2/p" <<<"$1"; }
 
 # case_ NAME LANGFLAG EXPECTED_ENGLISH FRENCH_FRAGMENT -- COMMAND...
-#   LANGFLAG: yes if the verb takes --lang fr; EXPECTED_ENGLISH: the whole English line (with $tmp expanded).
+#   LANGFLAG: yes if the verb takes --lang fr; EXPECTED_ENGLISH: the whole English line (with $tmp expanded), or its
+#   beginning followed by * where a library's own text ends it.
 case_() {
   local name="$1" langflag="$2" want_en="$3" want_fr="$4"; shift 5
   local ok=1
@@ -78,7 +79,10 @@ case_() {
   for f in en fr_env fr_flag; do
     [ "$(wc -l <"$tmp/$f")" -eq 1 ] || { echo "FAIL [$name]: $(wc -l <"$tmp/$f") lines on stderr ($f)"; ok=0; }
   done
-  [ "$en" = "$want_en" ] || { echo "FAIL [$name]: the English line changed:"; echo "  got:  $en"; echo "  want: $want_en"; ok=0; }
+  local same=0
+  if [ "${want_en%\*}" != "$want_en" ]; then [ "${en#"${want_en%\*}"}" != "$en" ] && same=1  # a library's text follows
+  else [ "$en" = "$want_en" ] && same=1; fi
+  [ $same -eq 1 ] || { echo "FAIL [$name]: the English line changed:"; echo "  got:  $en"; echo "  want: $want_en"; ok=0; }
   [ "$fr" = "$frf" ] || { echo "FAIL [$name]: LANG=fr_FR.UTF-8 and --lang fr differ:"; echo "  $fr"; echo "  $frf"; ok=0; }
   [ "$fr" != "$en" ] || { echo "FAIL [$name]: the French line is the English one: $fr"; ok=0; }
   [ "$(place "$fr")" = "$(place "$en")" ] ||
@@ -188,6 +192,11 @@ printf 'name: t\ndescription: d\nduration_s: 1\nsetup: hand\nmotion:\n  - { traj
 case_ "a pose file without a column" yes \
   "imubench: $S:6:27: key 'motion.0.trajectory.file': $tmp/pose.csv:1: missing column 'true_q_y' (or q_y)" \
   "$tmp/pose.csv:1: colonne « true_q_y » manquante (ou q_y)" -- run
+
+scenario "$good"; mkdir -p "$tmp/home/scenarios"
+case_ "a model file missing (IMUBENCH_HOME)" yes "imubench: $tmp/home/models/table.xml: cannot load model: *" \
+  "$tmp/home/models/table.xml: impossible de charger le modèle : " -- \
+  env IMUBENCH_HOME="$tmp/home" "$bin" run "$S" --out "$tmp/out" --no-video
 
 # replay, score, simreal: --lang fr where the verb has it, else LANG=fr_FR.UTF-8 alone.
 has_lang() { "$bin" "$1" --help 2>/dev/null | grep -q -- '--lang'; }
