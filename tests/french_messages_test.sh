@@ -145,7 +145,7 @@ scenario "$good"; case_ "--set without =" yes "imubench: --set seed: expected ke
   "forme attendue : clé.chemin=valeur" -- run --set seed
 scenario "$good"; case_ "--set past a list's end" yes \
   "imubench: --set motion.5.hold_s=1: 'motion' is a list of 1 items; '5' is not an index into it" \
-  "« motion » est une liste de 1 éléments ; « 5 » n'en est pas un indice" -- run --set motion.5.hold_s=1
+  "« motion » est une liste de longueur 1 ; « 5 » n'en est pas un indice" -- run --set motion.5.hold_s=1
 scenario "$good"; case_ "--set of an unknown key" yes \
   "imubench: --set physics.timestep=0.002: key 'physics.timestep': unknown key; did you mean 'timestep_s'? (expected one of: timestep_s, blend_s)" \
   "clé inconnue ; vouliez-vous dire « " -- run --set physics.timestep=0.002
@@ -185,7 +185,7 @@ scenario "$good"; case_ "--estimators naming one twice" yes "imubench: --estimat
   "l'estimateur « madgwick » figure deux fois" -- run --estimators madgwick,madgwick
 scenario "$good"; case_ "sweep: an unknown metric" yes \
   "imubench: --metric nosuch: expected tilt_rms_deg, tilt_max_deg, heading_rms_deg, total_rms_deg, final_tilt_deg, or roll_rms_deg, pitch_rms_deg, yaw_rms_deg (a sketch's printed angles)" \
-  "au choix : tilt_rms_deg, tilt_max_deg, heading_rms_deg, total_rms_deg, final_tilt_deg, ou roll_rms_deg" -- \
+  "métrique inconnue (au choix : tilt_rms_deg, tilt_max_deg, heading_rms_deg, total_rms_deg, final_tilt_deg, ou roll_rms_deg" -- \
   "$bin" sweep "$S" --param estimators.complementary.alpha=0.9:0.99:3 --metric nosuch --out "$tmp/out"
 printf 't_s,true_q_w,true_q_x,true_q_z\n0,1,0,0\n1,1,0,0\n' >"$tmp/pose.csv"
 printf 'name: t\ndescription: d\nduration_s: 1\nsetup: hand\nmotion:\n  - { trajectory: { file: pose.csv }, for_s: 1 }\n' >"$S"

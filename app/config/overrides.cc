@@ -94,8 +94,8 @@ void applySet(YAML::Node root, const std::string& raw, Ctx& c) {
       const size_t idx = digits ? std::stoul(k) : cur.size();
       if (!digits || idx >= cur.size())
         throw ScenarioError("--set " + arg + msgText(": '", ": « ") + walked +
-                            msgText("' is a list of ", " » est une liste de ") + std::to_string(cur.size()) +
-                            msgText(" items; '", " éléments ; « ") + k +
+                            msgText("' is a list of ", " » est une liste de longueur ") + std::to_string(cur.size()) +
+                            msgText(" items; '", " ; « ") + k +
                             msgText("' is not an index into it", " » n'en est pas un indice"));
       if (last) {
         cur[idx] = value;

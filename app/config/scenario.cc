@@ -196,7 +196,7 @@ std::string readScenarioFile(const std::string& path) {
     throw ScenarioError(path + msgText(": is a directory, not a scenario file (e.g. scenarios/spin_36dps.yaml; `list` "
                                        "shows them)",
                                        ": c'est un dossier, pas un fichier de scénario (par ex. "
-                                       "scenarios/spin_36dps.yaml ; `list` les montre)"));
+                                       "scenarios/spin_36dps.yaml ; `list` les énumère)"));
   if (!S_ISREG(st.st_mode) && !S_ISFIFO(st.st_mode))
     throw ScenarioError(path + msgText(": not a regular file (a scenario is a YAML file)",
                                        ": n'est pas un fichier ordinaire (un scénario est un fichier YAML)"));

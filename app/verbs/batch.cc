@@ -68,8 +68,8 @@ double metricValue(const EstimatorMetrics& m, const std::string& key) {
       "--metric " + key +
       msgText(": expected tilt_rms_deg, tilt_max_deg, heading_rms_deg, total_rms_deg, "
               "final_tilt_deg, or roll_rms_deg, pitch_rms_deg, yaw_rms_deg (a sketch's printed angles)",
-              ": au choix : tilt_rms_deg, tilt_max_deg, heading_rms_deg, total_rms_deg, final_tilt_deg, "
-              "ou roll_rms_deg, pitch_rms_deg, yaw_rms_deg (les angles imprimés par un sketch)"));
+              ": métrique inconnue (au choix : tilt_rms_deg, tilt_max_deg, heading_rms_deg, total_rms_deg, "
+              "final_tilt_deg, ou roll_rms_deg, pitch_rms_deg, yaw_rms_deg pour les angles imprimés par un sketch)"));
 }
 
 }  // namespace
