@@ -95,7 +95,7 @@ void addTruthRow(const std::vector<std::string>& f, const std::string& path, lon
     if (std::fabs(n - 1.0) > 0.01)
       throw ReplayError(where(c.q[0], "true_q_w..true_q_z") +
                         msgText(": the truth quaternion has norm ", ": le quaternion de vérité a pour norme ") +
-                        std::to_string(n) + msgText(" (a rotation has 1)", " (une rotation a 1)"));
+                        std::to_string(n) + msgText(" (a rotation has 1)", " (celle d'une rotation vaut 1)"));
     for (double& x : q) x /= n;
   } else {
     q = {NAN, NAN, NAN, NAN};

@@ -167,7 +167,7 @@ Sketch findSketch(const std::string& given) {
     if (::stat(main.c_str(), &m) != 0 || !S_ISREG(m.st_mode))
       refuse(given +
              msgText(": a sketch folder holds a .ino named like the folder (",
-                     ": un dossier de sketch contient un .ino du nom du dossier (") +
+                     ": un dossier de sketch contient un .ino du même nom que lui (") +
              s.name + msgText(".ino), as the Arduino IDE keeps it", ".ino), comme le range l'IDE Arduino"));
     folder = true;
   } else if (S_ISREG(st.st_mode)) {
