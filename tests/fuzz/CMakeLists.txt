@@ -42,4 +42,4 @@ fuzz_target(fuzz_scenario ${CONFIG_SOURCES} ${PROJECT_SOURCE_DIR}/app/util/lang.
             ${PROJECT_SOURCE_DIR}/sensors/registers.cc ${PROJECT_SOURCE_DIR}/sensors/chip_errors.cc ${FW_SOURCES})
 fuzz_target(fuzz_registers ${SENSOR_SOURCES})
 fuzz_target(fuzz_replay ${PROJECT_SOURCE_DIR}/app/outputs/replay_csv.cc ${PROJECT_SOURCE_DIR}/app/util/text.cc
-            ${PROJECT_SOURCE_DIR}/app/util/run_dir.cc)
+            ${PROJECT_SOURCE_DIR}/app/util/run_dir.cc ${PROJECT_SOURCE_DIR}/app/util/lang.cc)
