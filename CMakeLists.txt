@@ -29,6 +29,7 @@ find_package(PkgConfig REQUIRED)
 # OSMesa: the headless GL context for the renderer (found now so that a missing package fails at configure time).
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(XLSXWRITER REQUIRED IMPORTED_TARGET xlsxwriter)  # tables.xlsx (libxlsxwriter-dev)
+pkg_check_modules(FREETYPE REQUIRED IMPORTED_TARGET freetype2)     # the video panel's text (libfreetype-dev)
 
 # Where the launcher's CLI finds models/ and scenarios/ by default (overridable with IMUBENCH_HOME at run time).
 set(IMUBENCH_HOME "${CMAKE_CURRENT_SOURCE_DIR}")
@@ -50,10 +51,10 @@ add_library(imubench_os STATIC app/util/process.cc app/util/run_dir.cc app/util/
 target_include_directories(imubench_os PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(imubench_os PUBLIC ZLIB::ZLIB)
 
-# --- sim/render: offscreen rendering (OSMesa) and the video pipe; only this library links GL ----------------------------
-add_library(imubench_render STATIC sim/render.cc)
+# --- sim/render: offscreen rendering (OSMesa), the panel's text (FreeType) and the video pipe; only this library links GL -
+add_library(imubench_render STATIC sim/render.cc sim/panel_text.cc)
 target_include_directories(imubench_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(imubench_render PUBLIC mujoco_imported PkgConfig::OSMESA imubench_os)
+target_link_libraries(imubench_render PUBLIC mujoco_imported PkgConfig::OSMESA PkgConfig::FREETYPE imubench_os)
 
 # --- estimators/: the firmware library (C++14, float only, no dependency on the rest of the repo) -----------------------
 add_library(imubench_firmware STATIC

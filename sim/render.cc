@@ -1,5 +1,7 @@
 #include "sim/render.h"
 
+#include "sim/panel_text.h"
+
 #include <GL/osmesa.h>
 
 #include <algorithm>
@@ -19,6 +21,7 @@ struct Renderer::Impl {
   bool made = false;
   int panel_w = -1;         // fixed at the first frame
   int imu_site = -1, axes_site = -1;
+  std::unique_ptr<PanelFont> font;  // the side panel's text
 };
 
 namespace {
@@ -29,6 +32,9 @@ int Renderer::contextsCreated() { return g_contexts; }
 
 Renderer::Renderer(mjModel* m, const RenderSettings& s) : impl_(new Impl), s_(s) {
   Impl& r = *impl_;
+  // The panel's text grows with the frame: 15 px an em at 480 lines, 22 at 720, 34 at 1080. The font first: a missing
+  // font file is said before any GL context is made.
+  r.font = std::make_unique<PanelFont>(s.font_path, std::max(8, static_cast<int>(std::lround(s.height * 15.0 / 480.0))));
   r.ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
   if (!r.ctx) throw std::runtime_error("OSMesa: cannot create a GL context");
   ++g_contexts;
@@ -82,37 +88,6 @@ Renderer::~Renderer() {
 
 int Renderer::panelWidth() const { return std::max(impl_->panel_w, 0); }
 
-std::string asciiForFont(const std::string& in) {
-  std::string out;
-  for (size_t i = 0; i < in.size(); ++i) {
-    const unsigned char c = static_cast<unsigned char>(in[i]);
-    if (c < 0x80) {
-      out += static_cast<char>(c >= 32 || c == '\n' ? c : '?');
-      continue;
-    }
-    size_t n = c >= 0xF0 ? 4 : c >= 0xE0 ? 3 : c >= 0xC0 ? 2 : 1;  // bytes of this UTF-8 sequence
-    if (c == 0xC3 && i + 1 < in.size()) {
-      // U+00C0..U+00FF: the Latin-1 letters, by their second byte.
-      static const char* kFold = "AAAAAAACEEEEIIIIDNOOOOOxOUUUUYTsaaaaaaaceeeeiiiidnooooo/ouuuuyty";
-      const unsigned char d = static_cast<unsigned char>(in[i + 1]);
-      if (d >= 0x80 && d <= 0xBF) out += kFold[d - 0x80];
-      else out += '?';
-    } else if (c == 0xC5 && i + 1 < in.size() && (in[i + 1] == '\x92' || in[i + 1] == '\x93')) {
-      out += in[i + 1] == '\x92' ? "OE" : "oe";
-    } else if (c == 0xC2 && i + 1 < in.size() && in[i + 1] == '\xB0') {
-      out += "deg";
-    } else if (c == 0xC2 && i + 1 < in.size() && in[i + 1] == '\xB1') {
-      out += "+-";
-    } else if (c == 0xE2 && i + 2 < in.size() && in[i + 1] == '\x80' && (in[i + 2] == '\x93' || in[i + 2] == '\x94')) {
-      out += '-';  // en and em dashes
-    } else {
-      out += '?';
-    }
-    i += n - 1;
-  }
-  return out;
-}
-
 int addAxes(mjvScene* scn, const mjtNum origin[3], const mjtNum mat[9], mjtNum length, mjtNum width,
             const char* const labels[3]) {
   static const float kColour[3][4] = {{0.95f, 0.15f, 0.15f, 1}, {0.10f, 0.80f, 0.15f, 1}, {0.15f, 0.35f, 1.0f, 1}};
@@ -143,61 +118,34 @@ int addAxes(mjvScene* scn, const mjtNum origin[3], const mjtNum mat[9], mjtNum l
 
 namespace {
 
-// Pixel layout of the side panel, in GL's coordinates (y up from the bottom row).
-struct Painter {
-  const mjrContext& con;
-  int W, H;
-  int textWidth(const std::string& s, bool big = false) const {
-    int w = 0;
-    for (unsigned char c : s)
-      if (c < 127) w += big ? con.charWidthBig[c] : con.charWidth[c];
-    return w;
-  }
-  int lineHeight() const { return con.charHeight + con.charHeight / 3; }
-  // Text with its baseline-ish bottom at pixel (x, y).
-  void text(const std::string& s, int x, int y, const float rgb[3], int font = mjFONT_NORMAL) const {
-    if (s.empty()) return;
-    glViewport(0, 0, W, H);
-    mjr_text(font, s.c_str(), &con, (x + 0.5f) / W, (y + 0.5f) / H, rgb[0], rgb[1], rgb[2]);
-  }
-  void rect(int x, int y, int w, int h, float r, float g, float b, float a = 1) const {
-    mjr_rectangle(mjrRect{x, y, w, h}, r, g, b, a);
-  }
-};
-
-const float kWhite[3] = {0.95f, 0.95f, 0.95f}, kGrey[3] = {0.65f, 0.68f, 0.72f}, kRed[3] = {1.0f, 0.35f, 0.3f};
+const float kWhite[3] = {0.95f, 0.95f, 0.95f}, kGrey[3] = {0.65f, 0.68f, 0.72f}, kRed[3] = {1.0f, 0.35f, 0.3f},
+            kPanel[3] = {0.10f, 0.11f, 0.13f}, kBezel[3] = {0.04f, 0.04f, 0.05f};
 
 }  // namespace
 
 void Renderer::render(const mjModel* m, mjData* d, const double* ghost, const double* ghost_pos, const Overlay& overlay,
                       std::vector<unsigned char>& rgb) {
   Impl& r = *impl_;
-  const Painter p{r.con, s_.width, s_.height};
-  const int pad = std::max(2, r.con.charHeight / 2);
-  const std::string title = asciiForFont(overlay.title), caption = asciiForFont(overlay.lcd_caption),
-                    legend = asciiForFont(overlay.legend);
+  const PanelFont& f = *r.font;
+  const int pad = std::max(2, f.lineHeight() / 2);
   std::vector<HudRow> rows;
   rows.push_back(overlay.header);
   for (const HudRow& row : overlay.rows) rows.push_back(row);
-  for (HudRow& row : rows) {
-    row.label = asciiForFont(row.label);
-    for (auto& c : row.cells) c = asciiForFont(c);
-  }
   // Column widths: the widest label, and room for "-000.0" in each number column. The header's words may be wider than
   // their column: they are drawn right to left, each moved left of the next (over the label column if need be).
-  int label_w = 0, cell_w = p.textWidth("-000.0");
+  int label_w = 0, cell_w = f.width("-000.0");
   for (size_t i = 0; i < rows.size(); ++i) {
-    label_w = std::max(label_w, p.textWidth(rows[i].label));
+    label_w = std::max(label_w, f.width(rows[i].label));
     if (i > 0)
-      for (const auto& c : rows[i].cells) cell_w = std::max(cell_w, p.textWidth(c));
+      for (const auto& c : rows[i].cells) cell_w = std::max(cell_w, f.width(c));
   }
   cell_w += pad / 2 + 2;
   // An LCD cell: a digit and a margin (wider letters overhang it a little, as they are centred).
-  const int lcd_cell = r.con.charWidth[static_cast<unsigned char>('0')] + 2;
+  const int lcd_cell = f.width("0") + 2;
   if (r.panel_w < 0) {
     const int table = pad + label_w + 3 * cell_w + pad;
     const int lcd = overlay.lcd ? 16 * (lcd_cell + 1) + 4 * pad : 0;
-    const int words = 2 * pad + p.textWidth(title);  // the caption and legend are cut if longer
+    const int words = 2 * pad + f.width(overlay.title);  // the caption and legend are cut if longer
     r.panel_w = std::min(std::max({table, lcd, words}), s_.width / 2);
   }
   const int pw = r.panel_w;
@@ -229,62 +177,70 @@ void Renderer::render(const mjModel* m, mjData* d, const double* ghost, const do
   }
   const mjrRect full = {0, 0, s_.width, s_.height};
   mjr_render(mjrRect{pw, 0, s_.width - pw, s_.height}, &r.scn, &r.con);
-
-  // The side panel.
-  p.rect(0, 0, pw, s_.height, 0.10f, 0.11f, 0.13f);
-  const int lh = p.lineHeight();
-  int y = s_.height - pad - r.con.charHeight;
-  p.text(title, pad, y, kWhite);
-  y -= lh + pad / 2;
-  for (size_t i = 0; i < rows.size(); ++i) {
-    const float* colour = i == 0 ? kGrey : kWhite;
-    p.text(rows[i].label, pad, y, colour);
-    int left_limit = pw;
-    for (int k = 2; k >= 0; --k) {
-      const int right = std::min(pad + label_w + (k + 1) * cell_w, left_limit - pad);
-      const int x = right - p.textWidth(rows[i].cells[k]);
-      p.text(rows[i].cells[k], x, y, colour);
-      left_limit = x;
-    }
-    y -= lh;
-  }
-  for (const std::string& note : overlay.notes) {
-    p.text(asciiForFont(note), pad, y, kRed);
-    y -= lh;
-  }
-  if (overlay.lcd) {
-    y -= pad;
-    p.text(caption, pad, y, kGrey);
-    // The module: a dark bezel, the backlit glass, 16 x 2 character cells (faint blocks, as an HD44780's unlit dots).
-    const int cell_h = r.con.charHeight + 4, gap = 1;
-    const int glass_w = 16 * (lcd_cell + gap) + gap + 2 * pad, glass_h = 2 * (cell_h + gap) + gap + 2 * pad;
-    const int x0 = std::max(pad, (pw - glass_w) / 2), top = y - pad / 2;
-    p.rect(x0 - pad / 2, top - glass_h - pad / 2, glass_w + pad, glass_h + pad, 0.04f, 0.04f, 0.05f);
-    const float* b = overlay.lcd_backlight;
-    p.rect(x0, top - glass_h, glass_w, glass_h, b[0], b[1], b[2]);
-    for (int row = 0; row < 2; ++row) {
-      const std::string line = asciiForFont(overlay.lcd_line[row]);
-      const int cy = top - pad - (row + 1) * (cell_h + gap);
-      for (int col = 0; col < 16; ++col) {
-        const int cx = x0 + pad + gap + col * (lcd_cell + gap);
-        p.rect(cx, cy, lcd_cell, cell_h, b[0] * 1.12f + 0.03f, b[1] * 1.12f + 0.03f, b[2] * 1.12f + 0.03f);
-        if (col < int(line.size()) && line[col] != ' ') {
-          const std::string ch(1, line[col]);
-          p.text(ch, cx + (lcd_cell - p.textWidth(ch)) / 2, cy + 3, overlay.lcd_ink);
-        }
-      }
-    }
-    y = top - glass_h - pad - lh;
-  }
-  if (!legend.empty()) p.text(legend, pad, pad, kGrey);
-  (void)y;
   rgb.resize(static_cast<size_t>(s_.width) * s_.height * 3);
   std::vector<unsigned char> tmp(rgb.size());
   mjr_readPixels(tmp.data(), nullptr, full, &r.con);
   // mjr_readPixels returns rows bottom-up.
-  const size_t row = static_cast<size_t>(s_.width) * 3;
+  const size_t row_bytes = static_cast<size_t>(s_.width) * 3;
   for (int yy = 0; yy < s_.height; ++yy)
-    std::memcpy(rgb.data() + row * yy, tmp.data() + row * (s_.height - 1 - yy), row);
+    std::memcpy(rgb.data() + row_bytes * yy, tmp.data() + row_bytes * (s_.height - 1 - yy), row_bytes);
+
+  // The side panel, drawn on the frame (rows from the top) with FreeType: UTF-8 as it is, accents and all.
+  Canvas c{rgb.data(), s_.width, s_.height};
+  c.clip_right = pw;
+  c.fill(0, 0, pw, s_.height, kPanel);
+  const int lh = f.lineHeight() + f.lineHeight() / 4;
+  int top = pad;  // the top of the next line
+  f.draw(c, pad, top + f.ascent(), overlay.title, kWhite);
+  top += lh + pad / 2;
+  for (size_t i = 0; i < rows.size(); ++i) {
+    const float* colour = i == 0 ? kGrey : kWhite;
+    const int base = top + f.ascent();
+    f.draw(c, pad, base, rows[i].label, colour);
+    int left_limit = pw;
+    for (int k = 2; k >= 0; --k) {
+      const int right = std::min(pad + label_w + (k + 1) * cell_w, left_limit - pad);
+      const int x = right - f.width(rows[i].cells[k]);
+      f.draw(c, x, base, rows[i].cells[k], colour);
+      left_limit = x;
+    }
+    top += lh;
+  }
+  for (const std::string& note : overlay.notes) {
+    f.draw(c, pad, top + f.ascent(), note, kRed);
+    top += lh;
+  }
+  if (overlay.lcd) {
+    top += pad;
+    f.draw(c, pad, top + f.ascent(), overlay.lcd_caption, kGrey);
+    top += lh;
+    // The module: a dark bezel, the backlit glass, 16 x 2 character cells (faint blocks, as an HD44780's unlit dots).
+    const int cell_h = f.lineHeight() + 4, gap = 1;
+    const int glass_w = 16 * (lcd_cell + gap) + gap + 2 * pad, glass_h = 2 * (cell_h + gap) + gap + 2 * pad;
+    const int x0 = std::max(pad, (pw - glass_w) / 2), gtop = top + pad / 2;
+    c.fill(x0 - pad / 2, gtop - pad / 2, glass_w + pad, glass_h + pad, kBezel);
+    const float* b = overlay.lcd_backlight;
+    c.fill(x0, gtop, glass_w, glass_h, b);
+    const float cell_colour[3] = {b[0] * 1.12f + 0.03f, b[1] * 1.12f + 0.03f, b[2] * 1.12f + 0.03f};
+    for (int row = 0; row < 2; ++row) {
+      const std::vector<char32_t> line = decodeUtf8(overlay.lcd_line[row]);
+      const int cy = gtop + pad + gap + row * (cell_h + gap);
+      for (int col = 0; col < 16; ++col) {
+        const int cx = x0 + pad + gap + col * (lcd_cell + gap);
+        c.fill(cx, cy, lcd_cell, cell_h, cell_colour);
+        if (col < int(line.size()) && line[col] != U' ') {
+          std::string ch;  // the one character, back to UTF-8
+          const char32_t u = line[col];
+          if (u < 0x80) ch = std::string(1, static_cast<char>(u));
+          else if (u < 0x800) ch = {static_cast<char>(0xC0 | (u >> 6)), static_cast<char>(0x80 | (u & 0x3F))};
+          else ch = {static_cast<char>(0xE0 | (u >> 12)), static_cast<char>(0x80 | ((u >> 6) & 0x3F)),
+                     static_cast<char>(0x80 | (u & 0x3F))};
+          f.draw(c, cx + (lcd_cell - f.width(ch)) / 2, cy + 2 + f.ascent(), ch, overlay.lcd_ink);
+        }
+      }
+    }
+  }
+  if (!overlay.legend.empty()) f.draw(c, pad, s_.height - pad - f.descent(), overlay.legend, kGrey);
 }
 
 void Renderer::render(const mjModel* m, mjData* d, const double* ghost, const double* ghost_pos,

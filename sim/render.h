@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "app/util/process.h"
+#include "sim/panel_text.h"
 
 namespace imubench {
 
@@ -19,11 +20,12 @@ struct RenderSettings {
   double azimuth_deg = 135, elevation_deg = -25, distance_m = 0.35;
   bool high_quality = false;     // 4x MSAA, shadows, reflections (slow on llvmpipe) instead of none of them
   std::string track_body = "board";
+  std::string font_path = defaultPanelFontPath();  // the side panel's TrueType font (sim/panel_text.h)
 };
 
 // What the video draws beside the scene, in a side panel on the left: the scene is rendered in the rest of the frame, so
-// no text ever covers the model. Text is ASCII as MuJoCo's fonts are: UTF-8 accented letters are drawn without their
-// accent (é -> e), other non-ASCII characters as '?'.
+// no text ever covers the model. Text is UTF-8, drawn with FreeType in DejaVu Sans (sim/panel_text.h): accents, the
+// degree sign and ± as written. (MuJoCo's own ASCII font only labels the axes in the scene: X0, X_IMU...)
 struct HudRow {
   std::string label;
   std::string cells[3];  // right-aligned in three columns
@@ -44,7 +46,7 @@ struct Overlay {
 class Renderer {
  public:
   // Creates the GL context and MuJoCo's rendering context for `m` (sets m->vis.global.offwidth/offheight).
-  // Throws std::runtime_error naming what failed.
+  // Throws std::runtime_error naming what failed (the font file when it is missing, before any GL context is made).
   Renderer(mjModel* m, const RenderSettings& s);
   ~Renderer();
   Renderer(const Renderer&) = delete;
@@ -75,9 +77,6 @@ class Renderer {
 // column of the 3x3 row-major rotation `mat`, `length` long. Returns the number of geoms added (0 when the scene is full).
 int addAxes(mjvScene* scn, const mjtNum origin[3], const mjtNum mat[9], mjtNum length, mjtNum width,
             const char* const labels[3]);
-
-// ASCII for MuJoCo's fonts: UTF-8 Latin letters with accents lose them, other non-ASCII characters become '?'.
-std::string asciiForFont(const std::string& utf8);
 
 // Frames in, MP4 out: raw RGB frames piped to Debian's ffmpeg (libx264, yuv420p). A pipe to the ffmpeg program rather
 // than libavcodec: one well-kept encoder whose command line is stable across versions, no codec API to track, and the

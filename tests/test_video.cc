@@ -7,6 +7,7 @@
 
 #include "app/outputs/video.h"
 #include "sim/attitude.h"
+#include "sim/panel_text.h"
 #include "sim/render.h"
 #include "sim/world.h"
 
@@ -213,8 +214,6 @@ TEST(VideoHud, FrenchUsesTheCoursesTermsAndTheDecimalComma) {
   ASSERT_GE(o.rows.size(), 3u);
   EXPECT_EQ(o.rows[1].label, "accéléromètre");
   EXPECT_EQ(o.rows[2].label, "gyromètre (Euler)");  // the English panel says "gyro (Euler)"
-  EXPECT_EQ(asciiForFont(o.rows[1].label), "accelerometre");  // what MuJoCo's ASCII font draws
-  EXPECT_EQ(asciiForFont("ÉTALONNAGE ±90°, çà"), "ETALONNAGE +-90deg, ca");
   Euler locked;
   locked.roll = 89 * kDeg;
   t.q = quatFromEuler(locked);
@@ -241,4 +240,111 @@ TEST(VideoHud, AHalfTurnReadsPlus180AsTheConventionSays) {
     ASSERT_FALSE(o.rows.empty());
     EXPECT_EQ(o.rows[0].cells[2], "+180.0") << yaw_deg;
   }
+}
+
+namespace {
+// Pixels of a canvas that are not black inside [x0, x1) x [y0, y1).
+int inked(const std::vector<unsigned char>& rgb, int width, int x0, int y0, int x1, int y1) {
+  int n = 0;
+  for (int y = y0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x) {
+      const unsigned char* p = rgb.data() + (static_cast<size_t>(y) * width + x) * 3;
+      n += p[0] + p[1] + p[2] > 0;
+    }
+  return n;
+}
+}  // namespace
+
+TEST(PanelText, Utf8DecodesTheCoursesLettersAndReplacesBrokenBytes) {
+  EXPECT_EQ(decodeUtf8("é°±"), (std::vector<char32_t>{0xE9, 0xB0, 0xB1}));
+  EXPECT_EQ(decodeUtf8("a\xC3"), (std::vector<char32_t>{U'a', 0xFFFD}));       // a sequence cut short
+  EXPECT_EQ(decodeUtf8("\xC0\xAF"), (std::vector<char32_t>{0xFFFD, 0xFFFD}));  // an overlong '/'
+  EXPECT_EQ(decodeUtf8("→"), (std::vector<char32_t>{0x2192}));
+}
+
+TEST(PanelText, AccentsAndTheDegreeSignAreDrawnWhereTheyBelong) {
+  // The French panel's letters against the bare ones: the same advance for é and e (DejaVu's accented letters are the
+  // base letter's width), but the accent is real ink above the x-height, and ° floats above the baseline where o sits.
+  PanelFont f(defaultPanelFontPath(), 15);
+  const int W = 160, H = 40, base = 28;
+  std::vector<unsigned char> a(W * H * 3, 0), b(W * H * 3, 0);
+  const float white[3] = {1, 1, 1};
+  const auto accented = f.draw(Canvas{a.data(), W, H}, 4, base, "é è à °", white);
+  const auto bare = f.draw(Canvas{b.data(), W, H}, 4, base, "e e a o", white);
+  EXPECT_NE(a, b);
+  ASSERT_EQ(accented.size(), 4u);  // the spaces have no ink
+  ASSERT_EQ(bare.size(), 4u);
+  const char32_t want[4] = {0xE9, 0xE8, 0xE0, 0xB0};
+  for (int k = 0; k < 4; ++k) {
+    const PanelFont::GlyphBox& g = accented[k];
+    const PanelFont::GlyphBox& p = bare[k];
+    EXPECT_EQ(g.code, want[k]);
+    // Ink fills a good part of every glyph's box (a drawn glyph, not an empty box or a missing-glyph frame).
+    const int area = (g.x1 - g.x0) * (g.y1 - g.y0);
+    EXPECT_GT(inked(a, W, g.x0, g.y0, g.x1, g.y1), area / 5) << k;
+    if (k < 3) {
+      // The letter under the accent is the bare letter's (same bottom); the accent rises above its top and has ink
+      // there, in the rows the bare letter leaves empty.
+      EXPECT_EQ(g.y1, p.y1) << k;
+      EXPECT_LT(g.y0, p.y0 - 2) << k;
+      EXPECT_GT(inked(a, W, g.x0, g.y0, g.x1, p.y0 - 1), 2) << k;
+      EXPECT_EQ(inked(b, W, p.x0, 0, p.x1, p.y0), 0) << k;
+    } else {
+      // The degree sign: a small ring up at the cap height, clear of the baseline; o sits on it.
+      EXPECT_LT(g.y1, base - 4);
+      EXPECT_GE(p.y1, base);
+      EXPECT_LT(g.y1 - g.y0, p.y1 - p.y0 + 1);
+    }
+  }
+  EXPECT_EQ(f.width("é"), f.width("e"));
+  EXPECT_GT(f.width("é è à °"), 0);
+}
+
+TEST(PanelText, AMissingFontIsOneClearError) {
+  try {
+    PanelFont f("/nonexistent/DejaVuSans.ttf", 15);
+    FAIL() << "no error";
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("/nonexistent/DejaVuSans.ttf"), std::string::npos) << what;
+    EXPECT_NE(what.find("fonts-dejavu-core"), std::string::npos) << what;
+  }
+  // A file that is not a font.
+  EXPECT_THROW(PanelFont(imubenchHome() + "/models/rig.xml", 15), std::runtime_error);
+  // The renderer says it before making a GL context.
+  World w = loadWorld(imubenchHome() + "/models/rig.xml");
+  RenderSettings rs;
+  rs.font_path = "/nonexistent/DejaVuSans.ttf";
+  const int before = Renderer::contextsCreated();
+  EXPECT_THROW(Renderer(w.m.get(), rs), std::runtime_error);
+  EXPECT_EQ(Renderer::contextsCreated(), before);
+}
+
+TEST(VideoHud, TheFrenchPanelsAccentsReachTheFrameAndOnlyThePanel) {
+  World w = loadWorld(imubenchHome() + "/models/rig.xml");
+  mj_forward(w.m.get(), w.d.get());
+  RenderSettings rs;
+  rs.width = 480;
+  rs.height = 360;
+  Renderer r(w.m.get(), rs);
+  Overlay o;
+  o.title = "t = 0,00 s";
+  o.rows.push_back({"accéléromètre", {"+1,0", "-", "-"}});
+  std::vector<unsigned char> a, b, a2;
+  o.notes = {"é è à °"};
+  r.render(w.m.get(), w.d.get(), nullptr, nullptr, o, a);
+  r.render(w.m.get(), w.d.get(), nullptr, nullptr, o, a2);
+  EXPECT_EQ(a, a2) << "the same panel gives the same bytes";
+  o.notes = {"e e a o"};
+  r.render(w.m.get(), w.d.get(), nullptr, nullptr, o, b);
+  ASSERT_EQ(a.size(), b.size());
+  const int pw = r.panelWidth();
+  ASSERT_GT(pw, 0);
+  int differ = 0;
+  for (size_t i = 0; i < a.size(); i += 3)
+    if (a[i] != b[i] || a[i + 1] != b[i + 1] || a[i + 2] != b[i + 2]) {
+      ++differ;
+      EXPECT_LT(static_cast<int>((i / 3) % rs.width), pw) << "only the panel changes";
+    }
+  EXPECT_GT(differ, 10);
 }
