@@ -32,9 +32,10 @@ int Renderer::contextsCreated() { return g_contexts; }
 
 Renderer::Renderer(mjModel* m, const RenderSettings& s) : impl_(new Impl), s_(s) {
   Impl& r = *impl_;
-  // The panel's text grows with the frame: 15 px an em at 480 lines, 22 at 720, 34 at 1080. The font first: a missing
-  // font file is said before any GL context is made.
-  r.font = std::make_unique<PanelFont>(s.font_path, std::max(8, static_cast<int>(std::lround(s.height * 15.0 / 480.0))));
+  // The panel's text grows with the frame: 14 px an em at 480 lines, 21 at 720, 32 at 1080 (the French table's labels
+  // and three angles then fit in the half frame the panel may take). The font first: a missing font file is said before
+  // any GL context is made.
+  r.font = std::make_unique<PanelFont>(s.font_path, std::max(8, static_cast<int>(std::lround(s.height * 14.0 / 480.0))));
   r.ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
   if (!r.ctx) throw std::runtime_error("OSMesa: cannot create a GL context");
   ++g_contexts;
@@ -131,9 +132,10 @@ void Renderer::render(const mjModel* m, mjData* d, const double* ghost, const do
   std::vector<HudRow> rows;
   rows.push_back(overlay.header);
   for (const HudRow& row : overlay.rows) rows.push_back(row);
-  // Column widths: the widest label, and room for "-000.0" in each number column. The header's words may be wider than
-  // their column: they are drawn right to left, each moved left of the next (over the label column if need be).
-  int label_w = 0, cell_w = f.width("-000.0");
+  // Column widths: the widest label, and room for "+000.0" in each number column (DejaVu's '+' is wider than its '-',
+  // and the panel's width is fixed at the first frame, before the angles are known). The header's words may be wider
+  // than their column: they are drawn right to left, each moved left of the next (over the label column if need be).
+  int label_w = 0, cell_w = std::max(f.width("+000.0"), f.width("-000.0"));
   for (size_t i = 0; i < rows.size(); ++i) {
     label_w = std::max(label_w, f.width(rows[i].label));
     if (i > 0)
