@@ -1,5 +1,6 @@
 name: gimbal_lock
 description: On the rig, roll driven to 90 deg and through it to 110 deg while pitch and yaw move (course §13) - Euler-angle integration breaks, quaternions do not.
+description_fr: "Sur le support à cardans, ROULIS amené à 90° puis au-delà, jusqu'à 110°, pendant que TANGAGE et LACET bougent (cours §13) : l'intégration des angles d'Euler diverge, celle des quaternions non."
 duration_s: 16
 seed: 1
 setup: rig

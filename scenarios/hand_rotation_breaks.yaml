@@ -1,5 +1,6 @@
 name: hand_rotation_breaks
 description: "Turned in the hand with a 3 s rest every 12 s (like BROAD's rotations with breaks): 200 deg/s RMS, 0.25 g RMS"
+description_fr: "Centrale tournée à la main avec un repos de 3 s toutes les 12 s (comme les rotations avec pauses de BROAD) : 200 °/s RMS, 0,25 g RMS."
 duration_s: 63
 seed: 1
 setup: hand

@@ -1,5 +1,6 @@
 name: hand_slow_translation
 description: "Moved slowly in the hand, little rotation (like BROAD's slow translations): 40 deg/s RMS, 0.2 g RMS, up to 1 Hz"
+description_fr: "Centrale déplacée lentement à la main, en tournant peu (comme les translations lentes de BROAD) : 40 °/s RMS, 0,2 g RMS, jusqu'à 1 Hz."
 duration_s: 63
 seed: 1
 setup: hand

@@ -1,5 +1,6 @@
 name: hand_tapping
 description: "Moved in the hand and tapped about once a second (like BROAD's tapping): 8 g taps of 10 ms along Z, 180 deg/s RMS"
+description_fr: "Centrale déplacée à la main et tapotée environ une fois par seconde (comme l'essai « tapping » de BROAD) : chocs de 8 g pendant 10 ms selon Z, 180 °/s RMS."
 duration_s: 63
 seed: 1
 setup: hand

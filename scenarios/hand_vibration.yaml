@@ -1,5 +1,6 @@
 name: hand_vibration
 description: "Moved in the hand with a phone's vibration motor on the board (like BROAD's vibration): 200 Hz, 1.5 g, 180 deg/s RMS"
+description_fr: "Centrale déplacée à la main avec le vibreur d'un téléphone fixé sur la carte (comme l'essai « vibration » de BROAD) : 200 Hz, 1,5 g, 180 °/s RMS."
 duration_s: 63
 seed: 1
 setup: hand

@@ -1,5 +1,6 @@
 name: motor_bench_500rpm
 description: The board on a motor shaft ramped from 0 to 500 rpm (course §5.2) - the gyro saturates above 32767 x 70 mdps = 2294 dps (382 rpm) at +-2000 dps.
+description_fr: "La centrale sur l'arbre d'un moteur dont la vitesse monte de 0 à 500 tr/min (cours §5.2) : à ±2000 °/s, le gyromètre sature au-delà de 32767 × 70 mdps = 2294 °/s (382 tr/min)."
 duration_s: 16
 seed: 1
 setup: motor_bench

@@ -1,5 +1,6 @@
 name: rig_sweep
 description: On the three-gimbal rig, roll and pitch moved through ±60° one after the other and then together, with some yaw (course §10.2).
+description_fr: "Sur le support à trois cardans, ROULIS et TANGAGE amenés à ±60° l'un après l'autre puis ensemble, avec un peu de LACET (cours §10.2)."
 duration_s: 28
 seed: 1
 setup: rig

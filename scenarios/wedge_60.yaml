@@ -1,5 +1,6 @@
 name: wedge_60
 description: Board resting against the ledge of the 60° wedge face (course §5.1, §10.1); expected f = g (-sin 60°, 0, cos 60°).
+description_fr: "Centrale posée contre la butée de la face à 60° de la cale pentée (cours §5.1, §10.1) ; on attend f = g·(−sin 60° ; 0 ; cos 60°)."
 duration_s: 20
 seed: 1
 setup: { kind: wedge, wedge_deg: 60 }

@@ -1,5 +1,6 @@
 name: wedge_90
 description: Board resting against the ledge of the 90° wedge face (course §5.1, §10.1); expected f = g (-sin 90°, 0, cos 90°).
+description_fr: "Centrale posée contre la butée de la face à 90° de la cale pentée (cours §5.1, §10.1) ; on attend f = g·(−sin 90° ; 0 ; cos 90°)."
 duration_s: 20
 seed: 1
 setup: { kind: wedge, wedge_deg: 90 }

@@ -9,6 +9,7 @@
 #include "app/cli/verbs.h"
 #include "app/config/scenario.h"
 #include "app/pipeline/simulate.h"
+#include "app/util/lang.h"
 
 namespace fs = std::filesystem;
 
@@ -16,7 +17,11 @@ namespace imubench {
 
 namespace {
 
-int cmdList(const std::string& dir) {
+int cmdList(const std::string& dir, const std::string& lang_arg) {
+  // --lang, else the environment's (a scenario's own outputs.lang says how its run writes, not how this list reads).
+  Lang lang = langFromEnvironment();
+  if (!lang_arg.empty() && !parseLang(lang_arg, lang))
+    throw ScenarioError("--lang " + lang_arg + ": expected en or fr");
   std::vector<fs::path> files;
   std::error_code ec;
   for (const auto& e : fs::directory_iterator(dir, ec))
@@ -30,8 +35,8 @@ int cmdList(const std::string& dir) {
   for (const auto& f : files) {
     try {
       const Scenario s = loadScenario(f.string());
-      std::printf("%-26s %-12s %7.1f s  %s\n", f.filename().string().c_str(), setupName(s.setup), s.duration_s,
-                  s.description.c_str());
+      std::printf("%-26s %-12s %7s s  %s\n", f.filename().string().c_str(), setupName(s.setup),
+                  number(lang, s.duration_s, 1).c_str(), scenarioDescription(s, lang).c_str());
     } catch (const ScenarioError& e) {
       std::printf("%-26s INVALID: %s\n", f.filename().string().c_str(), e.what());
       ++bad;
@@ -44,9 +49,12 @@ int cmdList(const std::string& dir) {
 
 Verb addListVerb(CLI::App& app) {
   auto dir = std::make_shared<std::string>(imubenchHome() + "/scenarios");
+  auto lang = std::make_shared<std::string>();
   CLI::App* list = app.add_subcommand("list", "List the scenarios with their descriptions");
   list->add_option("--dir", *dir, "Scenario folder");
-  return {list, [dir] { return cmdList(*dir); }};
+  list->add_option("--lang", *lang, "en or fr: the descriptions and numbers (default LC_ALL/LC_MESSAGES/LANG)")
+      ->check(CLI::IsMember({"en", "fr"}));
+  return {list, [dir, lang] { return cmdList(*dir, *lang); }};
 }
 
 }  // namespace imubench

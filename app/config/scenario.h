@@ -80,6 +80,7 @@ struct Scenario {
   std::string source;       // the file it came from
   std::string name;
   std::string description;
+  std::string description_fr;  // the same in French ("" when the file has none: the English one is shown)
   double duration_s = 0;
   uint64_t seed = 1;
   SetupKind setup = SetupKind::table;
@@ -163,6 +164,11 @@ struct Scenario {
 constexpr int kExampleSketchLoopHz = 100;
 constexpr int kExampleSketchCalibrationSamples = 2 * kExampleSketchLoopHz;
 constexpr int kExampleSketchSerialEvery = kExampleSketchLoopHz / 10;
+
+// The description a person reads in `lang`: description_fr under French when the file has one, else description.
+inline const std::string& scenarioDescription(const Scenario& s, Lang lang) {
+  return lang == Lang::fr && !s.description_fr.empty() ? s.description_fr : s.description;
+}
 
 // The register presets of firmware.preset: name -> (register, value) in the order begin() writes them.
 const std::vector<std::pair<std::string, std::vector<std::pair<std::string, int>>>>& registerPresets();
