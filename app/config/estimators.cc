@@ -257,6 +257,12 @@ EstimatorInfo ownAngles(EstimatorInfo e, const char* en, const char* fr) {
   return e;
 }
 
+// Taught in the course: the plots' default under the course view.
+EstimatorInfo course(EstimatorInfo e) {
+  e.in_course = true;
+  return e;
+}
+
 const char kEulerStateEn[] = "its Euler state (course convention)";
 const char kEulerStateFr[] = "son état en angles d'Euler (convention du cours)";
 
@@ -268,22 +274,27 @@ const std::vector<EstimatorInfo>& estimatorCatalogue() {
   using F = EstimatorFamily;
   static const std::vector<EstimatorInfo> cat = {
       //    entry                 family            colour     ranked  sketch  best on real data
-      with(accelTiltEntry(),     F::accelerometer, "#d62728", false),
-      with(gyroNaiveEntry(),     F::gyroscope,     "#ff7f0e", false),
-      with(gyroEulerEntry(),     F::gyroscope,     "#2ca02c", false),
-      ownAngles(with(complementaryEntry(), F::fusion, "#1f77b4", true, true), kEulerStateEn, kEulerStateFr),
+      course(with(accelTiltEntry(), F::accelerometer, "#d62728", false)),
+      course(with(gyroNaiveEntry(), F::gyroscope,     "#ff7f0e", false)),
+      course(with(gyroEulerEntry(), F::gyroscope,     "#2ca02c", false)),
+      course(ownAngles(with(complementaryEntry(), F::fusion, "#1f77b4", true, true), kEulerStateEn, kEulerStateFr)),
       ownAngles(with(rigBlendEntry(), F::fusion, "#ff7f0e", false), "the rig sketch's blend, as its LCD shows",
-                "le mélange du programme du banc, comme son LCD"),
-      ownAngles(with(madgwickEntry(), F::fusion, "#2ca02c", true, true),
-                "Arduino MadgwickAHRS getRoll/getPitch/getYaw: ZYX, yaw + 180° (§11.4)",
-                "getRoll/getPitch/getYaw de MadgwickAHRS : ZYX, lacet + 180° (§11.4)"),
+                "le mélange du programme du support, comme sur son LCD"),
+      course(ownAngles(with(madgwickEntry(), F::fusion, "#2ca02c", true, true),
+                       "Arduino MadgwickAHRS getRoll/getPitch/getYaw: ZYX, yaw + 180° (§11.4)",
+                       "getRoll/getPitch/getYaw de MadgwickAHRS : ZYX, lacet + 180° (§11.4)")),
       with(mahonyEntry(),        F::fusion,        "#d62728", true),
-      ownAngles(with(kalmanEntry(), F::fusion, "#9467bd", true, true), kEulerStateEn, kEulerStateFr),
+      course(ownAngles(with(kalmanEntry(), F::fusion, "#9467bd", true, true), kEulerStateEn, kEulerStateFr)),
       with(quatGyroEntry(),      F::gyroscope,     "#9467bd", false),
       with(quatAccEntry(),       F::accelerometer, "#1f77b4", false),
       with(vqfEntry(),           F::fusion,        "#e377c2", true,   false,  true),
   };
   return cat;
+}
+
+bool estimatorInCourse(const std::string& name) {
+  const EstimatorInfo* e = findEstimator(name);
+  return e && e->in_course;
 }
 
 const EstimatorInfo* findEstimator(const std::string& name) {

@@ -66,6 +66,10 @@ struct EstimatorInfo {
   bool ranked_filter = false;
   // The best filter on the real recordings (README, Real recordings): the video's default ghost board.
   bool best_on_real_data = false;
+  // Taught in the course (accel_tilt §8, the gyro sums §9, complementary §11.3, Madgwick §11.4, Kalman §11.5): under the
+  // course view (outputs.angles: course) the plots draw these unless outputs.plots.estimators says otherwise; every
+  // estimator of the run stays in the CSVs.
+  bool in_course = false;
   // How its own angles (ownAngles) are parameterised, for the course's own-angles table, in English and French; null:
   // its quaternion in the course convention. (accel_tilt's and the gyro sums' depend on their parameters: the table's.)
   const char* own_angles_en = nullptr;
@@ -77,6 +81,8 @@ const EstimatorInfo* findEstimator(const std::string& name);
 // Whether the estimator gives a heading (false for accel_tilt and quat_acc: gravity alone says nothing of yaw);
 // an unknown name counts as having one.
 bool estimatorHasHeading(const std::string& name);
+// Whether the course teaches it (EstimatorInfo::in_course); false for an unknown name.
+bool estimatorInCourse(const std::string& name);
 EstimatorSpec defaultSpec(const EstimatorInfo& info);
 // The estimators of the example sketch (in_example_sketch), with their defaults, in its E line's order; its Madgwick
 // steps the measured dt (measured_dt), or begin(F_ECH)'s fixed step when built with MADGWICK_FIXED_STEP.

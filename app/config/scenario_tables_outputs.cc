@@ -232,7 +232,8 @@ Field<S> outputsSection() {
       "outputs",
       {integer("truth_every", &S::truth_every, 1, 1000000, "write every Nth physics step to truth.csv"), langRow(),
        defaultDoc(custom<S>("plots", "true / false, or { enabled, estimators: [names] }",
-                            "the PNGs (README \"Output\"); `estimators` chooses those plotted (default all)",
+                            "the PNGs (README \"Output\"); `estimators` chooses those plotted (default: under angles: course the "
+                            "course's, accel_tilt, gyro sums, complementary, madgwick, kalman; else all)",
                             parsePlots, emitPlots),
                   "true"),
        flag("report", &S::report, "report.md"),

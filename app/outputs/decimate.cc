@@ -186,7 +186,12 @@ PlotSeries::PlotSeries(const Scenario& s, int c)
     raw_min[k] = 32767;
     raw_max[k] = -32768;
   }
-  const std::vector<std::string>& chosen = s.plot_estimators;
+  // outputs.plots.estimators, else under the course view the course's own estimators (the registry's in_course) when the
+  // run has any, else every estimator of the run.
+  std::vector<std::string> chosen = s.plot_estimators;
+  if (chosen.empty() && !s.own_angles)
+    for (const auto& e : s.estimators)
+      if (estimatorInCourse(e.name)) chosen.push_back(e.name);
   for (size_t i = 0; i < s.estimators.size(); ++i) {
     const std::string& n = s.estimators[i].name;
     if (!chosen.empty() && std::find(chosen.begin(), chosen.end(), n) == chosen.end()) continue;

@@ -93,7 +93,8 @@ class AllanAccumulator {
 };
 
 // Every series the run's plots draw, fed from the sinks' hooks (truth, imu and estimate rows) on simulate()'s worker
-// thread. `estimators` are the plotted ones (outputs.plots.estimators, else every estimator of the run).
+// thread. `estimators` are the plotted ones: outputs.plots.estimators, else under the course view the course's (the registry's
+// in_course: accel_tilt, gyro sums, complementary, Madgwick, Kalman) when the run has one, else every estimator of the run.
 class PlotSeries {
  public:
   static constexpr int kColumns = 1000;  // two points a column: 2000 points per curve
