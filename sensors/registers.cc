@@ -119,9 +119,9 @@ void Lsm6ds3Registers::reset() {
   changed_ = true;
 }
 
-void Lsm6ds3Registers::report(uint8_t address, uint8_t value, const std::string& what) {
+void Lsm6ds3Registers::report(uint8_t address, uint8_t value, const std::string& what, Misuse::Kind kind, uint8_t bits) {
   ++misuse_count_;
-  if (misuse_.size() < 100) misuse_.push_back({address, value, what});
+  if (misuse_.size() < 100) misuse_.push_back({address, value, what, kind, bits});
 }
 
 void Lsm6ds3Registers::write(uint8_t address, uint8_t value) {
@@ -130,17 +130,18 @@ void Lsm6ds3Registers::write(uint8_t address, uint8_t value) {
   char hex[8];
   std::snprintf(hex, sizeof(hex), "0x%02X", address);
   if (!r) {
-    report(address, value, std::string("write to reserved address ") + hex);
+    report(address, value, std::string("write to reserved address ") + hex, Misuse::reserved_address);
     return;
   }
   if (!r->writable) {
-    report(address, value, std::string("write to read-only register ") + r->name + " (" + hex + ")");
+    report(address, value, std::string("write to read-only register ") + r->name + " (" + hex + ")", Misuse::read_only);
     return;
   }
   if (value & r->reserved) {
     char bits[8];
     std::snprintf(bits, sizeof(bits), "0x%02X", value & r->reserved);
-    report(address, value, std::string("write of reserved bits ") + bits + " in " + r->name + " (" + hex + ")");
+    report(address, value, std::string("write of reserved bits ") + bits + " in " + r->name + " (" + hex + ")",
+           Misuse::reserved_bits, static_cast<uint8_t>(value & r->reserved));
     value &= static_cast<uint8_t>(~r->reserved);  // the chip ignores them
   }
   if (address == reg::CTRL3_C && (value & (kSwReset | kBoot))) {

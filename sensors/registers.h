@@ -64,9 +64,12 @@ class Lsm6ds3Registers {
   bool configChanged() { bool c = changed_; changed_ = false; return c; }   // a control register was written
 
   struct Misuse {
+    enum Kind { reserved_address, read_only, reserved_bits };
     uint8_t address;
     uint8_t value;
-    std::string what;
+    std::string what;  // in English; the kind and the bits let a report say it in another language
+    Kind kind = reserved_address;
+    uint8_t bits = 0;  // reserved_bits: the reserved bits that were set
   };
   const std::vector<Misuse>& misuse() const { return misuse_; }
   long long misuseCount() const { return misuse_count_; }
@@ -81,7 +84,7 @@ class Lsm6ds3Registers {
   void reset();
   void publish(int first_word, int n, const int16_t* v, uint8_t flag);
   uint8_t readByte(uint8_t address);
-  void report(uint8_t address, uint8_t value, const std::string& what);
+  void report(uint8_t address, uint8_t value, const std::string& what, Misuse::Kind kind, uint8_t bits = 0);
 
   uint8_t who_am_i_;
   uint8_t regs_[128] = {};

@@ -76,7 +76,8 @@ std::vector<EstimatorMetrics> MetricsAccumulator::result() const {
     m.euler_singular_samples = s.n - s.n_defined;
     if (s.n == 0) {
       std::vector<EstimatorMetrics> one(1, m);
-      markUnscored(one, s.nan > 0 ? "no estimate (every one was NaN)" : "no estimate");
+      markUnscored(one, s.nan > 0 ? "no estimate (every one was NaN)" : "no estimate",
+                   s.nan > 0 ? "aucune estimation (toutes valaient NaN)" : "aucune estimation");
       m = one[0];
     } else {
       const double n = static_cast<double>(s.n);
@@ -96,11 +97,12 @@ std::vector<EstimatorMetrics> MetricsAccumulator::result() const {
   return out;
 }
 
-void markUnscored(std::vector<EstimatorMetrics>& m, const std::string& why) {
+void markUnscored(std::vector<EstimatorMetrics>& m, const std::string& why, const std::string& why_fr) {
   for (auto& e : m) {
     e.tilt_rms_deg = e.tilt_max_deg = e.total_rms_deg = e.heading_rms_deg = NAN;
     e.roll_rms_deg = e.pitch_rms_deg = e.yaw_rms_deg = e.final_tilt_deg = e.converge_s = NAN;
     e.unscored = why;
+    e.unscored_fr = why_fr;
   }
 }
 

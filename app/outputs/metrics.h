@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "app/util/lang.h"
 #include "estimators/imu_math.h"
 #include "sim/attitude.h"
 
@@ -36,11 +37,16 @@ struct EstimatorMetrics {
   // Why there are no figures ("no estimate"; or the run's bus returned garbage): every figure above is then NaN
   // (null in metrics.json) and never the best of a sweep. Empty when scored.
   std::string unscored;
+  std::string unscored_fr;  // the same in French, for the report (metrics.json keeps the English)
   bool scored() const { return unscored.empty(); }
+  const std::string& unscoredIn(Lang lang) const {
+    return lang == Lang::fr && !unscored_fr.empty() ? unscored_fr : unscored;
+  }
 };
 
-// Makes every estimator's figures NaN with the reason given (the run's data were not the chip's outputs).
-void markUnscored(std::vector<EstimatorMetrics>& m, const std::string& why);
+// Makes every estimator's figures NaN with the reason given (the run's data were not the chip's outputs), in English and
+// in French.
+void markUnscored(std::vector<EstimatorMetrics>& m, const std::string& why, const std::string& why_fr = "");
 
 class MetricsAccumulator {
  public:

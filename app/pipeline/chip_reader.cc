@@ -45,7 +45,7 @@ const ImuRow& ChipReader::read(const ChipEvent& ev, const TruthSample& truth) {
 namespace {
 
 // IF_INC off: every burst returned its first register repeated. The run says so first, and is not scored.
-void burstWarning(const Lsm6ds3Chip& chip, const ImuRow& last, const Lsm6ds3* dev, SimStats& stats) {
+void burstWarning(const Lsm6ds3Chip& chip, const ImuRow& last, const Lsm6ds3* dev, Lang L, SimStats& stats) {
   const Lsm6ds3Registers& r = chip.registers();
   stats.bursts_without_increment = r.burstsWithoutIncrement();
   if (stats.bursts_without_increment == 0) return;
@@ -53,31 +53,62 @@ void burstWarning(const Lsm6ds3Chip& chip, const ImuRow& last, const Lsm6ds3* de
   for (int a = 0; a < 128; ++a) {
     const long long k = r.burstsWithoutIncrement(static_cast<uint8_t>(a));
     if (k == 0) continue;
-    char part[120];
-    std::snprintf(part, sizeof(part), "%s%s (0x%02X) %d times in each of %lld", which.empty() ? "" : ", ",
-                  registerName(static_cast<uint8_t>(a)), a, r.burstLengthWithoutIncrement(static_cast<uint8_t>(a)), k);
+    char part[160];
+    std::snprintf(part, sizeof(part), tr(L, "%s%s (0x%02X) %d times in each of %lld", "%s%s (0x%02X) %d fois dans chacune des %lld"),
+                  which.empty() ? "" : ", ", registerName(static_cast<uint8_t>(a)), a,
+                  r.burstLengthWithoutIncrement(static_cast<uint8_t>(a)), k);
     which += part;
   }
-  char temp_note[64] = "";
+  std::string temp_note;
   if (chip.samplesGyro() + chip.samplesAccel() > 0)  // the data-ready reads happened: `last` is the last
-    std::snprintf(temp_note, sizeof(temp_note), " (the last temperature read %.0f degC)",
-                  static_cast<double>(last.temp_c));
-  char msg[900];
-  std::snprintf(msg, sizeof(msg),
-                "IF_INC is off (CTRL3_C 0x%02X): %lld multi-byte reads returned their first register repeated "
-                "instead of consecutive registers (%s), so every int16 is one byte twice and the three axes read "
-                "equal%s; the firmware's driver saw identical bytes in %lu of its %lu bursts. The estimates are "
-                "meaningless and are not scored: set IF_INC (CTRL3_C bit 2)",
-                r.value(reg::CTRL3_C), stats.bursts_without_increment, which.c_str(), temp_note,
-                dev ? static_cast<unsigned long>(dev->identicalBursts) : 0ul,
-                dev ? static_cast<unsigned long>(dev->bursts) : 0ul);
-  stats.warnings.insert(stats.warnings.begin(), msg);
+    temp_note = tr(L, " (the last temperature read ", " (la dernière température lue vaut ") +
+                number(L, static_cast<double>(last.temp_c), 0) + tr(L, " degC)", " °C)");
+  char reg3[8];
+  std::snprintf(reg3, sizeof reg3, "0x%02X", r.value(reg::CTRL3_C));
+  const std::string bursts = std::to_string(stats.bursts_without_increment);
+  const std::string seen = std::to_string(dev ? static_cast<unsigned long>(dev->identicalBursts) : 0ul);
+  const std::string all = std::to_string(dev ? static_cast<unsigned long>(dev->bursts) : 0ul);
+  if (L == Lang::fr)
+    stats.warnings.insert(
+        stats.warnings.begin(),
+        "IF_INC est à 0 (CTRL3_C = " + std::string(reg3) + ") : " + bursts +
+            " lectures de plusieurs octets ont rendu leur premier registre répété au lieu des registres consécutifs (" +
+            which + "), si bien que chaque int16 est le même octet deux fois et que les trois axes lisent la même "
+            "valeur" + temp_note + " ; le pilote du firmware a vu des octets identiques dans " + seen + " de ses " + all +
+            " lectures groupées. Les estimations n'ont pas de sens et ne sont pas notées : mettre IF_INC à 1 (bit 2 "
+            "de CTRL3_C)");
+  else
+    stats.warnings.insert(
+        stats.warnings.begin(),
+        "IF_INC is off (CTRL3_C " + std::string(reg3) + "): " + bursts +
+            " multi-byte reads returned their first register repeated instead of consecutive registers (" + which +
+            "), so every int16 is one byte twice and the three axes read equal" + temp_note +
+            "; the firmware's driver saw identical bytes in " + seen + " of its " + all +
+            " bursts. The estimates are meaningless and are not scored: set IF_INC (CTRL3_C bit 2)");
   stats.unscored = "IF_INC is off: every burst read returned one register repeated";
+  stats.unscored_fr = "IF_INC est à 0 : chaque lecture groupée a rendu un seul registre répété";
+}
+
+// A register write the datasheet does not allow, in the reader's language.
+std::string misuseText(const Lsm6ds3Registers::Misuse& m, Lang L) {
+  if (L == Lang::en) return m.what;
+  char hex[8], bits[8];
+  std::snprintf(hex, sizeof hex, "0x%02X", m.address);
+  std::snprintf(bits, sizeof bits, "0x%02X", m.bits);
+  const char* name = registerName(m.address);
+  switch (m.kind) {
+    case Lsm6ds3Registers::Misuse::reserved_address: return std::string("écriture à l'adresse réservée ") + hex;
+    case Lsm6ds3Registers::Misuse::read_only:
+      return std::string("écriture dans le registre en lecture seule ") + name + " (" + hex + ")";
+    case Lsm6ds3Registers::Misuse::reserved_bits:
+      return std::string("écriture des bits réservés ") + bits + " dans " + name + " (" + hex + ")";
+  }
+  return m.what;
 }
 
 }  // namespace
 
-void summariseChip(const Lsm6ds3Chip& chip, const ImuRow& last, const Lsm6ds3* dev, SimStats& stats) {
+void summariseChip(const Lsm6ds3Chip& chip, const ImuRow& last, const Lsm6ds3* dev, Lang L, SimStats& stats) {
   const ChipConfig& c = chip.config();
   stats.chip = summariseConfig(chip.registers(), c);
   stats.chip.gyro = chip.gyroErrors().draw();
@@ -90,27 +121,35 @@ void summariseChip(const Lsm6ds3Chip& chip, const ImuRow& last, const Lsm6ds3* d
   stats.accel_samples = chip.samplesAccel();
   stats.gyro_clipped = chip.clippedGyro();
   stats.accel_clipped = chip.clippedAccel();
-  burstWarning(chip, last, dev, stats);
-  for (const auto& m : chip.registers().misuse()) stats.warnings.push_back("register misuse: " + m.what);
+  burstWarning(chip, last, dev, L, stats);
+  const std::string misuse = tr(L, "register misuse: ", "registre mal utilisé : ");
+  for (const auto& m : chip.registers().misuse()) stats.warnings.push_back(misuse + misuseText(m, L));
   if (chip.registers().misuseCount() > static_cast<long long>(chip.registers().misuse().size()))
-    stats.warnings.push_back("register misuse: " + std::to_string(chip.registers().misuseCount()) + " in all");
+    stats.warnings.push_back(misuse + std::to_string(chip.registers().misuseCount()) + tr(L, " in all", " en tout"));
+  const std::string of = tr(L, " of ", " sur ");
   if (stats.gyro_clipped)
-    stats.warnings.push_back("gyro saturated (+-" + std::to_string(static_cast<int>(c.fs_g_dps)) + " dps) in " +
-                             std::to_string(stats.gyro_clipped) + " of " + std::to_string(stats.gyro_samples) +
-                             " samples");
+    stats.warnings.push_back(tr(L, "gyro saturated (+-", "gyromètre saturé (±") +
+                             std::to_string(static_cast<int>(c.fs_g_dps)) + tr(L, " dps) in ", " °/s) dans ") +
+                             std::to_string(stats.gyro_clipped) + of + std::to_string(stats.gyro_samples) +
+                             tr(L, " samples", " échantillons"));
   if (stats.accel_clipped)
-    stats.warnings.push_back("accelerometer saturated (+-" + std::to_string(static_cast<int>(c.fs_xl_g)) + " g) in " +
-                             std::to_string(stats.accel_clipped) + " of " + std::to_string(stats.accel_samples) +
-                             " samples");
+    stats.warnings.push_back(tr(L, "accelerometer saturated (+-", "accéléromètre saturé (±") +
+                             std::to_string(static_cast<int>(c.fs_xl_g)) + tr(L, " g) in ", " g) dans ") +
+                             std::to_string(stats.accel_clipped) + of + std::to_string(stats.accel_samples) +
+                             tr(L, " samples", " échantillons"));
   if (stats.gyro_samples == 0 && stats.accel_samples == 0)
-    stats.warnings.push_back("the chip produced no sample: both sensors are in power-down (ODR 0000)");
+    stats.warnings.push_back(tr(L, "the chip produced no sample: both sensors are in power-down (ODR 0000)",
+                                "la puce n'a produit aucun échantillon : les deux capteurs sont à l'arrêt (power-down, "
+                                "ODR 0000)"));
   else if (stats.gyro_samples == 0)
-    stats.warnings.push_back(std::string("the gyro produced no sample (") +
-                             (c.g_sleep ? "SLEEP_G set in CTRL4_C" : "ODR_G 0000: power-down") +
-                             "): its outputs read 0 all run");
+    stats.warnings.push_back(std::string(tr(L, "the gyro produced no sample (", "le gyromètre n'a produit aucun échantillon (")) +
+                             (c.g_sleep ? tr(L, "SLEEP_G set in CTRL4_C", "SLEEP_G à 1 dans CTRL4_C")
+                                        : tr(L, "ODR_G 0000: power-down", "ODR_G 0000 : arrêt, power-down")) +
+                             tr(L, "): its outputs read 0 all run", ") : ses sorties valent 0 pendant toute la simulation"));
   else if (stats.accel_samples == 0)
-    stats.warnings.push_back(
-        "the accelerometer produced no sample (ODR_XL 0000: power-down): its outputs read 0 all run");
+    stats.warnings.push_back(tr(L, "the accelerometer produced no sample (ODR_XL 0000: power-down): its outputs read 0 all run",
+                                "l'accéléromètre n'a produit aucun échantillon (ODR_XL 0000 : arrêt, power-down) : ses "
+                                "sorties valent 0 pendant toute la simulation"));
 }
 
 namespace {

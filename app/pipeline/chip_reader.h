@@ -36,8 +36,8 @@ class ChipReader {
 // What the chip did over the run, into stats: its configuration as decoded from its registers and this device's draw,
 // the sample and saturation counts, and the warnings about them (IF_INC off first, then register misuse, saturation,
 // sensors in power-down). last: the last data-ready read; dev: the firmware's driver if it booted (its burst counters),
-// else null.
-void summariseChip(const Lsm6ds3Chip& chip, const ImuRow& last, const Lsm6ds3* dev, SimStats& stats);
+// else null. The warnings are in `lang`.
+void summariseChip(const Lsm6ds3Chip& chip, const ImuRow& last, const Lsm6ds3* dev, Lang lang, SimStats& stats);
 
 // The chip's configuration, one line per setting, for the summary and the report, in the reader's language (register
 // names and values as written in both): "CTRL1_XL 0x64, ...\naccel: 416 Hz, +-16 g (0.488 mg/LSB), high-performance

@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "app/util/lang.h"
 #include "sim/attitude.h"
 
 namespace imubench {
@@ -147,17 +148,21 @@ void FirmwareLoop::finish(SimStats& stats) const {
   for (int k = 0; k < 6; ++k) stats.offsets_lsb[k] = cal_.offset[k];
   if (!host_) return;
   const double cal_mean_rate = cal_rate_n_ ? cal_rate_sum_ / cal_rate_n_ : 0;
-  if (cal_mean_rate > 0.1 * kDeg) {
-    char msg[240];
-    std::snprintf(msg, sizeof(msg),
-                  "the board moved during the firmware's calibration (mean rate %.2f deg/s before t = %.2f s): its "
-                  "offsets are wrong; hold the board still for firmware.calibration_samples / loop_hz seconds first",
-                  cal_mean_rate / kDeg, stats.calibration_end_s);
-    stats.warnings.emplace_back(msg);
-  }
+  const Lang L = s_.lang;
+  if (cal_mean_rate > 0.1 * kDeg)
+    stats.warnings.push_back(
+        tr(L, "the board moved during the firmware's calibration (mean rate ",
+           "la carte a bougé pendant l'étalonnage du firmware (vitesse moyenne de ") +
+        number(L, cal_mean_rate / kDeg, 2) + tr(L, " deg/s before t = ", " °/s avant t = ") +
+        number(L, stats.calibration_end_s, 2) +
+        tr(L, " s): its offsets are wrong; hold the board still for firmware.calibration_samples / loop_hz seconds first",
+           " s) : ses offsets sont faux ; tenir la carte immobile pendant firmware.calibration_samples / loop_hz "
+           "secondes d'abord"));
   if (!cal_.done)
-    stats.warnings.push_back("the firmware's calibration (" + std::to_string(s_.calibration_samples) +
-                             " samples) did not finish: no estimates");
+    stats.warnings.push_back(tr(L, "the firmware's calibration (", "l'étalonnage du firmware (") +
+                             std::to_string(s_.calibration_samples) +
+                             tr(L, " samples) did not finish: no estimates",
+                                " échantillons) ne s'est pas terminé : aucune estimation"));
 }
 
 }  // namespace imubench

@@ -12,6 +12,7 @@
 #include "app/pipeline/handoff.h"
 #include "app/pipeline/pil_run.h"
 #include "app/pipeline/virtual_bus.h"
+#include "app/util/lang.h"
 #include "app/util/run_dir.h"
 #include "sim/attitude.h"
 #include "sim/motion.h"
@@ -105,41 +106,51 @@ SimStats simulate(const Scenario& s, const SimHooks& hooks) {
   MotionDriver driver = scenarioDriver(w, s);
   const TruthJoints tj = truthJoints(w);
   SimStats stats;
-  if (driver.duration() > s.duration_s + 1e-9) {
-    char msg[160];
-    std::snprintf(msg, sizeof(msg), "the motion lasts %.3f s but the run stops at duration_s = %.3f s", driver.duration(),
-                  s.duration_s);
-    stats.warnings.emplace_back(msg);
-  }
+  const Lang L = s.lang;
+  auto num = [L](double v, int d) { return number(L, v, d); };
+  auto g3 = [L](double v, int d) { return significant(L, v, d); };
+  if (driver.duration() > s.duration_s + 1e-9)
+    stats.warnings.push_back(tr(L, "the motion lasts ", "le mouvement dure ") + num(driver.duration(), 3) +
+                             tr(L, " s but the run stops at duration_s = ", " s mais la simulation s'arrête à duration_s = ") +
+                             num(s.duration_s, 3) + " s");
   // A pose the body must leave or reach at another speed within one step: a spike of dv / h that no hand makes.
   for (const auto& st : driver.poseVelocitySteps(s.timestep_s, 1.0 * kStandardGravity * s.timestep_s, 10 * kDeg)) {
     if (st.t >= s.duration_s - 0.5 * s.timestep_s) continue;  // the run ends there
-    char msg[320];
-    std::snprintf(msg, sizeof(msg),
-                  "motion: at t = %.4g s (%s) the hand's pose changes speed within one step by %.3g m/s and %.3g deg/s "
-                  "(an acceleration spike of %.3g g): a recording that starts or ends moving next to a hold",
-                  st.t, st.segment < s.motion.size() ? ("the start of motion." + std::to_string(st.segment)).c_str()
-                                                     : "the end of the motion",
-                  st.dv, st.dw / kDeg, st.dv / s.timestep_s / kStandardGravity);
-    stats.warnings.emplace_back(msg);
+    const std::string where = st.segment < s.motion.size()
+                                  ? tr(L, "the start of motion.", "le début de motion.") + std::to_string(st.segment)
+                                  : std::string(tr(L, "the end of the motion", "la fin du mouvement"));
+    stats.warnings.push_back(
+        tr(L, "motion: at t = ", "motion : à t = ") + g3(st.t, 4) + " s (" + where +
+        tr(L, ") the hand's pose changes speed within one step by ", ") la pose de la main change de vitesse en un seul pas de ") +
+        g3(st.dv, 3) + tr(L, " m/s and ", " m/s et de ") + g3(st.dw / kDeg, 3) +
+        tr(L, " deg/s (an acceleration spike of ", " °/s (un pic d'accélération de ") +
+        g3(st.dv / s.timestep_s / kStandardGravity, 3) +
+        tr(L, " g): a recording that starts or ends moving next to a hold",
+           " g) : un enregistrement qui commence ou finit en mouvement à côté d'un palier"));
   }
   if (s.firmware_mode == FirmwareMode::host && !s.presses.empty())  // host mode's firmware has no buttons
-    stats.warnings.emplace_back(
-        "firmware.press: the buttons are the sketch's (firmware.mode: pil); host mode ignores them");
+    stats.warnings.emplace_back(tr(L, "firmware.press: the buttons are the sketch's (firmware.mode: pil); host mode ignores them",
+                                   "firmware.press : les boutons sont ceux du programme Arduino (firmware.mode: pil) ; le "
+                                   "mode hôte les ignore"));
   if (s.firmware_mode == FirmwareMode::host && s.madgwick_fixed_step)  // a build option of the example sketch
-    stats.warnings.emplace_back(
+    stats.warnings.emplace_back(tr(
+        L,
         "firmware.madgwick_fixed_step: a build of the example sketch (firmware.mode: pil); host mode ignores it "
-        "(its madgwick steps begin(loop_hz)'s fixed 1/loop_hz unless estimators.madgwick.measured_dt)");
+        "(its madgwick steps begin(loop_hz)'s fixed 1/loop_hz unless estimators.madgwick.measured_dt)",
+        "firmware.madgwick_fixed_step : une option de compilation du programme d'exemple (firmware.mode: pil) ; le mode "
+        "hôte l'ignore (son madgwick avance du pas fixe 1/loop_hz de begin(loop_hz), sauf avec "
+        "estimators.madgwick.measured_dt)"));
   for (size_t k = 0; k < s.motion.size(); ++k) {  // a hand's translation that its reach cannot carry
     if (s.motion[k].kind != MotionKind::hand) continue;
     const HandTranslationInfo& h = s.motion[k].hand_info;  // made when the scenario was read
     if (h.acc_rms_g < s.motion[k].hand.acc_rms_g * (1 - 1e-6)) {
-      char msg[240];
-      std::snprintf(msg, sizeof(msg),
-                    "motion.%zu.hand.acc_rms_g: %.3g g within the hand's reach of %.2f m needs more than bandwidth_hz "
-                    "allows; the motion carries %.3g g RMS",
-                    k, s.motion[k].hand.acc_rms_g, kHandReachM, h.acc_rms_g);
-      stats.warnings.emplace_back(msg);
+      const std::string key = "motion." + std::to_string(k) + ".hand.acc_rms_g";
+      stats.warnings.push_back(
+          key + tr(L, ": ", " : ") + g3(s.motion[k].hand.acc_rms_g, 3) +
+          tr(L, " g within the hand's reach of ", " g dans la portée de la main de ") + num(kHandReachM, 2) +
+          tr(L, " m needs more than bandwidth_hz allows; the motion carries ",
+             " m demandent plus que bandwidth_hz ne le permet ; le mouvement en porte ") +
+          g3(h.acc_rms_g, 3) + " g RMS");
     }
   }
   // The virtual chip on its bus; the firmware: the sketch's ELF on the emulated Uno (pil), or the library on the host.
@@ -198,7 +209,7 @@ SimStats simulate(const Scenario& s, const SimHooks& hooks) {
   stats.steps = n;
   firmware.finish(stats);
   if (pil) pil->finish(stats);
-  summariseChip(chip, reader.last(), firmware.booted() ? &firmware.driver() : nullptr, stats);
+  summariseChip(chip, reader.last(), firmware.booted() ? &firmware.driver() : nullptr, s.lang, stats);
   for (auto& msg : takeMujocoWarnings()) stats.warnings.push_back("MuJoCo: " + msg);
   stats.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   return stats;

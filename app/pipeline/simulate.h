@@ -44,6 +44,7 @@ struct SimStats {
   float offsets_lsb[6] = {};      // its offsets: gyro X, Y, Z, accel X, Y, Z
   long long bursts_without_increment = 0;  // multi-byte reads the chip answered with IF_INC off (one register n times)
   std::string unscored;           // why the estimates are not scored (empty: they are)
+  std::string unscored_fr;        // the same in French (the report's)
   // firmware.mode: pil (app/pipeline/pil_run.h): the UART's text, the AVR's cycles, the loop as measured at the chip.
   bool pil = false;
   std::string serial;

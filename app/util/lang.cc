@@ -37,4 +37,15 @@ std::string number(Lang lang, double value, int decimals) {
   return s;
 }
 
+std::string significant(Lang lang, double value, int digits) {
+  if (!std::isfinite(value)) return "\xE2\x80\x94";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*g", digits < 1 ? 1 : digits, value);
+  std::string s = buf;
+  if (lang == Lang::fr)
+    for (char& ch : s)
+      if (ch == '.') ch = ',';
+  return s;
+}
+
 }  // namespace imubench

@@ -25,5 +25,7 @@ inline const char* tr(Lang lang, const char* en, const char* fr) { return lang =
 // `value` with `decimals` digits after the separator: "36.00" (en) or "36,00" (fr); "nan"/"inf" as "—" (not a number
 // a person can use).
 std::string number(Lang lang, double value, int decimals);
+// `value` to `digits` significant digits as printf's %g writes it ("0.25", "3", "1e+03"), the decimal comma under fr.
+std::string significant(Lang lang, double value, int digits);
 
 }  // namespace imubench

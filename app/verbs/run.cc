@@ -138,7 +138,7 @@ void writeRunReports(const RunDir& dir, const Scenario& s, RunSinks& sinks, RunR
   if (s.plots) drawRunPlots(dir, s, sinks.series, extras, res.stats);
   if (sketch) sinks.table.addSketch(res.sketch);  // the student's printed angles in the course's tables
   extras.tables = sinks.table.tables(res.stats, res.metrics);
-  writeTablesXlsx(dir.file("tables.xlsx"), extras.tables);
+  writeTablesXlsx(dir.file("tables.xlsx"), extras.tables, s.lang);
   if (!s.report) return;
   const std::string md = reportMarkdown(s, res.stats, res.metrics, extras) + pilReport(res.stats) +
                          (sketch ? sketchReport(s, res.stats, sc) : "");
@@ -177,7 +177,7 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& o) {
   sinks.close(res);
   res.stepping_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - res.stats.loop_start).count();
   res.metrics = sinks.errors.metrics();
-  if (!res.stats.unscored.empty()) markUnscored(res.metrics, res.stats.unscored);
+  if (!res.stats.unscored.empty()) markUnscored(res.metrics, res.stats.unscored, res.stats.unscored_fr);
   writeRunReports(dir, s, sinks, res);
   res.truth_rows = sinks.truth.rows();
   res.imu_rows = sinks.imu.rows();
