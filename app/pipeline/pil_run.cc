@@ -64,7 +64,8 @@ std::string pilElf(const Scenario& s) {
   const std::string dir = buildDir() + "/firmware/arduino";
   const std::string prebuilt = dir + "/ImubenchRig" + (s.serial_every == 1 ? "_every1" : "") + ".elf";
   const int f_ech = static_cast<int>(std::lround(s.loop_hz));
-  const bool defaults = f_ech == kExampleSketchLoopHz && s.calibration_samples == kExampleSketchCalibrationSamples &&
+  const bool fr = s.lang == Lang::fr;  // -DLANG_FR: its serial and LCD words in French
+  const bool defaults = !fr && f_ech == kExampleSketchLoopHz && s.calibration_samples == kExampleSketchCalibrationSamples &&
                         s.calibrate_accel && !s.madgwick_fixed_step &&
                         (s.serial_every == kExampleSketchSerialEvery || s.serial_every == 1);
   if (defaults) {
@@ -76,7 +77,7 @@ std::string pilElf(const Scenario& s) {
   // build's recipe (tests/firmware/CMakeLists.txt), cached by those values.
   const std::string key = "f" + std::to_string(f_ech) + "_c" + std::to_string(s.calibration_samples) + "_a" +
                           (s.calibrate_accel ? "1" : "0") + "_p" + std::to_string(s.serial_every) +
-                          (s.madgwick_fixed_step ? "_m1" : "");
+                          (s.madgwick_fixed_step ? "_m1" : "") + (fr ? "_fr" : "");
   const std::string cache = buildDir() + "/firmware/pil";
   const std::string elf = cache + "/ImubenchRig_" + key + ".elf";
   struct stat e {}, r {};
@@ -106,6 +107,7 @@ std::string pilElf(const Scenario& s) {
                                "-DPRINT_EVERY=" + std::to_string(s.serial_every),
                                std::string("-DMADGWICK_FIXED_STEP=") + (s.madgwick_fixed_step ? "1" : "0")})
     cc.push_back(d);
+  if (fr) cc.push_back("-DLANG_FR");
   for (const std::string& a : {std::string("-x"), std::string("c++"), std::string("-include"), std::string("Arduino.h"),
                                std::string("-c"), sketch, std::string("-o"), tmp + ".o"})
     cc.push_back(a);
@@ -187,7 +189,8 @@ void PilFirmware::step(const TruthSample& sample) {
     lcd_writes_ = lcd_->writes();
     char rgb[40];
     std::snprintf(rgb, sizeof(rgb), "\nrgb %d,%d,%d", lcd_->red(), lcd_->green(), lcd_->blue());
-    lcd_text_ = lcd_->display() + rgb;
+    // The video's panel draws UTF-8: the controller's ROM characters (0xDF, the degree sign) as the module shows them.
+    lcd_text_ = (lcd_->on() ? lcd_->lineUtf8(0) + "\n" + lcd_->lineUtf8(1) : std::string()) + rgb;
     if (hooks_.lcd) hooks_.lcd(lcd_text_);
     SimStats::LcdState st{sample.t, lcd_->on() ? lcd_->lineUtf8(0) : "", lcd_->on() ? lcd_->lineUtf8(1) : "", lcd_->red(),
                           lcd_->green(), lcd_->blue()};
@@ -302,32 +305,43 @@ std::string pilReport(const SimStats& st) {
 void PilFirmware::sketchWarnings(SimStats& stats) const {
   const avr::UnoStats& u = uno_->stats();
   const double end = s_.boot_s + uno_->seconds();
-  auto w = [&](const std::string& m) { stats.warnings.push_back("sketch: " + m); };
-  auto at = [](double t) {
-    char b[32];
-    std::snprintf(b, sizeof(b), "%.3f s", t);
-    return std::string(b);
-  };
+  const Lang L = s_.lang;
+  auto w = [&](const std::string& m) { stats.warnings.push_back(tr(L, "sketch: ", "programme : ") + m); };
+  auto at = [L](double t) { return number(L, t, 3) + " s"; };
   if (!halted_.empty())
-    w("the AVR stopped at " + at(halted_t_) + " (" + halted_.substr(halted_.rfind(": ") + 2) +
-      "): a jump outside the program, a stack that overflowed into the registers, or a sleep with interrupts off; the "
-      "run went on without it");
+    w(tr(L, "the AVR stopped at ", "l'AVR s'est arrêté à ") + at(halted_t_) + " (" + halted_.substr(halted_.rfind(": ") + 2) +
+      tr(L, "): a jump outside the program, a stack that overflowed into the registers, or a sleep with interrupts off; the "
+            "run went on without it",
+         ") : un saut hors du programme, une pile qui a débordé sur les registres, ou une mise en sommeil avec les "
+         "interruptions coupées ; la simulation a continué sans lui"));
   if (u.resets)
-    w("the program jumped back to address 0 " + std::to_string(u.resets) +
-      " time(s) (a null function pointer, a return through a corrupted stack, or jmp 0): setup() ran again each time");
+    w(tr(L, "the program jumped back to address 0 ", "le programme est revenu à l'adresse 0 ") + std::to_string(u.resets) +
+      tr(L, " time(s) (a null function pointer, a return through a corrupted stack, or jmp 0): setup() ran again each time",
+         " fois (un pointeur de fonction nul, un retour par une pile corrompue, ou jmp 0) : setup() s'est exécuté de "
+         "nouveau à chaque fois"));
   if (u.loop_calls == 0)
-    w("loop() was never called: setup() did not return (a while loop, or a wait for something that never comes)");
+    w(tr(L, "loop() was never called: setup() did not return (a while loop, or a wait for something that never comes)",
+         "loop() n'a jamais été appelée : setup() ne s'est pas terminé (une boucle while, ou l'attente de quelque chose "
+         "qui n'arrive jamais)"));
   else if (end - static_cast<double>(u.loop_last_cycle) / avr::kUnoHz - s_.boot_s > 2.0)
-    w("loop() was last called at " + at(s_.boot_s + static_cast<double>(u.loop_last_cycle) / avr::kUnoHz) +
-      " and never returned after (stuck in a loop, with interrupts off if millis() stopped too)");
-  if (u.uart_bytes == 0) w("the sketch printed nothing on the serial port (no Serial.begin(), or no print reached)");
+    w(tr(L, "loop() was last called at ", "loop() a été appelée pour la dernière fois à ") +
+      at(s_.boot_s + static_cast<double>(u.loop_last_cycle) / avr::kUnoHz) +
+      tr(L, " and never returned after (stuck in a loop, with interrupts off if millis() stopped too)",
+         " et ne s'est jamais terminée ensuite (bloquée dans une boucle, interruptions coupées si millis() s'est "
+         "arrêté aussi)"));
+  if (u.uart_bytes == 0)
+    w(tr(L, "the sketch printed nothing on the serial port (no Serial.begin(), or no print reached)",
+         "le programme n'a rien affiché sur le port série (pas de Serial.begin(), ou aucun print atteint)"));
   const double baud = uno_->baud(), active = end - s_.boot_s;
   if (baud > 0 && active > 1 && static_cast<double>(u.uart_bytes) > 0.9 * baud / 10 * active)
-    w("the serial port was full for the whole run (" + std::to_string(u.uart_bytes) + " bytes at " +
-      std::to_string(static_cast<long>(baud)) + " baud): every print waited for the UART, so the loop ran at the "
-      "serial port's pace");
+    w(tr(L, "the serial port was full for the whole run (", "le port série a été plein pendant toute la simulation (") +
+      std::to_string(u.uart_bytes) + tr(L, " bytes at ", " octets à ") + std::to_string(static_cast<long>(baud)) +
+      tr(L, " baud): every print waited for the UART, so the loop ran at the serial port's pace",
+         " bauds) : chaque print a attendu l'UART, si bien que la boucle a tourné au rythme du port série"));
   if (serial_lines_.size() >= kMaxSerialLines)
-    w("more than " + std::to_string(kMaxSerialLines) + " lines printed: serial.csv keeps the first ones, serial.txt all");
+    w(tr(L, "more than ", "plus de ") + std::to_string(kMaxSerialLines) +
+      tr(L, " lines printed: serial.csv keeps the first ones, serial.txt all",
+         " lignes affichées : serial.csv garde les premières, serial.txt toutes"));
   std::string nacked;
   for (int a = 0; a < 128; ++a)
     if (u.nacked[a >> 6] >> (a & 63) & 1) {
@@ -338,8 +352,10 @@ void PilFirmware::sketchWarnings(SimStats& stats) const {
   if (!nacked.empty()) {
     char b[16];
     std::snprintf(b, sizeof(b), "0x%02X", s_.chip_address);
-    w(std::to_string(u.twi_nacks) + " I2C transfer(s) to " + nacked + " were not acknowledged: nothing answers there " +
-      "(the LSM6DS3 is at " + b + ", the LCD at 0x3E and 0x62)");
+    w(std::to_string(u.twi_nacks) + tr(L, " I2C transfer(s) to ", " transfert(s) I2C vers ") + nacked +
+      tr(L, " were not acknowledged: nothing answers there (the LSM6DS3 is at ",
+         " sans acquittement : rien ne répond à cette adresse (le LSM6DS3 est en ") +
+      b + tr(L, ", the LCD at 0x3E and 0x62)", ", l'écran LCD en 0x3E et 0x62)"));
   }
 }
 
@@ -354,10 +370,14 @@ void PilFirmware::finish(SimStats& stats) {
     std::string text = tail;
     text.erase(std::remove(text.begin(), text.end(), '\r'), text.end());
     const double t = s_.boot_s + uno_->seconds();
-    const TruthSample& tr = truthAt(t);
-    stats.serial_lines.push_back({t, text, tr.q, false, false, true});
-    stats.warnings.push_back("sketch: " + std::to_string(tail.size()) + " bytes after its last line break were "
-                             "never ended by a println (or '\\n'): kept as one last line in serial.csv, not scored");
+    const TruthSample& truth = truthAt(t);
+    stats.serial_lines.push_back({t, text, truth.q, false, false, true});
+    stats.warnings.push_back(tr(s_.lang, "sketch: ", "programme : ") + std::to_string(tail.size()) +
+                             tr(s_.lang,
+                                " bytes after its last line break were never ended by a println (or '\\n'): kept as "
+                                "one last line in serial.csv, not scored",
+                                " octets après son dernier saut de ligne n'ont jamais été terminés par un println (ou "
+                                "'\\n') : gardés comme une dernière ligne dans serial.csv, non notés"));
   }
   stats.lcd_states = lcd_states_;
   if (!s_.sketch.empty()) {
@@ -419,18 +439,33 @@ void PilFirmware::finish(SimStats& stats) {
   for (const auto& p : registerPresets())
     if (p.first == "rig_sketch") note(s_.registers != p.second, "firmware.registers");
   if (!ignored.empty())
-    stats.warnings.push_back("PIL: the sketch runs on millis() with lsm6ds3DefaultSettings (its build takes F_ECH, "
-                             "CAL_SAMPLES, CAL_ACCEL, PRINT_EVERY from the scenario); ignored: " + ignored);
+    stats.warnings.push_back(tr(s_.lang,
+                                "PIL: the sketch runs on millis() with lsm6ds3DefaultSettings (its build takes F_ECH, "
+                                "CAL_SAMPLES, CAL_ACCEL, PRINT_EVERY from the scenario); ignored: ",
+                                "PIL : le programme tourne sur millis() avec lsm6ds3DefaultSettings (sa compilation prend "
+                                "F_ECH, CAL_SAMPLES, CAL_ACCEL, PRINT_EVERY dans le scénario) ; ignorés : ") +
+                             ignored);
   const double want = 1.0 / std::lround(s_.loop_hz);
   if (stats.pil_period_s > 1.05 * std::max(want, 1e-3 * std::floor(1000 * want)))
-    stats.warnings.push_back("PIL: the loop ran every " + std::to_string(stats.pil_period_s * 1e3).substr(0, 5) +
-                             " ms after calibration, not the " + std::to_string(1000 / std::lround(s_.loop_hz)) +
-                             " ms the sketch asks for: its passes cost more" +
-                             (s_.madgwick_fixed_step ? std::string("; Madgwick's fixed begin(F_ECH) step then under-integrates")
-                                                     : std::string(" (every filter steps the measured dt)")));
-  if (bad_lines_) stats.warnings.push_back("PIL: " + std::to_string(bad_lines_) + " malformed E lines on the serial port");
+  {
+    const Lang L = s_.lang;
+    std::string period = std::to_string(stats.pil_period_s * 1e3).substr(0, 5);
+    if (L == Lang::fr) std::replace(period.begin(), period.end(), '.', ',');
+    stats.warnings.push_back(
+        tr(L, "PIL: the loop ran every ", "PIL : la boucle a tourné toutes les ") + period +
+        tr(L, " ms after calibration, not the ", " ms après l'étalonnage, et non toutes les ") +
+        std::to_string(1000 / std::lround(s_.loop_hz)) +
+        tr(L, " ms the sketch asks for: its passes cost more", " ms que demande le programme : ses passages durent plus") +
+        (s_.madgwick_fixed_step ? tr(L, "; Madgwick's fixed begin(F_ECH) step then under-integrates",
+                                     " ; le pas fixe de begin(F_ECH) de Madgwick intègre alors trop peu")
+                                : tr(L, " (every filter steps the measured dt)", " (chaque filtre avance du dt mesuré)")));
+  }
+  if (bad_lines_)
+    stats.warnings.push_back(tr(s_.lang, "PIL: ", "PIL : ") + std::to_string(bad_lines_) +
+                             tr(s_.lang, " malformed E lines on the serial port", " lignes E mal formées sur le port série"));
   if (uno_->serial().find("not found") != std::string::npos)
-    stats.warnings.push_back("PIL: the sketch did not find the LSM6DS3 (see serial.txt)");
+    stats.warnings.push_back(tr(s_.lang, "PIL: the sketch did not find the LSM6DS3 (see serial.txt)",
+                                "PIL : le programme n'a pas trouvé le LSM6DS3 (voir serial.txt)"));
   fillLoopStats(stats);
 }
 

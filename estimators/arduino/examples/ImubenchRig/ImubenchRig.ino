@@ -33,6 +33,29 @@
 #ifndef MADGWICK_FIXED_STEP
 #define MADGWICK_FIXED_STEP 0 /* 1: Madgwick steps begin(F_ECH)'s fixed 1/F_ECH whatever the loop does (the mistake) */
 #endif
+/* -DLANG_FR: the words a person reads in French, the course's (ROULIS, TANGAGE, étalonnage); the E line never changes.
+   The serial monitor shows UTF-8, so its lines keep their accents. The LCD does not: the HD44780's character ROM (A00,
+   the Grove LCD's) has no accented letter - the bytes of "é" would show as two Japanese characters - so the LCD's French
+   is written in plain ASCII capitals (ROUL, TANG), as the course's own LCD text does ("ETALONNAGE EN COURS"). */
+#ifdef LANG_FR
+#define TXT_CALIBRATING "étalonnage : garder la carte à plat et immobile"
+#define TXT_NOT_FOUND "LSM6DS3 introuvable : erreur "
+#define TXT_REAL "réel "
+#define TXT_COMPLEMENTARY " | complémentaire "
+#define TXT_LCD_COMP "ROUL comp"
+#define TXT_LCD_MADG "ROUL madg"
+#define TXT_LCD_KALM "ROUL kalm"
+#define TXT_LCD_PITCH "TANG"
+#else
+#define TXT_CALIBRATING "calibrating: keep the board flat and still"
+#define TXT_NOT_FOUND "LSM6DS3 not found: error "
+#define TXT_REAL "real "
+#define TXT_COMPLEMENTARY " | complementary "
+#define TXT_LCD_COMP "comp roll"
+#define TXT_LCD_MADG "madg roll"
+#define TXT_LCD_KALM "kalm roll"
+#define TXT_LCD_PITCH "pitch"
+#endif
 #define PIN_CALIBRATE 4
 #define PIN_FILTER 5
 #ifndef PRINT_EVERY
@@ -177,7 +200,7 @@ static void startCalibration() {
     madgwick.begin(F_ECH);
     kalmanInit(&kalman, &kalmanDefaultSettings);
     outDrain(true); /* after the line on its way, not inside it */
-    Serial.println(F("calibrating: keep the board flat and still"));
+    Serial.println(F(TXT_CALIBRATING));
 }
 
 void setup() {
@@ -188,7 +211,7 @@ void setup() {
     lcdBegin();
     const Lsm6ds3Result r = lsm6ds3Begin(&imu, &bus, &lsm6ds3DefaultSettings);
     if (r != LSM6DS3_OK) {
-        Serial.print(F("LSM6DS3 not found: error "));
+        Serial.print(F(TXT_NOT_FOUND));
         Serial.println((int)r);
         while (true) {
         }
@@ -229,7 +252,7 @@ static void outputStep(ImuVector acc) {
         outText("\r\n");
         break;
     case 3: /* the human line: the pots' "real" angles (rig_pots.h: the rig sketch's two-point line), */
-        outText("real ");
+        outText(TXT_REAL);
         outFloat(rigPotRollDeg(analogRead(A0)), 0);
         outChar(' ');
         outFloat(rigPotPitchDeg(analogRead(A1)), 0);
@@ -249,7 +272,7 @@ static void outputStep(ImuVector acc) {
         break;
     default: { /* and the fused filter's */
         const ImuEuler fused = fusedEuler();
-        outText(shown == 0 ? " | complementary " : shown == 1 ? " | madgwick " : " | kalman ");
+        outText(shown == 0 ? TXT_COMPLEMENTARY : shown == 1 ? " | madgwick " : " | kalman ");
         outFloat(fused.roll, 1);
         outChar(' ');
         outFloat(fused.pitch, 1);
@@ -334,8 +357,8 @@ void loop() {
     } else if (lcdStep < 5) {
         if (lcdStep == 0) {
             const ImuEuler fused = fusedEuler();
-            lcdFormat(0, shown == 0 ? "comp roll" : shown == 1 ? "madg roll" : "kalm roll", fused.roll);
-            lcdFormat(1, "pitch", fused.pitch);
+            lcdFormat(0, shown == 0 ? TXT_LCD_COMP : shown == 1 ? TXT_LCD_MADG : TXT_LCD_KALM, fused.roll);
+            lcdFormat(1, TXT_LCD_PITCH, fused.pitch);
         } else {
             lcdSendHalf((uint8_t)(lcdStep - 1));
         }
