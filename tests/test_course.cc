@@ -266,8 +266,8 @@ TEST(CourseTables, FrenchReport) {
   for (const char* english : {"anti-alias", "sensitivity error", "degC", "turn-on bias", "high-performance"})
     EXPECT_EQ(md.find(english), std::string::npos) << english;
   // The motion segments' names: spin_36dps holds, turns at 36 °/s, holds.
-  EXPECT_NE(md.find("| arrêt |"), std::string::npos);
-  EXPECT_NE(md.find("| rotation à vitesse constante |"), std::string::npos);
+  EXPECT_NE(md.find("| palier |"), std::string::npos);  // a hold keeps the command: a still board, or a speed held
+  EXPECT_NE(md.find("| vitesse imposée |"), std::string::npos);  // a rate segment: a step or a ramp of speed
   EXPECT_EQ(md.find("| hold |"), std::string::npos);
   r.s.lang = Lang::en;
   const std::string en = reportMarkdown(r.s, r.st, r.m, x);
@@ -312,7 +312,7 @@ TEST(CourseTables, VerificationNoteFollowsTheRun) {
       runTables("verification_table", {"duration_s=8", "motion=[{hold_s: 3}, {move: {roll_deg: 45}, for_s: 1}, "
                                                         "{hold_s: 3}, {move: {roll_deg: 0}, for_s: 1}]"}, "accel_tilt");
   const CourseTableData& v = unheld.table("verification");
-  EXPECT_NE(v.note.find("move(s) of segment(s) 3 is not in this table"), std::string::npos) << v.note;
+  EXPECT_NE(v.note.find("move of segment 3 is not in this table"), std::string::npos) << v.note;
   const TablesRun c2 = runTables("verification_table", {"outputs.angles=own", "estimators.accel_tilt.choice=2"},
                                  "accel_tilt");
   const std::string& n2 = c2.table("verification").note;

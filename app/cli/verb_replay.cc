@@ -7,6 +7,7 @@
 
 #include "app/cli/verbs.h"
 #include "app/config/scenario.h"
+#include "app/util/lang.h"
 #include "app/verbs/replay.h"
 
 namespace imubench {
@@ -19,11 +20,15 @@ struct ReplayArgs {
   std::vector<std::string> sets;
   bool force = false;
   std::string align = "none";
+  std::string lang;
   ReplayOptions opt;
 };
 
 int cmdReplay(const std::string& input, double rate, const std::string& estimators, const std::vector<std::string>& sets_in,
-              const std::string& out, bool force, const ReplayOptions& ro) {
+              const std::string& out, bool force, const ReplayOptions& ro, const std::string& lang_arg) {
+  Lang L = langFromEnvironment();
+  if (!lang_arg.empty() && !parseLang(lang_arg, L)) throw ScenarioError("--lang " + lang_arg + ": expected en or fr");
+  auto num = [L](double v, int d) { return number(L, v, d); };
   // The estimators' settings use the scenario schema: a minimal scenario carries them through the same validation.
   if (!std::isfinite(rate) || rate < 0.1 || rate > 100000)
     throw ScenarioError("--rate " + std::to_string(rate) + ": expected a sample rate from 0.1 to 100000 Hz");
@@ -40,23 +45,31 @@ int cmdReplay(const std::string& input, double rate, const std::string& estimato
   const auto at = full.find("estimators:");
   yaml += full.substr(at, full.find("\noutputs:") - at + 1);
   const ReplayResult r = runReplay(input, rate, sc.estimators, yaml, out, force, ro);
-  std::printf("replay: %zu samples at %.3f Hz through %zu estimators\nrun directory: %s\n  estimates.csv\n  replay.yaml\n", r.rows,
-              rate, sc.estimators.size(), r.dir.c_str());
+  std::printf(tr(L, "replay: %zu samples at %s Hz through %zu estimators\nrun directory: %s\n  estimates.csv\n  replay.yaml\n",
+                 "replay : %zu échantillons à %s Hz passés dans %zu estimateurs\ndossier du rejeu : %s\n  estimates.csv\n"
+                 "  replay.yaml\n"),
+              r.rows, (L == Lang::fr ? significant(L, rate, 9) : num(rate, 3)).c_str(), sc.estimators.size(), r.dir.c_str());
   if (r.scored) {
-    std::printf("  errors.csv, metrics.json: %lld rows scored against the truth (%lld without a truth, %lld outside the mask%s%s)\n",
-                r.truth.scored_rows, r.truth.nan_rows, r.truth.masked_rows, r.truth.mask_column.empty() ? "" : " ",
-                r.truth.mask_column.c_str());
-    std::printf("%-14s %10s %10s\n", "estimator", "tilt RMS", "tilt max");
+    const std::string mask = r.truth.mask_column.empty() ? "" : " " + r.truth.mask_column;
+    std::printf(tr(L, "  errors.csv, metrics.json: %lld rows scored against the truth (%lld without a truth, %lld outside the mask%s)\n",
+                   "  errors.csv, metrics.json : %lld lignes comparées aux angles vrais (%lld sans valeur vraie, %lld hors du "
+                   "masque%s)\n"),
+                r.truth.scored_rows, r.truth.nan_rows, r.truth.masked_rows, mask.c_str());
+    std::printf("%-14s %10s %10s\n", tr(L, "estimator", "estimateur"), tr(L, "tilt RMS", "incl. RMS"),
+                tr(L, "tilt max", "incl. max"));
+    const bool masked = !r.truth.mask_column.empty();
     for (const auto& e : r.scores)
       if (e.samples == 0)
-        std::printf("%-14s not scored: no row with a truth%s and a finite estimate\n", e.name.c_str(),
-                    r.truth.mask_column.empty() ? "" : " inside the mask");
+        std::printf(tr(L, "%-14s not scored: no row with a truth%s and a finite estimate\n",
+                       "%-14s non évalué : aucune ligne avec une valeur vraie%s et une estimation finie\n"),
+                    e.name.c_str(), masked ? tr(L, " inside the mask", " dans le masque") : "");
       else
-        std::printf("%-14s %9.3f° %9.3f°\n", e.name.c_str(), e.tilt_rms_deg, e.tilt_max_deg);
+        std::printf("%-14s %9s° %9s°\n", e.name.c_str(), num(e.tilt_rms_deg, 3).c_str(), num(e.tilt_max_deg, 3).c_str());
     for (const auto& e : r.scores)
       if (e.samples == 0) {
-        std::fprintf(stderr, "imubench: warning: nothing scored: no row of %s has a truth%s\n", input.c_str(),
-                     r.truth.mask_column.empty() ? "" : " inside the mask");
+        std::fprintf(stderr, tr(L, "imubench: warning: nothing scored: no row of %s has a truth%s\n",
+                                "imubench : avertissement : rien n'est évalué : aucune ligne de %s n'a de valeur vraie%s\n"),
+                     input.c_str(), masked ? tr(L, " inside the mask", " dans le masque") : "");
         break;
       }
   }
@@ -78,10 +91,12 @@ Verb addReplayVerb(CLI::App& app) {
   replay->add_flag("--force", a->force, "Replace an existing non-empty output directory");
   replay->add_option("--mask", a->opt.mask, "Truth rows scored where this 0/1 column is 1 (default: movement if present; none)");
   replay->add_option("--heading-align", a->align, "Score heading/total too, after aligning it: none (default), first, mean");
+  replay->add_option("--lang", a->lang, "en or fr: what it prints (default LC_ALL/LC_MESSAGES/LANG)")
+      ->check(CLI::IsMember({"en", "fr"}));
   replay->get_option("--rate")->check(finiteNumber());
   return {replay, [a] {
             a->opt.align = parseHeadingAlign(a->align);
-            return cmdReplay(a->in, a->rate, a->estimators, a->sets, a->out, a->force, a->opt);
+            return cmdReplay(a->in, a->rate, a->estimators, a->sets, a->out, a->force, a->opt, a->lang);
           }};
 }
 

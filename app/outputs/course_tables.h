@@ -135,6 +135,10 @@ class CourseTables {
 // Rendering (course_tables_render.cc). A table as GitHub Markdown: "### title", the table, the note.
 std::string tableMarkdown(const CourseTableData& t, Lang lang);
 // tables.xlsx: one sheet per table (numbers as numbers). Throws std::runtime_error naming the file on failure.
-void writeTablesXlsx(const std::string& path, const std::vector<CourseTableData>& tables);
+// Each table a sheet, named in `lang` (sheetName).
+void writeTablesXlsx(const std::string& path, const std::vector<CourseTableData>& tables, Lang lang = Lang::en);
+// A table's sheet name in the spreadsheet: its id in English, the course's word for it in French (at most 31
+// characters, none of []:*?/\ as Excel requires).
+std::string sheetName(const std::string& id, Lang lang);
 
 }  // namespace imubench

@@ -125,7 +125,7 @@ void CourseTables::sensitivityTable(const SimStats& st, std::vector<CourseTableD
         }
     if (std::isfinite(ratio))
       t.rows.push_back({TableCell::txt(tr(l, "measured: gyro angle / true angle (largest turn)",
-                                          "mesuré : angle du gyromètre / angle vrai (plus grande rotation)")),
+                                          "mesurée : angle du gyromètre / angle vrai (plus grande rotation)")),
                         TableCell::none(), TableCell::num(ratio, 4)});
     t.note = std::string(tr(l, "The chip's full scale: ±", "Pleine échelle de la puce : ±")) + number(l, fs, 0) +
              tr(l, " °/s. Every gyro rate and every integrated angle scales with the sensitivity used: with the "
@@ -170,7 +170,8 @@ void CourseTables::loopRateTables(const SimStats& st, std::vector<CourseTableDat
                                       : tr(l, "From the instants of the firmware's estimator passes: ",
                                            "D'après les instants des passages des estimateurs : ")) +
              tr(l, "the sketch's `if (millis() - t0 >= 1000 / f_ech)` (integer ms) cannot keep every f_ech.",
-                "le test `if (millis() - t0 >= 1000 / f_ech)` du programme (ms entières) ne tient pas toutes les f_ech.");
+                "le test `if (millis() - t0 >= 1000 / f_ech)` du programme compte en millisecondes entières : il ne peut pas "
+                "respecter exactement n'importe quelle f_ech (la période est un nombre entier de ms).");
     out.push_back(t);
   }
   {
@@ -190,12 +191,12 @@ void CourseTables::loopRateTables(const SimStats& st, std::vector<CourseTableDat
       if (e.name != "complementary") continue;
       const double fc = e.param("cutoff_hz"), fixed = e.param("alpha");
       if (fixed > 0) {
-        t.rows.push_back({TableCell::txt(tr(l, "this run: fixed alpha", "ce calcul : α fixé")), TableCell::num(s_.loop_hz, 2),
+        t.rows.push_back({TableCell::txt(tr(l, "this run: fixed alpha", "cette simulation : α fixé")), TableCell::num(s_.loop_hz, 2),
                           TableCell::none(), TableCell::none(), TableCell::num(1 / s_.loop_hz, 5), TableCell::num(fixed, 4)});
         continue;
       }
-      alphaRow(tr(l, "this run: f_ech set", "ce calcul : f_ech réglée"), s_.loop_hz, fc);
-      if (std::isfinite(mean_period)) alphaRow(tr(l, "this run: f_ech measured", "ce calcul : f_ech mesurée"), 1 / mean_period, fc);
+      alphaRow(tr(l, "this run: f_ech set", "cette simulation : f_ech réglée"), s_.loop_hz, fc);
+      if (std::isfinite(mean_period)) alphaRow(tr(l, "this run: f_ech measured", "cette simulation : f_ech mesurée"), 1 / mean_period, fc);
     }
     t.note = tr(l, "α = τ / (τ + Δt): the firmware computes it at every pass from the measured Δt "
                    "(`complementaryAlpha`). The course rounds its examples to 0.94 and 0.987.",
@@ -212,7 +213,7 @@ void CourseTables::potentiometerTable(const SimStats&, std::vector<CourseTableDa
     CourseTableData t;
     t.id = "potentiometers";
     t.title = tr(l, "The potentiometers as the rig's \"real angle\" (§10.2)",
-                 "Les potentiomètres, angle « réel » du banc (§10.2)");
+                 "Les potentiomètres, angle « réel » du support (§10.2)");
     t.header = {tr(l, "angle", "angle"), tr(l, "conversion (counts at −90°, +90°)", "conversion (points à −90°, +90°)"),
                 tr(l, "mean error [°]", "erreur moyenne [°]"), tr(l, "RMS error [°]", "erreur RMS [°]"),
                 tr(l, "max abs. error [°]", "erreur max en valeur absolue [°]")};
@@ -226,7 +227,7 @@ void CourseTables::potentiometerTable(const SimStats&, std::vector<CourseTableDa
     t.note = tr(l, "imu.csv's pot_roll_deg, pot_pitch_deg: the rig sketch's conversion (one straight line through "
                    "its two calibration points, estimators/rig_pots.h) of every ADC reading, against the gimbals' true joint "
                    "angles at the same instant. The pots are offset and non-linear: the \"real angle\" has its own error.",
-                "Colonnes pot_roll_deg, pot_pitch_deg d'imu.csv : la conversion du programme du banc (une droite "
+                "Colonnes pot_roll_deg, pot_pitch_deg d'imu.csv : la conversion du programme du support (une droite "
                 "passant par ses deux points d'étalonnage, estimators/rig_pots.h) de chaque lecture du CAN, comparée aux "
                 "angles vrais des cardans au même instant. Les potentiomètres sont décalés et non linéaires : l'angle "
                 "« réel » a sa propre erreur.");
@@ -241,12 +242,12 @@ void CourseTables::ownAnglesTable(const SimStats&, std::vector<CourseTableData>&
     CourseTableData t;
     t.id = "own_angles";
     t.title = tr(l, "Each estimator's own angles at the end of the run (§8, §10.4, §11.4)",
-                 "Les angles propres de chaque estimateur à la fin du calcul (§8, §10.4, §11.4)");
+                 "Les angles propres de chaque estimateur à la fin de la simulation (§8, §10.4, §11.4)");
     t.header = {tr(l, "estimator", "estimateur"), tr(l, "its parameterisation", "son paramétrage"),
                 tr(l, "ROULIS own [°]", "ROULIS propre [°]"), tr(l, "TANGAGE own [°]", "TANGAGE propre [°]"),
                 tr(l, "LACET own [°]", "LACET propre [°]"), tr(l, "ROULIS course [°]", "ROULIS cours [°]"),
                 tr(l, "TANGAGE course [°]", "TANGAGE cours [°]"), tr(l, "LACET course [°]", "LACET cours [°]"),
-                tr(l, "singular passes [%]", "passages singuliers [%]")};
+                tr(l, "singular passes [%]", "passages près d'une singularité [%]")};
     for (size_t k = 0; k < s_.estimators.size() && k < last_.own.size(); ++k) {
       const ImuOwnAngles& o = last_.own[k];
       const ImuQuaternion& q = last_.q[k];
@@ -266,7 +267,7 @@ void CourseTables::ownAnglesTable(const SimStats&, std::vector<CourseTableData>&
              view + " (`outputs.angles`). " +
              tr(l, "Singular: within 5° of where its own parameterisation is undefined (NAME_own_singular_bit). — : no "
                    "heading (accelerometer only).",
-                "Singulier : à moins de 5° de là où son propre paramétrage n'est pas défini (NAME_own_singular_bit). — : "
+                "Près d'une singularité : à moins de 5° d'une position où son propre paramétrage n'est pas défini (NAME_own_singular_bit). — : "
                 "pas de cap (accéléromètre seul).");
     out.push_back(t);
   }

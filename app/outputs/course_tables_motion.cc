@@ -45,9 +45,9 @@ std::string f1(Lang l, double v) { return number(l, v, 1); }
 // A segment's motion in the "Motion segments" table: the scenario file's word in English (motionKindName), French under fr.
 const char* motionName(Lang l, MotionKind k) {
   switch (k) {
-    case MotionKind::hold: return tr(l, "hold", "arrêt");
+    case MotionKind::hold: return tr(l, "hold", "palier");
     case MotionKind::move: return tr(l, "move", "déplacement");
-    case MotionKind::rate: return tr(l, "rate", "rotation à vitesse constante");
+    case MotionKind::rate: return tr(l, "rate", "vitesse imposée");
     case MotionKind::sine: return tr(l, "sine", "sinusoïde");
     case MotionKind::free: return tr(l, "free", "libre");
     case MotionKind::trajectory: return tr(l, "trajectory", "trajectoire");
@@ -183,8 +183,8 @@ void CourseTables::verificationTable(const SimStats&, std::vector<CourseTableDat
   }
   for (size_t i = 0; i < hs.size(); ++i)
     if (!used[i]) {
-      const std::string label = std::string(tr(l, "roll ", "roulis ")) + f1(l, hs[i].true_roll) + "°, " +
-                                tr(l, "pitch ", "tangage ") + f1(l, hs[i].true_pitch) + "°";
+      const std::string label = std::string(tr(l, "roll ", "ROULIS ")) + f1(l, hs[i].true_roll) + "°, " +
+                                tr(l, "pitch ", "TANGAGE ") + f1(l, hs[i].true_pitch) + "°";
       t.rows.push_back(verificationRow(label, hs[i].true_roll, hs[i].true_pitch, &hs[i], sums));
     }
   std::vector<TableCell> rms = {TableCell::txt(tr(l, "RMS (defined cells)", "RMS (cases définies)"))};
@@ -203,10 +203,11 @@ std::string CourseTables::verificationNote(const std::vector<Hold>& holds, int s
   [[maybe_unused]] const auto [l, own, calibrated, view] = viewOf();
   std::string note = tr(l, "One row per hold of at least 2 s, means over its last second, in the course's order (its "
                            "positions not visited by this run are marked). Ax, Ay, Az ",
-                        "Une ligne par arrêt d'au moins 2 s, moyennes sur sa dernière seconde, dans l'ordre du cours "
-                        "(ses positions que ce calcul ne visite pas sont marquées). Ax, Ay, Az ");
+                        "Une ligne par position tenue au moins 2 s, moyennes sur sa dernière seconde, dans l'ordre du "
+                        "tableau du cours (les positions du cours que cette simulation ne parcourt pas sont signalées). "
+                        "Ax, Ay, Az ");
   if (!calibrated || (!holds.empty() && !holds[0].from_cal))
-    note += tr(l, "as the driver converted them (no calibration)", "tels que le pilote les convertit (sans étalonnage)");
+    note += tr(l, "as the driver converted them (no calibration)", "tels que le pilote du LSM6DS3 les convertit (sans étalonnage)");
   else if (!s_.calibrate_accel)
     note += tr(l, "as the driver converted them: the accelerometer is not calibrated (firmware.calibrate_accel: false; "
                   "the gyro is)",
@@ -241,8 +242,8 @@ std::string CourseTables::verificationNote(const std::vector<Hold>& holds, int s
                "à ROULIS ±90° le TANGAGE du choix n°1, atan2(−ax, az) (§8.1, §8.4)");
   note += tr(l, "Expected: g·(−cos φ sin θ, sin φ, cos φ cos θ). \"undefined\": the angle is not defined at that "
                 "position in this view (its atan2 divides two zeros: ",
-             "Attendu : g·(−cos φ sin θ, sin φ, cos φ cos θ). « indéfini » : l'angle n'est pas défini dans cette "
-             "position pour cette vue (son atan2 divise deux zéros : ") +
+             "Attendu : g·(−cos φ sin θ ; sin φ ; cos φ cos θ). « indéfini » : l'angle n'est pas défini dans cette "
+             "position pour cette vue (les deux arguments de son atan2 sont nuls, atan2(0, 0) : ") +
           where +
           (choice_view ? tr(l, "); it is printed but not scored.", ") ; il est affiché mais n'est pas noté.")
                        : tr(l, "); it is printed but not scored, here nor in the pitch RMS of the metrics.",
@@ -250,20 +251,25 @@ std::string CourseTables::verificationNote(const std::vector<Hold>& holds, int s
   if (!unheld_moves_.empty()) {
     std::string list;
     for (size_t i : unheld_moves_) list += (list.empty() ? "" : ", ") + std::to_string(i);
-    note += tr(l, " The position reached by the move(s) of segment(s) ", " La position atteinte par le(s) "
-                                                                      "déplacement(s) du (des) segment(s) ") +
-            list +
-            tr(l, " is not in this table: no hold of 2 s follows it in the run (add `- { hold_s: 2 }` after it).",
-               " n'est pas dans ce tableau : aucun arrêt de 2 s ne la suit dans le calcul (ajouter `- { hold_s: 2 }` "
-               "après).");
+    const bool one = unheld_moves_.size() == 1;
+    note += one ? tr(l, " The position reached by the move of segment ", " La position atteinte par le déplacement du segment ")
+                : tr(l, " The positions reached by the moves of segments ",
+                     " Les positions atteintes par les déplacements des segments ");
+    note += list;
+    note += one ? tr(l, " is not in this table: no hold of 2 s follows it in the run (add `- { hold_s: 2 }` after it).",
+                     " ne figure pas dans ce tableau : aucun palier de 2 s ne la suit dans la simulation (ajouter "
+                     "`- { hold_s: 2 }` après).")
+                : tr(l, " are not in this table: no hold of 2 s follows them in the run (add `- { hold_s: 2 }` after each).",
+                     " ne figurent pas dans ce tableau : aucun palier de 2 s ne les suit dans la simulation (ajouter "
+                     "`- { hold_s: 2 }` après chacun).");
   }
   if (short_holds_ > 0)
     note += std::string(" ") + std::to_string(short_holds_) +
-            tr(l, " hold(s) shorter than 2 s left out.", " arrêt(s) de moins de 2 s écarté(s).");
+            tr(l, " hold(s) shorter than 2 s left out.", " palier(s) de moins de 2 s écarté(s).");
   if (skipped > 0)
     note += std::string(" ") + std::to_string(skipped) +
             tr(l, " hold(s) left out: no estimate in their last second (the firmware was still booting or calibrating).",
-               " arrêt(s) écarté(s) : pas d'estimation dans leur dernière seconde (le firmware démarrait ou s'étalonnait).");
+               " palier(s) écarté(s) : pas d'estimation dans leur dernière seconde (le firmware démarrait ou s'étalonnait).");
   return note;
 }
 
@@ -367,16 +373,16 @@ void CourseTables::segmentsTable(const SimStats&, std::vector<CourseTableData>& 
                 " s au plus à chaque raccord) du gyromètre après les offsets du firmware, (brut − offset) × sensibilité, "
                 "comme les colonnes cal_* d'imu.csv ; la vérification du §5.2 est Gz = 180° / 5 s = 36 °/s. Angle "
                 "parcouru : le gyromètre étalonné intégré sur tout le mouvement, raccords compris, autour de l'axe du "
-                "capteur qui a le plus tourné, comparé au vrai. ROULIS/TANGAGE acc : ") +
+                "capteur qui a le plus tourné, comparé à l'angle vrai. ROULIS/TANGAGE acc : ") +
              accelTiltChoiceName(l, choice_) +
              tr(l, " on the segment's mean calibrated accelerometer, for holds only (in motion it also reads the "
                    "acceleration: \"moving\"). A segment no longer than its blends has no steady part: its means are "
                    "over the whole segment, blends included (column \"means over\"). A hold's angle turned is over its "
                    "steady part (the blends are its neighbours' turning).",
-                " sur l'accéléromètre étalonné moyen du segment, pour les arrêts seulement (en mouvement il mesure aussi "
+                " sur l'accéléromètre étalonné moyen du segment, pour les paliers seulement (en mouvement il mesure aussi "
                 "l'accélération : « en mouvement »). Un segment pas plus long que ses raccords n'a pas de partie "
                 "établie : ses moyennes portent sur tout le segment, raccords compris (colonne « moyennes sur »). "
-                "L'angle parcouru d'un arrêt porte sur sa partie établie (les raccords sont la rotation de ses voisins).") +
+                "L'angle parcouru d'un palier porte sur sa partie établie (les raccords sont la rotation de ses voisins).") +
              (sketch_.empty() ? std::string()
                               : std::string(tr(l, " A student's sketch calibrates itself (the bench's firmware does not run): "
                                                   "the calibrated gyro and accelerometer columns are empty (—).",

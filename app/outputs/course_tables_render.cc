@@ -42,7 +42,18 @@ lxw_workbook* newWorkbook(const std::string& path, const char* title) {
   return wb;
 }
 
-void writeTablesXlsx(const std::string& path, const std::vector<CourseTableData>& tables) {
+std::string sheetName(const std::string& id, Lang lang) {
+  static const std::pair<const char*, const char*> kFrench[] = {
+      {"verification", "vérification"},   {"segments", "segments du mouvement"}, {"calibration", "étalonnage"},
+      {"alpha", "coefficient alpha"},     {"sensitivity", "sensibilité"},        {"loop_rate", "fréquence f_ech"},
+      {"potentiometers", "potentiomètres"}, {"own_angles", "angles propres"}};
+  if (lang == Lang::fr)
+    for (const auto& [en, fr] : kFrench)
+      if (id == en) return fr;
+  return id.substr(0, 31);
+}
+
+void writeTablesXlsx(const std::string& path, const std::vector<CourseTableData>& tables, Lang lang) {
   lxw_workbook* wb = newWorkbook(path, "imubench course tables");
   lxw_format* bold = workbook_add_format(wb);
   format_set_bold(bold);
@@ -60,7 +71,7 @@ void writeTablesXlsx(const std::string& path, const std::vector<CourseTableData>
     return s;
   };
   for (const auto& t : tables) {
-    lxw_worksheet* ws = workbook_add_worksheet(wb, t.id.substr(0, 31).c_str());
+    lxw_worksheet* ws = workbook_add_worksheet(wb, sheetName(t.id, lang).c_str());
     if (!ws) {
       workbook_close(wb);
       throw std::runtime_error(path + ": cannot add the sheet " + t.id);

@@ -230,7 +230,7 @@ void PlotContext::ratesPlot(std::vector<Plot>& plots) const {
     std::ostringstream r;
     r << terminal(1400, 1100, "rates.png") << "set rmargin " << (L == Lang::fr ? 38 : 33) << "\nset multiplot layout 3,1 title "
       << gnuplotQuoted(title(tr(L, "angular rate: the gyroscope as the driver converted it, and the truth",
-                                         "vitesse angulaire : le gyromètre converti par le driver, et la vérité")))
+                                         "vitesse angulaire : le gyromètre converti par le pilote, et la vitesse vraie")))
       << "\n";
     const bool calibrated = s.calibration_samples > 0 && st.calibration_end_s >= 0;
     for (int k = 0; k < 3; ++k) {
@@ -305,13 +305,13 @@ void PlotContext::potsPlot(std::vector<Plot>& plots) const {
     for (int k = 0; k < 2; ++k) {
       std::vector<Curve> curves = {
           {&ps.pot_angle[static_cast<size_t>(k)], tr(L, "potentiometer", "potentiomètre"), "lc rgb '#d62728' dt 1 lw 1.5"},
-          {&ps.joint_angle[static_cast<size_t>(k)], tr(L, "true joint", "articulation vraie"), kTruthStyle}};
+          {&ps.joint_angle[static_cast<size_t>(k)], tr(L, "true joint", "angle vrai de l'articulation"), kTruthStyle}};
       panel(g, sc, curves, angle_name[k], std::string(angle_name[k]) + " [°]", {false, 2.0, {}, {}, {}});
     }
     std::vector<Curve> err = {
         {&ps.pot_error[0], angle_name[0], "lc rgb '#d62728' dt 1 lw 1.5"},
         {&ps.pot_error[1], angle_name[1], "lc rgb '#1f77b4' dt (12,6) lw 1.5"}};
-    panel(g, sc, err, tr(L, "potentiometer - true joint", "potentiomètre - articulation vraie"),
+    panel(g, sc, err, tr(L, "potentiometer - true joint", "potentiomètre − angle vrai"),
           tr(L, "error [°]", "erreur [°]"), {false, 0.5, {}, {}, {}});
     g << "unset multiplot\n";
     plots.push_back({"pots.png", g.str(), pp});
@@ -323,18 +323,18 @@ void PlotContext::allanPlot(std::vector<Plot>& plots) const {
     std::ostringstream g;
     const double ng = s.chipError("gyro_noise_dps_rthz"), na = s.chipError("accel_noise_g_rthz");
     g << terminal(1400, 700, "allan.png") << "set datafile separator ','\nset multiplot layout 1,2 title "
-      << gnuplotQuoted(title(tr(L, "Allan deviation (overlapping) with the datasheet noise density N / sqrt(tau)",
-                                         "écart-type d'Allan (recouvrant) et densité de bruit de la fiche technique N / sqrt(tau)")))
+      << gnuplotQuoted(title(tr(L, "Allan deviation (overlapping) with the datasheet noise density N / √τ",
+                                         "écart-type d'Allan (recouvrant) et densité de bruit de la fiche technique N / √τ")))
       << "\nset logscale xy\nset xrange [*:*]\nset autoscale fix\nset offsets graph 0.04, graph 0.04, graph 0.08, graph 0.08\n"
-      << "set key inside bottom left\nset rmargin 4\nset xlabel 'tau [s]'\nset format y '%g'\n"
+      << "set key inside bottom left\nset rmargin 4\nset xlabel 'τ [s]'\nset format y '%g'\n"
       << "set ylabel " << gnuplotQuoted(tr(L, "gyroscope [°/s]", "gyromètre [°/s]"))
       << "\nplot 'allan.csv' using 1:2 with linespoints title 'x', '' using 1:3 with linespoints title 'y', '' using 1:4 "
       << "with linespoints title 'z', " << ng << "/sqrt(x) with lines dt 2 lw 2 lc rgb 'black' title "
-      << gnuplotQuoted(tr(L, "datasheet ", "fiche technique ") + std::to_string(ng * 1000).substr(0, 5) + " mdps/sqrt(Hz)")
+      << gnuplotQuoted(tr(L, "datasheet ", "fiche technique ") + number(L, ng * 1000, 2) + " mdps/√Hz")
       << "\nset ylabel " << gnuplotQuoted(tr(L, "accelerometer [g]", "accéléromètre [g]"))
       << "\nplot 'allan.csv' using 1:5 with linespoints title 'x', '' using 1:6 with linespoints title 'y', '' using 1:7 "
       << "with linespoints title 'z', " << na << "/sqrt(x) with lines dt 2 lw 2 lc rgb 'black' title "
-      << gnuplotQuoted(tr(L, "datasheet ", "fiche technique ") + std::to_string(na * 1e6).substr(0, 5) + " ug/sqrt(Hz)")
+      << gnuplotQuoted(tr(L, "datasheet ", "fiche technique ") + number(L, na * 1e6, 1) + " µg/√Hz")
       << "\nunset multiplot\n";
     plots.push_back({"allan.png", g.str(), nullptr});
   }

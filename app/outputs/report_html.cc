@@ -162,13 +162,13 @@ void sensorCharts(Lang L, const PlotSeries& ps, std::vector<Chart>& charts) {
   const char* axis_colour[3] = {"#d62728", "#2ca02c", "#1f77b4"};
   if (ps.imu_rows >= 1) {
     Chart rate{tr(L, "gyroscope as converted by the driver (uncalibrated), and the true rate",
-                  "gyromètre converti par le driver (non étalonné), et la vitesse vraie"),
+                  "gyromètre converti par le pilote (non étalonné), et la vitesse vraie"),
                tr(L, "rate [°/s]", "vitesse [°/s]"), false, {}, {}};
     for (int k = 0; k < 3; ++k) rate.series.push_back({std::string("g") + "xyz"[k], axis_colour[k], "[]", 1.2, -1, &ps.conv[static_cast<size_t>(k)]});
     for (int k = 0; k < 3; ++k)
       rate.series.push_back({truth + " " + "xyz"[k], axis_colour[k], "[6,4]", 2.0, -1, &ps.truth_rate[static_cast<size_t>(k)]});
     charts.push_back(rate);
-    Chart acc{tr(L, "accelerometer as converted by the driver", "accéléromètre converti par le driver"),
+    Chart acc{tr(L, "accelerometer as converted by the driver", "accéléromètre converti par le pilote"),
               tr(L, "specific force [g]", "force spécifique [g]"), false, {}, {}};
     for (int k = 0; k < 3; ++k) acc.series.push_back({std::string("a") + "xyz"[k], axis_colour[k], "[]", 1.2, -1, &ps.conv[static_cast<size_t>(3 + k)]});
     charts.push_back(acc);
@@ -250,7 +250,8 @@ std::string runData(const Scenario& s, const PlotSeries& ps, bool has_video, con
   const auto& est = pe.est;
   std::ostringstream d;
   d << "var RUN={duration:" << s.duration_s << ",fps:" << s.video.fps << ",video:" << (has_video ? "true" : "false")
-    << ",xlabel:" << jsString(tr(L, "time [s]", "temps [s]")) << ",t:[";
+    << ",xlabel:" << jsString(tr(L, "time [s]", "temps [s]")) << ",comma:" << (L == Lang::fr ? "true" : "false")
+    << ",t:[";
   const DecimatedSeries& grid = ps.truth_angle[0].series();
   for (int c = 0; c < grid.columns(); ++c) {
     char b[48];
@@ -378,7 +379,7 @@ std::string indexHtml(Lang lang, const std::string& title, const std::string& in
     << "</title>\n<style>" << report_page::kStyle << "</style>\n</head>\n<body>\n<h1>" << htmlEscape(title) << "</h1>\n"
     << markdownToHtml(intro_md) << markdownToHtml(table_md);
   if (!links.empty()) {
-    h << "<h2>" << tr(lang, "Runs", "Exécutions") << "</h2>\n<ul>\n";
+    h << "<h2>" << tr(lang, "Runs", "Liens") << "</h2>\n<ul>\n";
     for (const auto& l : links) h << "<li><a href=\"" << htmlEscape(l.second) << "\">" << htmlEscape(l.first) << "</a></li>\n";
     h << "</ul>\n";
   }

@@ -58,6 +58,11 @@ showPil(null);
 function sync(src){if(syncing)return;syncing=true;win=src.xAxisRange();
 for(var k=0;k<N;k++){var g=graphs[k];if(!g||g===src)continue;var o=g.xAxisRange();if(o[0]!==win[0]||o[1]!==win[1])g.updateOptions({dateWindow:win});}
 syncing=false;placeCursors();}
+// The axes' numbers and the legend's with the page's decimal sign (a comma in French, as the report's tables), rounded
+// to the 4 decimals of digitsAfterDecimal.
+function num(v){var s=String(Math.round(v*1e4)/1e4);return RUN.comma?s.replace('.',','):s;}
+function numberAxes(){var f={axisLabelFormatter:num,valueFormatter:num};
+  return {x:f,y:{axisLabelWidth:60,axisLabelFormatter:num,valueFormatter:num}};}
 // A plot is made when it comes into view (the first ones at once): the page is usable before the last is drawn.
 function build(k){if(graphs[k])return;var ch=RUN.charts[k];
   var box=document.getElementById('c'+k),leg=document.getElementById('l'+k);
@@ -67,7 +72,7 @@ function build(k){if(graphs[k])return;var ch=RUN.charts[k];
   syncing=true;
   var g=new Dygraph(box,rows(ch),{labels:labels,colors:colors,series:series,visibility:vis,connectSeparatedPoints:true,
     logscale:!!ch.log,title:ch.title,ylabel:ch.ylabel,xlabel:RUN.xlabel,legend:'always',labelsDiv:leg,labelsSeparateLines:true,
-    dateWindow:win,digitsAfterDecimal:4,animatedZooms:false,axes:{y:{axisLabelWidth:60}},
+    dateWindow:win,digitsAfterDecimal:4,animatedZooms:false,axes:numberAxes(),
     underlayCallback:function(ctx,area,gr){(ch.shade||[]).forEach(function(s){var a=gr.toDomXCoord(s[0]),b=gr.toDomXCoord(s[1]);
       ctx.fillStyle='#e4e4e4';ctx.fillRect(a,area.y,Math.max(b-a,1),area.h);});},
     clickCallback:function(e,x){cursorT=x;if(video){video.currentTime=Math.max(0,Math.min(x,video.duration||x));}placeCursors();},

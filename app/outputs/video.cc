@@ -184,7 +184,7 @@ Overlay VideoRecorder::overlay(const TruthSample& t) const {
   if (ge_index_ < s_.estimators.size())
     o.rows.push_back(angles(tr(L, "gyro (Euler)", "gyromètre (Euler)"), ge_index_, true));
   if (ghost_ < s_.estimators.size())
-    o.rows.push_back(angles(s_.estimators[ghost_].name + tr(L, " (ghost)", " (fantôme)"), ghost_, true));
+    o.rows.push_back(angles(s_.estimators[ghost_].name + tr(L, " (ghost)", " (orange)"), ghost_, true));
   // Where the course convention has no pitch or yaw: roll at +-90 deg (the middle angle).
   if (std::fabs(te.roll / kDeg) > 85.0) {  // two short lines: the panel is a third of the frame
     o.notes.push_back(tr(L, "roll near ±90°:", "ROULIS proche de ±90° :"));
@@ -201,7 +201,7 @@ Overlay VideoRecorder::overlay(const TruthSample& t) const {
   o.lcd = true;
   if (s_.firmware_mode == FirmwareMode::pil) {
     // The sketch on the emulated Uno drew it: its two lines, then "rgb r,g,b" (the PCA9633's PWM).
-    o.lcd_caption = tr(L, "LCD (sketch on the Uno)", "LCD (croquis sur l'Uno)");
+    o.lcd_caption = tr(L, "LCD (sketch on the Uno)", "LCD (programme sur l'Uno)");
     const size_t a = lcd_.find('\n'), b = a == std::string::npos ? a : lcd_.find('\n', a + 1);
     if (b != std::string::npos) {
       o.lcd_line[0] = lcd_.substr(0, a);
@@ -213,7 +213,7 @@ Overlay VideoRecorder::overlay(const TruthSample& t) const {
       for (float& c : o.lcd_backlight) c = 0.06f;  // nothing written yet: the backlight is off
     }
   } else {
-    o.lcd_caption = tr(L, "LCD: pot;acc;gyr (sketch)", "LCD : pot;acc;gyr (croquis)");
+    o.lcd_caption = tr(L, "LCD: pot;acc;gyr (sketch)", "LCD du support : pot;acc;gyr");
     o.lcd_line[0] = sketch_lcd_.line(0);
     o.lcd_line[1] = sketch_lcd_.line(1);
   }

@@ -36,7 +36,7 @@ std::vector<EstimatorMetrics> metricsOf(const Scenario& s) {
   const SimStats st = simulate(s, h);
   if (!s.sketch.empty()) return {sketchMetrics(s, st)};
   std::vector<EstimatorMetrics> m = acc.result();
-  if (!st.unscored.empty()) markUnscored(m, st.unscored);  // NaN: never the best value
+  if (!st.unscored.empty()) markUnscored(m, st.unscored, st.unscored_fr);  // NaN: never the best value
   return m;
 }
 
@@ -176,17 +176,36 @@ std::string gridEdgeNote(const SweepGrid& g, double best, Lang lang) {
   return "";
 }
 
+// A metric of metrics.json as a person reads it, with its unit ("tilt RMS [°]"); the key itself if it has no name here.
+std::string metricLabel(const std::string& metric, Lang l) {
+  static const struct {
+    const char *key, *en, *fr;
+  } kNames[] = {{"tilt_rms_deg", "tilt RMS [°]", "inclinaison RMS [°]"},
+                {"tilt_max_deg", "tilt max [°]", "inclinaison max [°]"},
+                {"total_rms_deg", "total error RMS [°]", "erreur totale RMS [°]"},
+                {"heading_rms_deg", "heading RMS [°]", "cap RMS [°]"},
+                {"roll_rms_deg", "ROULIS RMS [°]", "ROULIS RMS [°]"},
+                {"pitch_rms_deg", "TANGAGE RMS [°]", "TANGAGE RMS [°]"},
+                {"yaw_rms_deg", "LACET RMS [°]", "LACET RMS [°]"},
+                {"final_tilt_deg", "final tilt [°]", "inclinaison finale [°]"},
+                {"converge_s", "converged after [s]", "convergence après [s]"}};
+  for (const auto& n : kNames)
+    if (metric == n.key) return tr(l, n.en, n.fr);
+  return metric;
+}
+
 // sweep.png from sweep_stats.csv; false (and error) when gnuplot could not draw it.
 bool plotSweep(RunDir& dir, const SweepGrid& g, const SweepOptions& o, const std::string& name, Lang lang,
                std::string& error) {
   std::ostringstream p;
-  p << "set datafile separator ','\nset terminal pngcairo size 1000,600 font 'DejaVu Sans,10' noenhanced\n"
+  p << "set encoding utf8\nset datafile separator ','\nset terminal pngcairo size 1000,600 font 'DejaVu Sans,10' noenhanced\n"
     << (lang == Lang::fr ? "set decimalsign ','\n" : "") << "set output 'sweep.png'\nset grid\nset offsets graph 0.04, graph 0.04, graph 0.06, graph 0.06\nset yrange [0<*:*]\nset xlabel "
-    << gnuplotQuoted(g.key) << "\nset ylabel " << gnuplotQuoted(g.estimator + " " + o.metric) << "\nset title "
+    << gnuplotQuoted(g.key) << "\nset ylabel "
+    << gnuplotQuoted(metricLabel(o.metric, lang) + tr(lang, " of ", " de ") + g.estimator) << "\nset title "
     << gnuplotQuoted(name + tr(lang, ": ", " : ") + std::to_string(o.seeds) +
-                     tr(lang, " seed(s) per value, mean and min..max", " graine(s) par valeur, moyenne et min..max"))
+                     tr(lang, " seed(s) per value, mean and min..max", " graine(s) par valeur, moyenne et extrêmes"))
     << "\nplot 'sweep_stats.csv' using 1:2:3:4 with yerrorlines lw 2 title "
-    << gnuplotQuoted(tr(lang, "mean (min..max)", "moyenne (min..max)")) << "\n";
+    << gnuplotQuoted(tr(lang, "mean (min..max)", "moyenne (min à max)")) << "\n";
   const bool drawn = runGnuplot(dir.file(""), p.str(), error);
   if (!drawn) std::remove(dir.file("sweep.png").c_str());
   return drawn;
@@ -196,27 +215,27 @@ bool plotSweep(RunDir& dir, const SweepGrid& g, const SweepOptions& o, const std
 void writeSweepIndex(RunDir& dir, const SweepGrid& g, const SweepOptions& o, const std::vector<double>& result, Lang lang,
                      const std::string& name, double best, bool drawn) {
   std::ostringstream t;
-  t << "| " << g.key << " | mean " << o.metric << " | min | max | |\n|---|---|---|---|---|\n";
+  const std::string metric = metricLabel(o.metric, lang);
+  t << "| `" << g.key << "` | " << tr(lang, "mean ", "moyenne, ") << metric << " | min | max | |\n|---|---|---|---|---|\n";
   for (long long i = 0; i < g.n; ++i) {
     const SeedStats st = seedStats(result, i, o.seeds);
-    char b[160];
-    std::snprintf(b, sizeof(b), "| %.8g | %s | %s | %s | %s |\n", g.values[i], number(lang, st.mean, 4).c_str(),
-                  number(lang, st.min, 4).c_str(), number(lang, st.max, 4).c_str(),
-                  g.values[i] == best ? tr(lang, "**best**", "**meilleure**") : "");
-    t << b;
+    t << "| " << significant(lang, g.values[i], 8) << " | " << number(lang, st.mean, 4) << " | " << number(lang, st.min, 4)
+      << " | " << number(lang, st.max, 4) << " | " << (g.values[i] == best ? tr(lang, "**best**", "**meilleure**") : "")
+      << " |\n";
   }
-  char intro[768];
   const std::string edge = gridEdgeNote(g, best, lang);
-  std::snprintf(intro, sizeof(intro), "%s `%s`, %s `%s`: %lld %s x %d %s. %s `%s` = %.6g%s%s.", tr(lang, "Scenario", "Scénario"),
-                name.c_str(), tr(lang, "parameter", "paramètre"), g.key.c_str(), g.n, tr(lang, "values", "valeurs"), o.seeds,
-                tr(lang, "seed(s)", "graine(s)"), tr(lang, "Best", "Meilleure valeur :"), g.key.c_str(), best,
-                edge.empty() ? "" : ", ", edge.c_str());
+  std::ostringstream intro;
+  intro << tr(lang, "Scenario `", "Scénario `") << name << tr(lang, "`, parameter `", "`, paramètre `") << g.key
+        << tr(lang, "`: ", "` : ") << g.n << tr(lang, " values × ", " valeurs × ") << o.seeds
+        << tr(lang, " seed(s), ", " graine(s), ") << metric << tr(lang, " of `", " de `") << g.estimator << "`. "
+        << tr(lang, "Best: `", "Meilleure valeur : `") << g.key << "` = " << significant(lang, best, 6)
+        << (edge.empty() ? "" : ", ") << edge << ".";
   std::vector<std::pair<std::string, std::string>> links = {{"sweep.csv", "sweep.csv"}, {"sweep_stats.csv", "sweep_stats.csv"}};
   if (drawn) links.emplace_back("sweep.png", "sweep.png");
   writeFile(dir.file("index.html"),
-            indexHtml(lang, "imubench sweep: " + name, std::string(intro) + "\n\n" +
+            indexHtml(lang, tr(lang, "imubench sweep: ", "imubench, balayage : ") + name, intro.str() + "\n\n" +
                       tr(lang, "The runs of a sweep keep only their metrics (no run directory).",
-                         "Les exécutions d'un balayage ne gardent que leurs métriques (pas de répertoire)."),
+                         "Les simulations d'un balayage ne gardent que leurs métriques (pas de dossier de simulation)."),
                       t.str(), links));
 }
 
@@ -285,11 +304,22 @@ int runSweep(const SweepOptions& o) {
   const bool drawn = plotSweep(dir, g, o, name, lang, error);
   writeSweepIndex(dir, g, o, result, lang, name, best, drawn);
   dir.commit();
-  if (!drawn) std::fprintf(stderr, "imubench: warning: sweep.png not drawn: %s\n", error.c_str());
-  const std::string edge = gridEdgeNote(g, best, Lang::en);
-  std::printf("best %s = %.6g%s%s: mean %s %s = %.4f over %d seed(s)\nsweep directory: %s (sweep.csv, sweep_stats.csv%s)\n",
-              g.key.c_str(), best, edge.empty() ? "" : ", ", edge.c_str(), g.estimator.c_str(), o.metric.c_str(), best_mean,
-              o.seeds, dir.finalPath().c_str(), drawn ? ", sweep.png, index.html" : ", index.html");
+  if (!drawn)
+    std::fprintf(stderr, tr(lang, "imubench: warning: sweep.png not drawn: %s\n", "imubench : avertissement : sweep.png non tracé : %s\n"),
+                 error.c_str());
+  const std::string edge = gridEdgeNote(g, best, lang);
+  const std::string files = drawn ? ", sweep.png, index.html" : ", index.html";
+  if (lang == Lang::fr)
+    std::printf("meilleure valeur : %s = %s%s%s%s ; %s moyenne de %s = %s sur %d graine(s)\ndossier du balayage : %s "
+                "(sweep.csv, sweep_stats.csv%s)\n",
+                g.key.c_str(), significant(lang, best, 6).c_str(), edge.empty() ? "" : " (", edge.c_str(),
+                edge.empty() ? "" : ")", metricLabel(o.metric, lang).c_str(), g.estimator.c_str(),
+                number(lang, best_mean, 4).c_str(), o.seeds, dir.finalPath().c_str(), files.c_str());
+  else
+    std::printf("best %s = %s%s%s: mean %s %s = %s over %d seed(s)\nsweep directory: %s (sweep.csv, sweep_stats.csv%s)\n",
+                g.key.c_str(), significant(lang, best, 6).c_str(), edge.empty() ? "" : ", ", edge.c_str(),
+                g.estimator.c_str(), o.metric.c_str(), number(lang, best_mean, 4).c_str(), o.seeds,
+                dir.finalPath().c_str(), files.c_str());
   return 0;
 }
 
@@ -333,7 +363,10 @@ int runCatalogue(const CatalogueOptions& o) {
   std::vector<std::string> names;
   for (const auto& e : estimatorCatalogue()) names.push_back(e.name);
   std::ostringstream md;
-  md << "Tilt RMS [°] after calibration, seed of each scenario file (`./imubench report-all`).\n\n| scenario |";
+  const Lang lang = scenarios.empty() ? Lang::en : scenarios.front().lang;
+  md << tr(lang, "Tilt RMS [°] after calibration, seed of each scenario file (`./imubench report-all`).\n\n| scenario |",
+           "Inclinaison RMS [°] après l'étalonnage, avec la graine de chaque fichier de scénario (`./imubench report-all`)."
+           "\n\n| scénario |");
   for (const auto& n : names) md << " `" << n << "` |";
   md << "\n|---|";
   for (size_t k = 0; k < names.size(); ++k) md << "---|";
@@ -344,9 +377,7 @@ int runCatalogue(const CatalogueOptions& o) {
       bool found = false;
       for (const auto& m : res[i])
         if (m.name == n) {
-          char b[32];
-          std::snprintf(b, sizeof(b), " %.2f |", m.tilt_rms_deg);
-          md << b;
+          md << " " << (std::isfinite(m.tilt_rms_deg) ? number(lang, m.tilt_rms_deg, 2) : std::string("nan")) << " |";
           found = true;
         }
       if (!found) md << " - |";
@@ -357,27 +388,26 @@ int runCatalogue(const CatalogueOptions& o) {
   bool any_sketch = false;
   for (const auto& sc : scenarios) any_sketch |= !sc.sketch.empty();
   if (any_sketch) {
-    md << "\nA student's sketch (`firmware.sketch`): RMS error [°] of its printed angles (`outputs.serial.angles`).\n\n"
-       << "| scenario | sketch | roll | pitch | yaw |\n|---|---|---|---|---|\n";
+    md << tr(lang, "\nA student's sketch (`firmware.sketch`): RMS error [°] of its printed angles (`outputs.serial.angles`).\n\n"
+                   "| scenario | sketch | roll | pitch | yaw |\n|---|---|---|---|---|\n",
+             "\nLe programme d'un élève (`firmware.sketch`) : erreur RMS [°] des angles qu'il affiche (`outputs.serial.angles`)."
+             "\n\n| scénario | programme | ROULIS | TANGAGE | LACET |\n|---|---|---|---|---|\n");
     for (size_t i = 0; i < scenarios.size(); ++i) {
       if (scenarios[i].sketch.empty()) continue;
       md << "| `" << scenarios[i].name << "` | `" << std::filesystem::path(scenarios[i].sketch).filename().string() << "` |";
       for (const auto& m : res[i])
         if (m.name == "sketch")
-          for (double v : {m.roll_rms_deg, m.pitch_rms_deg, m.yaw_rms_deg}) {
-            char b[32];
-            std::snprintf(b, sizeof(b), std::isfinite(v) ? " %.2f |" : " - |", v);
-            md << b;
-          }
+          for (double v : {m.roll_rms_deg, m.pitch_rms_deg, m.yaw_rms_deg})
+            md << (std::isfinite(v) ? " " + number(lang, v, 2) + " |" : std::string(" - |"));
       md << "\n";
     }
   }
   std::printf("%s", md.str().c_str());
   if (runs) {
-    const Lang lang = scenarios.front().lang;
     std::vector<std::pair<std::string, std::string>> links;
     for (size_t i = 0; i < scenarios.size(); ++i)
-      links.emplace_back(scenarios[i].name + ": " + scenarios[i].description, run_names[i] + "/report.html");
+      links.emplace_back(scenarios[i].name + tr(lang, ": ", " : ") + scenarioDescription(scenarios[i], lang),
+                         run_names[i] + "/report.html");
     writeFile(runs->file("index.html"),
               indexHtml(lang, tr(lang, "imubench: the scenario catalogue", "imubench : le catalogue des scénarios"),
                         tr(lang, "Every scenario of the catalogue run with its file's seed, without video; each run's "
