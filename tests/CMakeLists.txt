@@ -44,3 +44,6 @@ add_subdirectory(fuzz)
 add_test(NAME report_html COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report_html_test.sh $<TARGET_FILE:imubench> ${PROJECT_SOURCE_DIR}
          ${CMAKE_CURRENT_BINARY_DIR}/report_html)
 set_tests_properties(report_html PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+# Under --lang fr: run, sweep and replay write and print no English sentence for a person (a list of English words).
+add_test(NAME french COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/french_test.sh $<TARGET_FILE:imubench> ${PROJECT_SOURCE_DIR})
+set_tests_properties(french PROPERTIES TIMEOUT 180)
