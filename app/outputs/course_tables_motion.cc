@@ -247,7 +247,7 @@ std::string CourseTables::verificationNote(const std::vector<Hold>& holds, int s
           where +
           (choice_view ? tr(l, "); it is printed but not scored.", ") ; il est affiché mais n'est pas noté.")
                        : tr(l, "); it is printed but not scored, here nor in the pitch RMS of the metrics.",
-                            ") ; il est affiché mais n'est pas noté, ici comme dans le RMS de tangage des métriques."));
+                            ") ; il est affiché mais n'est pas noté, ici comme dans le RMS de TANGAGE des métriques."));
   if (!unheld_moves_.empty()) {
     std::string list;
     for (size_t i : unheld_moves_) list += (list.empty() ? "" : ", ") + std::to_string(i);
@@ -265,11 +265,16 @@ std::string CourseTables::verificationNote(const std::vector<Hold>& holds, int s
   }
   if (short_holds_ > 0)
     note += std::string(" ") + std::to_string(short_holds_) +
-            tr(l, " hold(s) shorter than 2 s left out.", " palier(s) de moins de 2 s écarté(s).");
+            (short_holds_ == 1 ? tr(l, " hold shorter than 2 s left out.", " palier de moins de 2 s écarté.")
+                               : tr(l, " holds shorter than 2 s left out.", " paliers de moins de 2 s écartés."));
   if (skipped > 0)
     note += std::string(" ") + std::to_string(skipped) +
-            tr(l, " hold(s) left out: no estimate in their last second (the firmware was still booting or calibrating).",
-               " palier(s) écarté(s) : pas d'estimation dans leur dernière seconde (le firmware démarrait ou s'étalonnait).");
+            (skipped == 1
+                 ? tr(l, " hold left out: no estimate in its last second (the firmware was still booting or calibrating).",
+                      " palier écarté : pas d'estimation dans sa dernière seconde (le firmware démarrait ou s'étalonnait).")
+                 : tr(l, " holds left out: no estimate in their last second (the firmware was still booting or calibrating).",
+                      " paliers écartés : pas d'estimation dans leur dernière seconde (le firmware démarrait ou "
+                      "s'étalonnait)."));
   return note;
 }
 

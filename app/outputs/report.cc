@@ -82,12 +82,20 @@ void calibrationSection(std::ostringstream& r, const Scenario& s, const SimStats
             "Aucun (`firmware.calibration_samples: 0`) : les estimateurs prennent les valeurs telles que le pilote les "
             "convertit, offsets de vitesse nulle et de zéro g compris, dès le premier passage du firmware.\n\n");
   } else if (st.calibration_end_s < 0) {
-    r << s.calibration_samples << tr(l, " samples at rest, ", " échantillons au repos, ") << what
-      << tr(l, ": not finished when the run ended at ", " : non terminé à la fin de la simulation, à ") << n(s.duration_s, 3)
-      << tr(l, " s, so there is no estimate.\n\n", " s, donc aucune estimation.\n\n");
+    if (l == Lang::fr)
+      r << "Étalonnage " << (s.calibrate_accel ? "du gyromètre et de l'accéléromètre" : "du gyromètre seul (`firmware.calibrate_accel: false`)")
+        << " sur " << s.calibration_samples << " échantillons au repos : non terminé quand la simulation s'est arrêtée à "
+        << n(s.duration_s, 3) << " s, donc aucune estimation.\n\n";
+    else
+      r << s.calibration_samples << " samples at rest, " << what << ": not finished when the run ended at "
+        << n(s.duration_s, 3) << " s, so there is no estimate.\n\n";
   } else {
-    r << s.calibration_samples << tr(l, " samples at rest, ", " échantillons au repos, ") << what
-      << tr(l, ", done at t = ", ", terminé à t = ") << n(st.calibration_end_s, 3) << " s. "
+    if (l == Lang::fr)
+      r << "Étalonnage " << (s.calibrate_accel ? "du gyromètre et de l'accéléromètre" : "du gyromètre seul (`firmware.calibrate_accel: false`)")
+        << " sur " << s.calibration_samples << " échantillons au repos, terminé à t = " << n(st.calibration_end_s, 3) << " s. ";
+    else
+      r << s.calibration_samples << " samples at rest, " << what << ", done at t = " << n(st.calibration_end_s, 3) << " s. ";
+    r
       << tr(l, "Gyro offsets (LSB): ", "Offsets du gyromètre (LSB) : ") << n(st.offsets_lsb[0], 2) << sep
       << n(st.offsets_lsb[1], 2) << sep << n(st.offsets_lsb[2], 2) << tr(l, "; ", ". ");
     if (s.calibrate_accel)

@@ -54,7 +54,7 @@ void burstWarning(const Lsm6ds3Chip& chip, const ImuRow& last, const Lsm6ds3* de
     const long long k = r.burstsWithoutIncrement(static_cast<uint8_t>(a));
     if (k == 0) continue;
     char part[160];
-    std::snprintf(part, sizeof(part), tr(L, "%s%s (0x%02X) %d times in each of %lld", "%s%s (0x%02X) %d fois dans chacune des %lld"),
+    std::snprintf(part, sizeof(part), tr(L, "%s%s (0x%02X) %d times in each of %lld", "%s%s (0x%02X) répété %d fois dans chacune de ses %lld lectures"),
                   which.empty() ? "" : ", ", registerName(static_cast<uint8_t>(a)), a,
                   r.burstLengthWithoutIncrement(static_cast<uint8_t>(a)), k);
     which += part;
@@ -74,8 +74,8 @@ void burstWarning(const Lsm6ds3Chip& chip, const ImuRow& last, const Lsm6ds3* de
         "IF_INC est à 0 (CTRL3_C = " + std::string(reg3) + ") : " + bursts +
             " lectures de plusieurs octets ont rendu leur premier registre répété au lieu des registres consécutifs (" +
             which + "), si bien que chaque int16 est le même octet deux fois et que les trois axes lisent la même "
-            "valeur" + temp_note + " ; le pilote du firmware a vu des octets identiques dans " + seen + " de ses " + all +
-            " lectures groupées. Les estimations n'ont pas de sens et ne sont pas notées : mettre IF_INC à 1 (bit 2 "
+            "valeur" + temp_note + " ; le pilote du firmware a vu des octets identiques dans " + seen + " lectures groupées sur " +
+            all + ". Les estimations n'ont pas de sens et ne sont pas notées : mettre IF_INC à 1 (bit 2 "
             "de CTRL3_C)");
   else
     stats.warnings.insert(
@@ -126,15 +126,15 @@ void summariseChip(const Lsm6ds3Chip& chip, const ImuRow& last, const Lsm6ds3* d
   for (const auto& m : chip.registers().misuse()) stats.warnings.push_back(misuse + misuseText(m, L));
   if (chip.registers().misuseCount() > static_cast<long long>(chip.registers().misuse().size()))
     stats.warnings.push_back(misuse + std::to_string(chip.registers().misuseCount()) + tr(L, " in all", " en tout"));
-  const std::string of = tr(L, " of ", " sur ");
+  const std::string of = tr(L, " of ", " des ");
   if (stats.gyro_clipped)
     stats.warnings.push_back(tr(L, "gyro saturated (+-", "gyromètre saturé (±") +
-                             std::to_string(static_cast<int>(c.fs_g_dps)) + tr(L, " dps) in ", " °/s) dans ") +
+                             std::to_string(static_cast<int>(c.fs_g_dps)) + tr(L, " dps) in ", " °/s) sur ") +
                              std::to_string(stats.gyro_clipped) + of + std::to_string(stats.gyro_samples) +
                              tr(L, " samples", " échantillons"));
   if (stats.accel_clipped)
     stats.warnings.push_back(tr(L, "accelerometer saturated (+-", "accéléromètre saturé (±") +
-                             std::to_string(static_cast<int>(c.fs_xl_g)) + tr(L, " g) in ", " g) dans ") +
+                             std::to_string(static_cast<int>(c.fs_xl_g)) + tr(L, " g) in ", " g) sur ") +
                              std::to_string(stats.accel_clipped) + of + std::to_string(stats.accel_samples) +
                              tr(L, " samples", " échantillons"));
   if (stats.gyro_samples == 0 && stats.accel_samples == 0)
