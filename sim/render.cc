@@ -145,7 +145,10 @@ void Renderer::render(const mjModel* m, mjData* d, const double* ghost, const do
   // An LCD cell: a digit and a margin (wider letters overhang it a little, as they are centred).
   const int lcd_cell = f.width("0") + 2;
   if (r.panel_w < 0) {
-    const int table = pad + label_w + 3 * cell_w + pad;
+    // The header's words in a row, each a pad from the next, never over its label ("degrés").
+    int header = 2 * pad + f.width(overlay.header.label);
+    for (const auto& w : overlay.header.cells) header += pad + f.width(w);
+    const int table = std::max(pad + label_w + 3 * cell_w + pad, header);
     const int lcd = overlay.lcd ? 16 * (lcd_cell + 1) + 4 * pad : 0;
     const int words = 2 * pad + f.width(overlay.title);  // the caption and legend are cut if longer
     r.panel_w = std::min(std::max({table, lcd, words}), s_.width / 2);
@@ -201,7 +204,7 @@ void Renderer::render(const mjModel* m, mjData* d, const double* ghost, const do
     f.draw(c, pad, base, rows[i].label, colour);
     int left_limit = pw;
     for (int k = 2; k >= 0; --k) {
-      const int right = std::min(pad + label_w + (k + 1) * cell_w, left_limit - pad);
+      const int right = std::min(pw - pad - (2 - k) * cell_w, left_limit - pad);  // columns against the right edge
       const int x = right - f.width(rows[i].cells[k]);
       f.draw(c, x, base, rows[i].cells[k], colour);
       left_limit = x;
@@ -240,6 +243,39 @@ void Renderer::render(const mjModel* m, mjData* d, const double* ghost, const do
           f.draw(c, cx + (lcd_cell - f.width(ch)) / 2, cy + 2 + f.ascent(), ch, overlay.lcd_ink);
         }
       }
+    }
+    top = gtop + glass_h + pad;
+  }
+  if (!overlay.caption.empty()) {
+    // Words wrapped to the panel's width, as many lines as fit above the legend.
+    const int bottom = s_.height - pad - f.lineHeight() - pad / 2, width = pw - 2 * pad;
+    const int room = std::max(0, (bottom - top - pad) / lh);
+    std::vector<std::string> lines(1);
+    size_t at = 0;
+    const std::string& text = overlay.caption;
+    while (at < text.size()) {
+      const size_t sp = text.find(' ', at);
+      const std::string word = text.substr(at, sp == std::string::npos ? std::string::npos : sp - at);
+      at = sp == std::string::npos ? text.size() : sp + 1;
+      const std::string joined = lines.back().empty() ? word : lines.back() + " " + word;
+      if (lines.back().empty() || f.width(joined) <= width) lines.back() = joined;
+      else lines.push_back(word);
+    }
+    if (static_cast<int>(lines.size()) > room) {
+      lines.resize(static_cast<size_t>(room));
+      if (!lines.empty()) {
+        std::string& last = lines.back();
+        while (!last.empty() && f.width(last + " …") > width) {
+          const size_t cut = last.find_last_of(' ');
+          last = cut == std::string::npos ? std::string() : last.substr(0, cut);
+        }
+        last += last.empty() ? "…" : " …";
+      }
+    }
+    top += pad;
+    for (const std::string& line : lines) {
+      f.draw(c, pad, top + f.ascent(), line, kGrey);
+      top += lh;
     }
   }
   if (!overlay.legend.empty()) f.draw(c, pad, s_.height - pad - f.descent(), overlay.legend, kGrey);

@@ -41,6 +41,9 @@ struct Overlay {
   std::string lcd_line[2];
   float lcd_backlight[3] = {0.10f, 0.25f, 0.95f}, lcd_ink[3] = {0.92f, 0.95f, 1.0f};
   std::string legend;            // the last line (the axes' colours)
+  // What the scenario shows (its description), wrapped into the panel's free space above the legend; the lines that do
+  // not fit are left out, the last shown ending in "…".
+  std::string caption;
 };
 
 class Renderer {

@@ -27,7 +27,8 @@ const std::vector<Field<S>>& rootRows() {
                         [](YAML::Emitter& e, const S& s) { e << s.name; })),
       require(text("description", &S::description, "one line for `list` and the report")),
       text("description_fr", &S::description_fr,
-           "the same in French: `list`, the report and the video under --lang fr (default: the English one)"),
+           "the same in French: `list`, the report, the catalogue's index and the video's panel under --lang fr "
+           "(default: the English one)"),
       require(number("duration_s", &S::duration_s, 0, 86400, "simulated time [s]", true)),
       integer("seed", &S::seed, 0, std::numeric_limits<long long>::max(),
               "the device's error draw and its noise: the same seed gives the same bytes"),

@@ -218,6 +218,7 @@ Overlay VideoRecorder::overlay(const TruthSample& t) const {
     o.lcd_line[1] = sketch_lcd_.line(1);
   }
   o.legend = tr(L, "X red  Y green  Z blue", "X rouge  Y vert  Z bleu");
+  o.caption = scenarioDescription(s_, L);
   return o;
 }
 
