@@ -387,3 +387,33 @@ TEST(PlotSeries, TheSameAttitudeIsDrawnTheSameWay) {
     EXPECT_GT(checked, 5000) << k;
   }
 }
+
+TEST(PlotSeries, TheCourseViewPlotsTheCoursesEstimatorsUnlessTheFileChooses) {
+  // Issue 26 item 6: under outputs.angles: course the plots show what the course teaches (accelerometer angles §8, gyro
+  // sums §9, complementary §11.3, Madgwick §11.4, Kalman §11.5); the others stay in the CSVs.
+  auto plotted = [](const Scenario& s) {
+    std::vector<std::string> names;
+    for (const auto& e : PlotSeries(s).estimators) names.push_back(e.name);
+    return names;
+  };
+  const std::string base = "name: p\ndescription: d\nduration_s: 1\nsetup: table\nmotion:\n  - { hold_s: 1 }\n";
+  const Scenario course = parseScenario(base + "outputs: { angles: course }\n", "inline");
+  ASSERT_GT(course.estimators.size(), 6u);  // the catalogue's every estimator runs
+  EXPECT_EQ(plotted(course), (std::vector<std::string>{"accel_tilt", "gyro_naive", "gyro_euler", "complementary",
+                                                        "madgwick", "kalman"}));
+  for (const auto& e : estimatorCatalogue()) {
+    const std::string n = e.name;
+    const bool taught = n == "accel_tilt" || n == "gyro_naive" || n == "gyro_euler" || n == "complementary" ||
+                        n == "madgwick" || n == "kalman";
+    EXPECT_EQ(e.in_course, taught) << n;
+  }
+  // The own view compares every estimator's own angles: all of them; a file's list is the file's.
+  const Scenario own = parseScenario(base + "outputs: { angles: own }\n", "inline");
+  EXPECT_EQ(plotted(own).size(), own.estimators.size());
+  const Scenario chosen =
+      parseScenario(base + "outputs: { angles: course, plots: { enabled: true, estimators: [vqf, mahony] } }\n", "inline");
+  EXPECT_EQ(plotted(chosen), (std::vector<std::string>{"mahony", "vqf"}));  // in the run's order
+  // A run without any of the course's estimators plots what it has.
+  const Scenario none = parseScenario(base + "outputs: { angles: course }\n", "inline", {}, "vqf,mahony");
+  EXPECT_EQ(plotted(none).size(), 2u);
+}
