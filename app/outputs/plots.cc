@@ -345,8 +345,11 @@ void PlotContext::allanPlot(std::vector<Plot>& plots) const {
 PlotResult drawPlots(const std::string& dir, const Scenario& s, const PlotSeries& ps, const SimStats& st, bool allan) {
   PlotResult res;
   if (ps.truth_rows < 2) {
-    res.warnings.push_back("no plots: the run has " + std::to_string(ps.truth_rows) +
-                           " truth row(s) and a plot needs two (duration_s shorter than two physics steps)");
+    res.warnings.push_back(tr(s.lang, "no plots: the run has ", "pas de courbes : la simulation a ") +
+                           std::to_string(ps.truth_rows) +
+                           tr(s.lang, " truth row(s) and a plot needs two (duration_s shorter than two physics steps)",
+                              " ligne(s) de vérité et une courbe en demande deux (duration_s plus courte que deux pas "
+                              "de la physique)"));
     return res;
   }
   const PlotContext c(s, ps, st, allan);
@@ -381,10 +384,10 @@ PlotResult drawPlots(const std::string& dir, const Scenario& s, const PlotSeries
     }
     if (errors[i].find("not found in PATH") != std::string::npos) {
       res.files.clear();
-      res.warnings.assign(1, "no plots: " + errors[i]);
+      res.warnings.assign(1, tr(L, "no plots: ", "pas de courbes : ") + errors[i]);
       break;
     }
-    res.warnings.push_back(plots[i].png + " not drawn: " + errors[i]);
+    res.warnings.push_back(plots[i].png + tr(L, " not drawn: ", " non tracé : ") + errors[i]);
   }
   return res;
 }

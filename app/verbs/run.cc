@@ -168,7 +168,9 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& o) {
   const bool ffmpeg = !(s.video.enabled && o.video) || inPath("ffmpeg");
   RunResult res;
   res.stats = simulate(s, sinks.hooks(s, s.video.enabled && o.video && ffmpeg));
-  if (!ffmpeg) res.stats.warnings.push_back("no video: ffmpeg not found in PATH (install ffmpeg, or --no-video)");
+  if (!ffmpeg)
+    res.stats.warnings.push_back(tr(s.lang, "no video: ffmpeg not found in PATH (install ffmpeg, or --no-video)",
+                                    "pas de vidéo : ffmpeg est introuvable dans le PATH (installer ffmpeg, ou --no-video)"));
   if (!s.sketch.empty()) {  // the build as this run met it (cold or cached), not the simulation's second look
     res.stats.sketch_cached = built.cached;
     res.stats.sketch_build_s = built.seconds;
