@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Under --lang fr, what the bench writes for a person has no English sentence in it: run (a rig run whose report has the
-# verification table and the course notes, a run with IF_INC off, a run that saturates), sweep and replay, and what
-# they print. The text is read as a person reads it - report.md without its code (fenced blocks, `spans`, link targets),
+# verification table and the course notes, a run with IF_INC off, a run that saturates), sweep, replay and list, and
+# what they print. The text is read as a person reads it - report.md without its code (fenced blocks, `spans`, link targets),
 # report.html and the sweep's index.html without their markup, scripts and code, the xlsx sheet names, the printed
 # lines and warnings - and no word of a list of common English words may be left; identifiers (anything with _ . / or a
 # digit) are not words. The same runs in English must hit the list (the test can fail).
@@ -98,6 +98,11 @@ check "sweep: what it prints is French" no_english txt "$tmp/sw.out"
   >"$tmp/rp.out" 2>"$tmp/rp.err"
 check "replay exits 0" test $? -eq 0
 check "replay: what it prints is French" no_english txt "$tmp/rp.out" "$tmp/rp.err"
+
+# 5. list: every scenario's French description.
+"$bin" list --lang fr >"$tmp/list.out" 2>&1
+check "list --lang fr exits 0" test $? -eq 0
+check "list --lang fr: every description is French" no_english txt "$tmp/list.out"
 
 # The check itself finds English: the same report in English is caught.
 "$bin" run "$src/scenarios/spin_36dps.yaml" --lang en --no-video --duration 3 --out "$tmp/en" >/dev/null 2>&1
