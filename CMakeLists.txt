@@ -31,6 +31,7 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(XLSXWRITER REQUIRED IMPORTED_TARGET xlsxwriter)  # tables.xlsx (libxlsxwriter-dev)
 # The pages' Markdown -> HTML (libcmark-gfm-dev, libcmark-gfm-extensions-dev: the table extension; the .pc links both).
 pkg_check_modules(CMARK_GFM REQUIRED IMPORTED_TARGET libcmark-gfm)
+pkg_check_modules(FREETYPE REQUIRED IMPORTED_TARGET freetype2)     # the video panel's text (libfreetype-dev)
 
 # Where the launcher's CLI finds models/ and scenarios/ by default (overridable with IMUBENCH_HOME at run time).
 set(IMUBENCH_HOME "${CMAKE_CURRENT_SOURCE_DIR}")
@@ -52,10 +53,10 @@ add_library(imubench_os STATIC app/util/process.cc app/util/run_dir.cc app/util/
 target_include_directories(imubench_os PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(imubench_os PUBLIC ZLIB::ZLIB)
 
-# --- sim/render: offscreen rendering (OSMesa) and the video pipe; only this library links GL ----------------------------
-add_library(imubench_render STATIC sim/render.cc)
+# --- sim/render: offscreen rendering (OSMesa), the panel's text (FreeType) and the video pipe; only this library links GL -
+add_library(imubench_render STATIC sim/render.cc sim/panel_text.cc)
 target_include_directories(imubench_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(imubench_render PUBLIC mujoco_imported PkgConfig::OSMESA imubench_os)
+target_link_libraries(imubench_render PUBLIC mujoco_imported PkgConfig::OSMESA PkgConfig::FREETYPE imubench_os)
 
 # --- estimators/: the firmware library (C++14, float only, no dependency on the rest of the repo) -----------------------
 add_library(imubench_firmware STATIC

@@ -266,8 +266,8 @@ TEST(CourseTables, FrenchReport) {
   for (const char* english : {"anti-alias", "sensitivity error", "degC", "turn-on bias", "high-performance"})
     EXPECT_EQ(md.find(english), std::string::npos) << english;
   // The motion segments' names: spin_36dps holds, turns at 36 °/s, holds.
-  EXPECT_NE(md.find("| arrêt |"), std::string::npos);
-  EXPECT_NE(md.find("| rotation à vitesse constante |"), std::string::npos);
+  EXPECT_NE(md.find("| palier |"), std::string::npos);  // a hold keeps the command: a still board, or a speed held
+  EXPECT_NE(md.find("| vitesse imposée |"), std::string::npos);  // a rate segment: a step or a ramp of speed
   EXPECT_EQ(md.find("| hold |"), std::string::npos);
   r.s.lang = Lang::en;
   const std::string en = reportMarkdown(r.s, r.st, r.m, x);
@@ -312,7 +312,7 @@ TEST(CourseTables, VerificationNoteFollowsTheRun) {
       runTables("verification_table", {"duration_s=8", "motion=[{hold_s: 3}, {move: {roll_deg: 45}, for_s: 1}, "
                                                         "{hold_s: 3}, {move: {roll_deg: 0}, for_s: 1}]"}, "accel_tilt");
   const CourseTableData& v = unheld.table("verification");
-  EXPECT_NE(v.note.find("move(s) of segment(s) 3 is not in this table"), std::string::npos) << v.note;
+  EXPECT_NE(v.note.find("move of segment 3 is not in this table"), std::string::npos) << v.note;
   const TablesRun c2 = runTables("verification_table", {"outputs.angles=own", "estimators.accel_tilt.choice=2"},
                                  "accel_tilt");
   const std::string& n2 = c2.table("verification").note;
@@ -386,4 +386,34 @@ TEST(PlotSeries, TheSameAttitudeIsDrawnTheSameWay) {
     }
     EXPECT_GT(checked, 5000) << k;
   }
+}
+
+TEST(PlotSeries, TheCourseViewPlotsTheCoursesEstimatorsUnlessTheFileChooses) {
+  // Issue 26 item 6: under outputs.angles: course the plots show what the course teaches (accelerometer angles §8, gyro
+  // sums §9, complementary §11.3, Madgwick §11.4, Kalman §11.5); the others stay in the CSVs.
+  auto plotted = [](const Scenario& s) {
+    std::vector<std::string> names;
+    for (const auto& e : PlotSeries(s).estimators) names.push_back(e.name);
+    return names;
+  };
+  const std::string base = "name: p\ndescription: d\nduration_s: 1\nsetup: table\nmotion:\n  - { hold_s: 1 }\n";
+  const Scenario course = parseScenario(base + "outputs: { angles: course }\n", "inline");
+  ASSERT_GT(course.estimators.size(), 6u);  // the catalogue's every estimator runs
+  EXPECT_EQ(plotted(course), (std::vector<std::string>{"accel_tilt", "gyro_naive", "gyro_euler", "complementary",
+                                                        "madgwick", "kalman"}));
+  for (const auto& e : estimatorCatalogue()) {
+    const std::string n = e.name;
+    const bool taught = n == "accel_tilt" || n == "gyro_naive" || n == "gyro_euler" || n == "complementary" ||
+                        n == "madgwick" || n == "kalman";
+    EXPECT_EQ(e.in_course, taught) << n;
+  }
+  // The own view compares every estimator's own angles: all of them; a file's list is the file's.
+  const Scenario own = parseScenario(base + "outputs: { angles: own }\n", "inline");
+  EXPECT_EQ(plotted(own).size(), own.estimators.size());
+  const Scenario chosen =
+      parseScenario(base + "outputs: { angles: course, plots: { enabled: true, estimators: [vqf, mahony] } }\n", "inline");
+  EXPECT_EQ(plotted(chosen), (std::vector<std::string>{"mahony", "vqf"}));  // in the run's order
+  // A run without any of the course's estimators plots what it has.
+  const Scenario none = parseScenario(base + "outputs: { angles: course }\n", "inline", {}, "vqf,mahony");
+  EXPECT_EQ(plotted(none).size(), 2u);
 }

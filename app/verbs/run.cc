@@ -141,7 +141,7 @@ void writeRunReports(const RunDir& dir, const Scenario& s, RunSinks& sinks, RunR
   if (s.plots) drawRunPlots(dir, s, sinks.series, extras, res.stats);
   if (sketch) sinks.table.addSketch(res.sketch);  // the student's printed angles in the course's tables
   extras.tables = sinks.table.tables(res.stats, res.metrics);
-  writeTablesXlsx(dir.file("tables.xlsx"), extras.tables);
+  writeTablesXlsx(dir.file("tables.xlsx"), extras.tables, s.lang);
   res.tables = extras.tables;
   if (!s.report) return;
   const std::string md = reportMarkdown(s, res.stats, res.metrics, extras) + pilReport(res.stats) +
@@ -173,7 +173,9 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& o) {
   const bool ffmpeg = !(s.video.enabled && o.video) || inPath("ffmpeg");
   RunResult res;
   res.stats = simulate(s, sinks.hooks(s, s.video.enabled && o.video && ffmpeg));
-  if (!ffmpeg) res.stats.warnings.push_back("no video: ffmpeg not found in PATH (install ffmpeg, or --no-video)");
+  if (!ffmpeg)
+    res.stats.warnings.push_back(tr(s.lang, "no video: ffmpeg not found in PATH (install ffmpeg, or --no-video)",
+                                    "pas de vidéo : ffmpeg est introuvable dans le PATH (installer ffmpeg, ou --no-video)"));
   if (!s.sketch.empty()) {  // the build as this run met it (cold or cached), not the simulation's second look
     res.stats.sketch_cached = built.cached;
     res.stats.sketch_build_s = built.seconds;
@@ -182,7 +184,7 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& o) {
   sinks.close(res);
   res.stepping_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - res.stats.loop_start).count();
   res.metrics = sinks.errors.metrics();
-  if (!res.stats.unscored.empty()) markUnscored(res.metrics, res.stats.unscored);
+  if (!res.stats.unscored.empty()) markUnscored(res.metrics, res.stats.unscored, res.stats.unscored_fr);
   writeRunReports(dir, s, sinks, res);
   res.truth_rows = sinks.truth.rows();
   res.imu_rows = sinks.imu.rows();
