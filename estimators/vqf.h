@@ -42,7 +42,7 @@ typedef struct VqfSettings {
     float biasClip;              /* largest bias estimate and innovation [deg/s]: 2 */
     float biasSigmaMotion;       /* measurement sigma of the motion update [deg/s]: 0.5 (the paper: 0.1; with this
                                     library's measurement, 0.1 follows translation into the bias: 0.5 was chosen on the
-                                    simulator catalogue and the BROAD development half together, README) */
+                                    simulator catalogue and the BROAD development half together, docs/real-data.md) */
     float biasVerticalForgettingFactor; /* weight of the zero measurement of the vertical bias: 0.0001 */
     float biasSigmaRest;         /* measurement sigma of the rest update [deg/s]: 0.03 */
     float restMinT;              /* rest: conditions held this long [s]: 1.5 */

@@ -11,7 +11,7 @@ const std::vector<ChipErrorKey>& chipErrorKeys() {
   // Table 3 (typ.): noise density 7 mdps/sqrt(Hz) and 90 ug/sqrt(Hz) (high-performance); zero-rate level +-10 dps,
   // zero-g level +-40 mg; their temperature drift +-0.05 dps/degC, +-0.5 mg/degC; sensitivity change over -40..+85 degC
   // +-1.5 % (gyro) and +-1 % (accel), i.e. per degC over the 65 degC from 25 to the extremes. Not in the datasheet,
-  // assumed (README): 1 % sensitivity tolerance and 0.5 % cross-axis terms; bias instability and random walk off;
+  // assumed (docs/chip-model.md): 1 % sensitivity tolerance and 0.5 % cross-axis terms; bias instability and random walk off;
   // temperature sensor offset +-15 degC read as 3 sigma.
   static const std::vector<ChipErrorKey> keys = {
       {"gyro_noise_dps_rthz", &C::gyro, &T::noise_density, nullptr, kD, 0.007, 1},

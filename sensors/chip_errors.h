@@ -1,6 +1,6 @@
 // The error model's terms as the scenario's chip.errors keys name them: one row per term, with its unit in its name, the
 // member of ChipParams it sets, the factor to SI, its datasheet value (DocID026899 table 3, typ., read as 1 sigma of
-// the per-device draw; the README's assumptions where the datasheet is silent) and its accepted range. The datasheet's
+// the per-device draw; docs/chip-model.md's assumptions where the datasheet is silent) and its accepted range. The datasheet's
 // ChipParams and a scenario's are both made from these rows, so the two cannot disagree.
 #pragma once
 

@@ -11,7 +11,7 @@
 //   n       white noise of density N: per sample at rate fs, N sqrt(fs) before the chip's filters
 // Every per-device draw is Gaussian with the datasheet's "typ." figure as its standard deviation (ST's terminology: the
 // zero-g level tolerance "describes the standard deviation of the range of zero-g levels of a population of sensors";
-// README "Noise density and typ., from ST's documents").
+// docs/chip-model.md, "Noise density").
 #pragma once
 
 #include <cmath>
@@ -22,7 +22,7 @@
 
 namespace imubench {
 
-// The noise-density convention, settled from ST's documents (README "Noise density and typ., from ST's documents"):
+// The noise-density convention, settled from ST's documents (docs/chip-model.md, "Noise density"):
 // the datasheet's density N is the strength of continuous-time white noise (two-sided PSD N^2), as ST's design tip
 // DT0064 Rev 1 (p. 5) reads it: "ARW in deg/sqrt(s) = noise density deg/s/sqrt(Hz)", ARW being the Allan deviation's
 // tau^-1/2 line at tau = 1 s. So the Allan deviation of the rate is N / sqrt(tau) (not N / sqrt(2 tau), the one-sided

@@ -32,7 +32,7 @@ struct ChipParams {
   TriadParams gyro;        // SI: rad/s
   TriadParams accel;       // SI: m/s^2
   double temp_offset_sigma_c = 0;  // temperature sensor offset, 1 sigma per device
-  // Datasheet-typical values (README "Error model" lists them and how to override each).
+  // Datasheet-typical values (docs/chip-model.md, "Error model", lists them and how to override each).
   static ChipParams datasheet();
   // No error at all: quantisation and clipping only.
   static ChipParams ideal();

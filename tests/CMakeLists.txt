@@ -21,7 +21,8 @@ add_executable(imubench_tests
   test_serial_table.cc
   test_sketch.cc
   test_outputs.cc
-  test_worksheet.cc)
+  test_worksheet.cc
+  test_campaign.cc)
 target_link_libraries(imubench_tests PRIVATE imubench_app imubench_avr GTest::gtest_main)
 # The sketches test_pil.cc runs on the emulated Uno.
 target_compile_definitions(imubench_tests PRIVATE IMUBENCH_FIRMWARE_DIR="${CMAKE_BINARY_DIR}/firmware")
@@ -32,6 +33,8 @@ gtest_discover_tests(imubench_tests DISCOVERY_TIMEOUT 120 PROPERTIES ENVIRONMENT
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:imubench> ${PROJECT_SOURCE_DIR})
 # The command line in French: every verb's --help and CLI11's parse errors under --lang fr or a French locale.
 add_test(NAME cli_french COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_french_test.sh $<TARGET_FILE:imubench>)
+# imubench campaign: percentiles against a Rayleigh distribution, here = GNU parallel + --collect byte for byte, retry.txt.
+add_test(NAME campaign COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/campaign_test.sh $<TARGET_FILE:imubench> ${PROJECT_SOURCE_DIR})
 add_subdirectory(firmware)
 
 # The bad-input catalogue (each case: exit 2, one message naming file/line/key, no directory left).

@@ -280,10 +280,16 @@ check "an empty directory is filled" test -s "$tmp/empty/truth.csv"
 ln -s "$tmp/empty2" "$tmp/link"; mkdir -p "$tmp/empty2"
 "$bin" run "$tmp/tiny.yaml" --out "$tmp/link" --no-video >/dev/null 2>&1
 check "a link to an empty directory: the run goes where it points" bash -c "[ -L '$tmp/link' ] && [ -s '$tmp/empty2/truth.csv' ]"
-mkdir -p "$tmp/st/.old.partial-$$" "$tmp/st/.live.partial-$$"; : >"$tmp/st/.old.partial-$$/.imubench-output"
+# A killed writer leaves its marker written (the writer locks it, then writes it) and unlocked; a marker still empty,
+# or none yet, is a writer starting at this instant (kept; removed only once a day old).
+mkdir -p "$tmp/st/.old.partial-$$" "$tmp/st/.live.partial-$$" "$tmp/st/.starting.partial-$$"
+printf 'imubench output directory: `--force` may replace it as a whole\nformat 1\nwritten by host %s, pid %s\n' \
+  "$(hostname)" "$$" >"$tmp/st/.old.partial-$$/.imubench-output"
+: >"$tmp/st/.starting.partial-$$/.imubench-output"
 "$bin" run "$tmp/tiny.yaml" --out "$tmp/st/new" --no-video >/dev/null 2>&1
 check "stale partial directory (its marker's lock free, though its PID lives) removed" test ! -e "$tmp/st/.old.partial-$$"
 check "partial directory still being made (no marker yet) kept" test -d "$tmp/st/.live.partial-$$"
+check "partial directory still being made (its marker empty, not locked yet) kept" test -d "$tmp/st/.starting.partial-$$"
 
 # Writers check their writes.
 mkdir -p "$tmp/cat"; cp "$tmp/tiny.yaml" "$tmp/cat/"

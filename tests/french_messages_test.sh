@@ -36,7 +36,7 @@ strip_strerror() {
 # What is left of a French line for the word check: no place, no quoted value, no identifier or path.
 prose() {
   local line="$1"
-  line="${line#imubench: }"
+  line="${line#imubench: }"; line="${line#imubench : }"  # French puts a space before the colon
   line="${line#erreur : }"
   line="${line#*: }"  # the place
   printf '%s\n' "$line" | strip_strerror |
@@ -44,9 +44,10 @@ prose() {
     tr ' ' '\n' | grep -vE '[/._0-9=<>{}()\[\]*-]|[A-Z]{2}|^--' | tr -c "[:alpha:]\n\200-\377" '\n' |
     tr '[:upper:]' '[:lower:]' | grep -v '^$'
 }
-# The place: what precedes the first ": " (after "imubench: " and an "error: "/"erreur : " word).
+# The place: what precedes the first ": " (after "imubench: " or "imubench : " and an "error: "/"erreur : " word).
 place() {
   local line="${1#imubench: }"
+  line="${line#imubench : }"
   line="${line#error: }"; line="${line#erreur : }"
   printf '%s' "${line%%: *}"
 }
@@ -105,7 +106,7 @@ S="$tmp/s.yaml"
 
 scenario "$good"'motoin: []
 '; case_ "unknown key, did you mean" yes \
-  "imubench: $S:7:1: key 'motoin': unknown key; did you mean 'motion'? (expected one of: name, description, duration_s, seed, setup, temperature, physics, motion, chip, firmware, estimators, outputs)" \
+  "imubench: $S:7:1: key 'motoin': unknown key; did you mean 'motion'? (expected one of: name, description, description_fr, duration_s, seed, setup, temperature, physics, motion, chip, firmware, estimators, outputs)" \
   "clé inconnue ; vouliez-vous dire « motion » ? (clés possibles : name, description," -- run
 scenario "${good/duration_s: 1/duration_s: one}"; case_ "wrong type" yes \
   "imubench: $S:3:13: key 'duration_s': expected a number, got 'one'" "un nombre est attendu, pas « one »" -- run
@@ -214,7 +215,7 @@ case_ "replay: not a regular file" $rl \
   "$bin" replay --input /dev/null --rate 100 --out "$tmp/out"
 truncate -s 300M "$tmp/sparse.csv"
 case_ "replay: a file over the input bound" $rl \
-  "imubench: $tmp/sparse.csv: 314,572,800 bytes; an input is at most 256 MiB of text once decompressed and 1,048,576 lines (README, Robustness)" \
+  "imubench: $tmp/sparse.csv: 314,572,800 bytes; an input is at most 256 MiB of text once decompressed and 1,048,576 lines (docs/robustness.md)" \
   "314 572 800 octets ; une entrée fait au plus 256 MiB de texte une fois décompressée et 1 048 576 lignes" -- \
   "$bin" replay --input "$tmp/sparse.csv" --rate 100 --out "$tmp/out"
 rm -f "$tmp/sparse.csv"

@@ -118,7 +118,7 @@ int cmdRun(const std::string& file, const std::string& out, bool force, bool no_
               tr(L, "tilt max", "incl. max"), tr(L, "heading RMS", "cap RMS"));
   for (const auto& e : r.metrics)
     if (!e.scored())
-      std::printf(tr(L, "%-14s not scored: %s\n", "%-14s non évalué : %s\n"), e.name.c_str(), e.unscored.c_str());
+      std::printf(tr(L, "%-14s not scored: %s\n", "%-14s non noté : %s\n"), e.name.c_str(), e.unscoredIn(L).c_str());
     else
       // No heading: a dash in the column, without the unit (its 3 bytes take one column: padded to 13 bytes).
       std::printf(std::isfinite(e.heading_rms_deg) ? "%-14s %9s° %9s° %11s°\n" : "%-14s %9s° %9s° %13s\n",

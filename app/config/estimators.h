@@ -64,7 +64,7 @@ struct EstimatorInfo {
   // A general fusion filter, ranked against the others on real recordings (simreal's Spearman ρ); rig_blend, the
   // rig sketch's blend for its LCD, is none.
   bool ranked_filter = false;
-  // The best filter on the real recordings (README, Real recordings): the video's default ghost board.
+  // The best filter on the real recordings (docs/real-data.md): the video's default ghost board.
   bool best_on_real_data = false;
   // Taught in the course (accel_tilt §8, the gyro sums §9, complementary §11.3, Madgwick §11.4, Kalman §11.5): under the
   // course view (outputs.angles: course) the plots draw these unless outputs.plots.estimators says otherwise; every

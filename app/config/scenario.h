@@ -1,5 +1,5 @@
 // Scenario files (scenarios/*.yaml): loading, strict validation, --set overrides, and the resolved form written to a run's
-// scenario.yaml. The schema is documented in README.md ("Scenario files"); this file is its one implementation.
+// scenario.yaml. The schema is documented in docs/scenario-reference.md; this file is its one implementation.
 #pragma once
 
 #include <cstdint>
@@ -101,7 +101,7 @@ struct Scenario {
   std::vector<std::string> plot_estimators;  // key: outputs.plots.estimators (issue 15): the plotted ones (empty: all)
   bool report = true;   // report.md
   bool own_angles = false;  // key: outputs.angles (issue 15): course (false) | own: the angles the report and plots show
-  // outputs.serial.angles: which labels the sketch prints are which angles, in which convention (README "Your own sketch").
+  // outputs.serial.angles: which labels the sketch prints are which angles, in which convention (docs/your-sketch.en.md).
   struct SerialAngles {
     std::string roll, pitch, yaw;  // printed labels ("" = not mapped)
     std::string convention = "course";  // course | zyx | madgwick | choice1 | choice2 | choice3
@@ -199,7 +199,7 @@ std::string sketchSet(const std::string& path);
 std::string toYaml(const Scenario& s);
 
 // Every key of the schema as a Markdown table (key, type and range, default, what it does): `imubench schema`, and the
-// README's key reference, which a test keeps equal to it.
+// docs/scenario-reference.md's key reference, which a test keeps equal to it.
 std::string schemaMarkdown();
 
 }  // namespace imubench

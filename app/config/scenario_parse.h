@@ -16,7 +16,7 @@ void parseRoot(const Ctx& c, const YAML::Node& root, Scenario& s);
 void emitRoot(YAML::Emitter& e, const Scenario& s);
 
 // The sections' tables: chip and firmware (scenario_tables_firmware.cc), estimators and outputs
-// (scenario_tables_outputs.cc); the rows of a firmware.press item and of outputs.video (for the schema's README table).
+// (scenario_tables_outputs.cc); the rows of a firmware.press item and of outputs.video (for the schema's table in docs/scenario-reference.md).
 Field<Scenario> chipSection();
 Field<Scenario> firmwareSection();
 Field<Scenario> estimatorsRow();

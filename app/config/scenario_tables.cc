@@ -35,7 +35,7 @@ const std::vector<Field<S>>& rootRows() {
       integer("seed", &S::seed, 0, std::numeric_limits<long long>::max(),
               "the device's error draw and its noise: the same seed gives the same bytes"),
       require(custom<S>("setup", "rig / table / wedge / motor_bench / hand, or a mapping (kind, wedge_deg, start, locked, control)",
-                        "what is simulated (README \"Setups\")", parseSetup, emitSetup)),
+                        "what is simulated (docs/scenario-reference.md, \"Setups\")", parseSetup, emitSetup)),
       section<S>("temperature",
                  {number("start_c", &S::temp_start_c, -40, 85, "die temperature at t = 0 [degC]"),
                   number("end_c", &S::temp_end_c, -40, 85, "at the end, linear in between (default: start_c) [degC]")},
@@ -44,7 +44,7 @@ const std::vector<Field<S>>& rootRows() {
                  {number("timestep_s", &S::timestep_s, 1e-4, 5e-3, "MuJoCo's timestep [s]"),
                   number("blend_s", &S::blend_s, 0, 2, "a rate's edges are smoothed over this [s]")},
                  true, "the simulation"),
-      require(custom<S>("motion", "list of segments", "hold_s, move, rate, sine, free, trajectory, hand (README \"Motion\")",
+      require(custom<S>("motion", "list of segments", "hold_s, move, rate, sine, free, trajectory, hand (docs/scenario-reference.md, \"Motion\")",
                         parseMotion, emitMotion)),
       chipSection(),
       firmwareSection(),
@@ -101,7 +101,7 @@ std::string schemaNumber(double v) {
 
 namespace {
 
-// Every key of the reference, in its order (the README's key table).
+// Every key of the reference, in its order (docs/scenario-reference.md's key table).
 std::vector<SchemaRow> schemaRows() {
   const S defaults;
   std::vector<SchemaRow> rows;

@@ -218,7 +218,7 @@ Field<S> chipSection() {
               "lsm6ds3 (WHO_AM_I 0x69) or the LSM6DS3TR-C (0x6A, 256 LSB/degC)"),
        checked(integer("address", &S::chip_address, 0, 127, "I2C address: 0x6A (SA0 low) or 0x6B", true), i2cRule),
        number("clock_ppm", &S::clock_ppm, -10000, 10000, "the chip's ODR clock error [ppm]"),
-       custom<S>("errors", "mapping: ideal, and the keys of README \"Error model\"",
+       custom<S>("errors", "mapping: ideal, and the keys of docs/chip-model.md, \"Error model\"",
                  "the error model's terms (datasheet defaults)", parseChipErrors, emitChipErrors)},
       false, "the virtual LSM6DS3");
 }

@@ -248,7 +248,7 @@ void emitSerial(YAML::Emitter& e, const S& s) {
 
 Field<S> estimatorsRow() {
   return custom<S>("estimators", "list of names, or name -> parameters; none (a sketch)",
-                   "which estimators run (README \"Estimators\")",
+                   "which estimators run (docs/firmware-library.md, \"Estimators\")",
                    parseEstimators, emitEstimators);
 }
 
@@ -257,7 +257,7 @@ Field<S> outputsSection() {
       "outputs",
       {integer("truth_every", &S::truth_every, 1, 1000000, "write every Nth physics step to truth.csv"), langRow(),
        defaultDoc(custom<S>("plots", "true / false, or { enabled, estimators: [names] }",
-                            "the PNGs (README \"Output\"); `estimators` chooses those plotted (default: under angles: course the "
+                            "the PNGs (docs/outputs.md); `estimators` chooses those plotted (default: under angles: course the "
                             "course's, accel_tilt, gyro sums, complementary, madgwick, kalman; else all)",
                             parsePlots, emitPlots),
                   "true"),
@@ -266,7 +266,7 @@ Field<S> outputsSection() {
               "the angles the report and plots show: the course convention, or each estimator's own"),
        custom<S>("video", "false, or a mapping", "video.mp4", parseVideo, emitVideo),
        custom<S>("serial", "{ angles: { roll, pitch, yaw: LABEL, convention } }",
-                 "the sketch's printed labels scored as angles (README \"Your own sketch\")", parseSerial, emitSerial)},
+                 "the sketch's printed labels scored as angles (docs/your-sketch.en.md)", parseSerial, emitSerial)},
       false, "what the run directory holds");
 }
 

@@ -1,6 +1,6 @@
 // The scenario schema as tables: one table per section, one row per key, {key, kind, lo, hi, member, doc}. The same row
 // parses the key (app/config/yaml_check.h's readers, with the file's line and column in every message), emits it in the
-// run's scenario.yaml (toYaml, in the table's order) and documents it (`imubench schema`, the README's key table). Rules
+// run's scenario.yaml (toYaml, in the table's order) and documents it (`imubench schema`, docs/scenario-reference.md's key table). Rules
 // across keys (joints against the setup, the wedge's angles, locks, reserved register bits) are hand-written in
 // scenario.cc as Custom rows or a section's `after` rule.
 #pragma once

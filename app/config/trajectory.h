@@ -38,7 +38,7 @@ struct TrajectoryInfo {
 // coordinate and each quaternion component (signs made continuous) is low-passed forward and backward by a
 // second-order Butterworth at `cutoff_hz` (zero phase; a -6 dB point at the cut-off): optical noise twice
 // differentiated would otherwise swamp the specific force (0.1 mm of noise at 286 Hz is 8 m/s^2), while hand motion
-// sits well below it (15 Hz: where the simulated accelerometer is closest to a real one on BROAD, README). Each pass
+// sits well below it (15 Hz: where the simulated accelerometer is closest to a real one on BROAD, docs/real-data.md). Each pass
 // runs over the signal padded at both ends by its reflection about the end's even part (trajectory.cc, filtfilt), so
 // a file that starts or ends moving keeps its velocity and acceleration there.
 std::shared_ptr<const PoseSource> loadTrajectory(const TrajectorySpec& spec, TrajectoryInfo* info = nullptr);

@@ -106,6 +106,14 @@ void markUnscored(std::vector<EstimatorMetrics>& m, const std::string& why, cons
   }
 }
 
+double quantileSorted(const std::vector<double>& x, double p) {
+  if (x.empty()) return NAN;
+  const double h = (static_cast<double>(x.size()) - 1) * p;
+  const size_t lo = static_cast<size_t>(std::floor(h));
+  if (lo + 1 >= x.size()) return x.back();
+  return x[lo] + (h - static_cast<double>(lo)) * (x[lo + 1] - x[lo]);
+}
+
 const std::vector<std::string>& metricNames() {
   static const std::vector<std::string> names = {"tilt_rms_deg",   "tilt_max_deg",  "heading_rms_deg",
                                                  "total_rms_deg",  "final_tilt_deg", "roll_rms_deg",

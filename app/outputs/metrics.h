@@ -68,6 +68,10 @@ class MetricsAccumulator {
   std::vector<bool> has_heading_;
 };
 
+// The p-quantile (0 <= p <= 1) of sorted values, by linear interpolation between closest ranks (Hyndman & Fan type 7,
+// the default of R and NumPy): h = (n - 1) p, x[floor h] + (h - floor h) (x[floor h + 1] - x[floor h]). NaN when empty.
+double quantileSorted(const std::vector<double>& sorted, double p);
+
 // The metrics a batch (sweep, campaign) can rank by, in this order, and one of them by name (NaN for an unknown name:
 // check isMetricName first).
 const std::vector<std::string>& metricNames();

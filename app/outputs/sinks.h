@@ -1,4 +1,4 @@
-// The run directory's CSV sinks, each owning its columns next to its writer (README "Output of imubench run"), and the
+// The run directory's CSV sinks, each owning its columns next to its writer (docs/outputs.md), and the
 // course's verification table. runScenario (app/verbs/run.h) hands each one simulate()'s samples.
 #pragma once
 

@@ -1,4 +1,4 @@
-// A student's sketch scored against the truth (README "Your own sketch"): the printed labels that outputs.serial.angles
+// A student's sketch scored against the truth (docs/your-sketch.en.md): the printed labels that outputs.serial.angles
 // maps to roll, pitch and yaw, each compared at its line's instant with the true angle in the mapping's convention:
 //   course    R = Rz(yaw) Rx(roll) Ry(pitch), the bench's (truth.csv's roll_deg, pitch_deg, yaw_deg);
 //   zyx       the aerospace sequence R = Rz(yaw) Ry(pitch) Rx(roll) (the Arduino Madgwick library's formulas);

@@ -2,7 +2,7 @@
 // tests/firmware against Debian's Arduino core) runs on the emulated ATmega328p of avr/, in lockstep with the physics:
 // before each physics step's chip update the AVR runs up to that instant (cycle = (t - boot_s) * 16 MHz), so it reads
 // the chip as the previous steps left it; the potentiometers' ADC inputs follow the rig's joints. The sketch's
-// "E,<t_ms>,<dt_ms>,<12 hex floats>" lines (README "Processor in the loop") become the run's estimates; everything it prints
+// "E,<t_ms>,<dt_ms>,<12 hex floats>" lines (docs/pil.md) become the run's estimates; everything it prints
 // is kept for serial.txt, and the LCD's text for the video's HUD.
 #pragma once
 

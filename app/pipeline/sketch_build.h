@@ -1,4 +1,4 @@
-// A student's Arduino sketch built for the Uno as the Arduino IDE builds it (README "Your own sketch"):
+// A student's Arduino sketch built for the Uno as the Arduino IDE builds it (docs/your-sketch.en.md):
 //   - the sketch: an .ino file, or a sketch folder (NAME/NAME.ino, its other .ino tabs in name order, and its .h, .cpp,
 //     .c and .S files, src/ included, as the IDE keeps them);
 //   - the .ino files concatenated behind `#include <Arduino.h>`, with a prototype generated (by universal-ctags, as

@@ -42,7 +42,7 @@ std::string sizeText(uint64_t bytes) {
 std::string boundsText(const InputLimits& l) {
   return msgText("an input is at most ", "une entrée fait au plus ") + sizeText(l.max_bytes) +
          msgText(" of text once decompressed and ", " de texte une fois décompressée et ") + thousands(l.max_lines) +
-         msgText(" lines (README, Robustness)", " lignes (README, Robustness)");
+         msgText(" lines (docs/robustness.md)", " lignes (docs/robustness.md)");
 }
 
 }  // namespace

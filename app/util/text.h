@@ -18,7 +18,7 @@ struct TextFileError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// What any input may hold once inflated (README, Robustness). The largest legitimate input is a recording of 600 s at
+// What any input may hold once inflated (docs/robustness.md). The largest legitimate input is a recording of 600 s at
 // 1 kHz (the bench's physics rate) with a run's truth.csv columns (21, 193 bytes a row): 600,001 lines, 116 MB; an hour
 // at the course's 250 Hz loop is 900,001 lines, a BROAD trial 57,000 lines and 8 MB. The parsed rows are kept in memory
 // (a replay scores the whole log, a pose file is smoothed and splined whole), so the bound on lines bounds the memory

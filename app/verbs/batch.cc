@@ -56,20 +56,13 @@ EstimatorMetrics sketchMetrics(const Scenario& s, const SimStats& st) {
 namespace {
 
 double metricValue(const EstimatorMetrics& m, const std::string& key) {
-  if (key == "tilt_rms_deg") return m.tilt_rms_deg;
-  if (key == "tilt_max_deg") return m.tilt_max_deg;
-  if (key == "heading_rms_deg") return m.heading_rms_deg;
-  if (key == "total_rms_deg") return m.total_rms_deg;
-  if (key == "final_tilt_deg") return m.final_tilt_deg;
-  if (key == "roll_rms_deg") return m.roll_rms_deg;
-  if (key == "pitch_rms_deg") return m.pitch_rms_deg;
-  if (key == "yaw_rms_deg") return m.yaw_rms_deg;
+  if (isMetricName(key)) return metricByName(m, key);
   throw ScenarioError(
       "--metric " + key +
       msgText(": expected tilt_rms_deg, tilt_max_deg, heading_rms_deg, total_rms_deg, "
               "final_tilt_deg, or roll_rms_deg, pitch_rms_deg, yaw_rms_deg (a sketch's printed angles)",
               ": métrique inconnue (au choix : tilt_rms_deg, tilt_max_deg, heading_rms_deg, total_rms_deg, "
-              "final_tilt_deg, ou roll_rms_deg, pitch_rms_deg, yaw_rms_deg pour les angles imprimés par un sketch)"));
+              "final_tilt_deg, ou roll_rms_deg, pitch_rms_deg, yaw_rms_deg pour les angles qu'affiche un programme)"));
 }
 
 }  // namespace
@@ -135,25 +128,32 @@ SweepGrid parseSweepGrid(const SweepOptions& o) {
 
 // The mean, min and max of value i's runs over the seeds.
 struct SeedStats {
-  double mean, min, max;
+  double mean, min, max, p50, p95, p99;  // a value with an unscored run (NaN) has NaN figures: it is never best
 };
 
 SeedStats seedStats(const std::vector<double>& result, long long i, int seeds) {
   double sum = 0, mn = INFINITY, mx = -INFINITY;
+  std::vector<double> sorted;
   for (int s = 0; s < seeds; ++s) {
     const double r = result[i * seeds + s];
     sum += r;
     mn = std::min(mn, r);
     mx = std::max(mx, r);
+    sorted.push_back(r);
   }
-  return {sum / seeds, mn, mx};
+  std::sort(sorted.begin(), sorted.end());
+  const bool scored = std::isfinite(sum);
+  return {sum / seeds, mn, mx, scored ? quantileSorted(sorted, 0.50) : NAN, scored ? quantileSorted(sorted, 0.95) : NAN,
+          scored ? quantileSorted(sorted, 0.99) : NAN};
 }
 
 // sweep.csv (every run) and sweep_stats.csv (per value); returns the best value (lowest finite mean) and its mean.
 std::pair<double, double> writeSweepCsvs(RunDir& dir, const SweepGrid& g, const SweepOptions& o,
                                          const std::vector<double>& result) {
   CsvWriter csv(dir.file("sweep.csv"), {g.key, "seed", g.estimator + "_" + o.metric});
-  CsvWriter stats(dir.file("sweep_stats.csv"), {g.key, "mean_" + o.metric, "min_" + o.metric, "max_" + o.metric});
+  // The percentiles over the seeds as a campaign's (type 7); min and max stay where sweep.png reads them.
+  CsvWriter stats(dir.file("sweep_stats.csv"), {g.key, "mean_" + o.metric, "min_" + o.metric, "max_" + o.metric,
+                                                "p50_" + o.metric, "p95_" + o.metric, "p99_" + o.metric});
   double best = 0, best_mean = INFINITY;
   for (long long i = 0; i < g.n; ++i) {
     for (int s = 0; s < o.seeds; ++s) {
@@ -167,6 +167,9 @@ std::pair<double, double> writeSweepCsvs(RunDir& dir, const SweepGrid& g, const 
     stats.field(st.mean, 6);
     stats.field(st.min, 6);
     stats.field(st.max, 6);
+    stats.field(st.p50, 6);
+    stats.field(st.p95, 6);
+    stats.field(st.p99, 6);
     stats.endRow();
     if (std::isfinite(st.mean) && st.mean < best_mean) {  // a value with a run of no estimate (NaN) is never best
       best_mean = st.mean;

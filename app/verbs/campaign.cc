@@ -38,14 +38,6 @@ long long CampaignSpec::gridSize() const {
   return n;
 }
 
-double quantileSorted(const std::vector<double>& x, double p) {
-  if (x.empty()) return NAN;
-  const double h = (static_cast<double>(x.size()) - 1) * p;
-  const size_t lo = static_cast<size_t>(std::floor(h));
-  if (lo + 1 >= x.size()) return x.back();
-  return x[lo] + (h - static_cast<double>(lo)) * (x[lo + 1] - x[lo]);
-}
-
 namespace {
 
 constexpr long long kMaxRuns = 10000000;  // 10^7 runs: jobs.txt stays under a gigabyte

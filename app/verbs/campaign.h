@@ -44,10 +44,6 @@ struct CampaignSpec {
 // column and key.
 CampaignSpec loadCampaignSpec(const std::string& path, bool check_scenarios = true);
 
-// The p-quantile (0 <= p <= 1) of sorted values, by linear interpolation between closest ranks (Hyndman & Fan type 7,
-// the default of R and NumPy): h = (n - 1) p, x[floor h] + (h - floor h) (x[floor h + 1] - x[floor h]). NaN when empty.
-double quantileSorted(const std::vector<double>& sorted, double p);
-
 struct CampaignOptions {
   std::string spec;
   int jobs = 0;          // local runs in parallel (0: all cores); in --plan, Slurm's array throttle (%M, 0: 64)

@@ -110,7 +110,7 @@ struct RunSinks {
   VideoRecorder video;
 };
 
-// PIL: serial.txt (every byte), serial.csv (the values of every printed line, README "Your own sketch") and lcd.csv
+// PIL: serial.txt (every byte), serial.csv (the values of every printed line, docs/your-sketch.en.md) and lcd.csv
 // (the Grove LCD at each change).
 void writeSerialFiles(const RunDir& dir, const SimStats& st) {
   writeFile(dir.file("serial.txt"), st.serial);

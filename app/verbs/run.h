@@ -1,4 +1,4 @@
-// One run of a scenario into the run directory of the output contract (README "Output of imubench run"): simulate()'s
+// One run of a scenario into the run directory of the output contract (docs/outputs.md): simulate()'s
 // samples written by the output sinks (CSV files, metrics, plots, report, video).
 #pragma once
 
@@ -34,7 +34,7 @@ struct RunResult {
   std::vector<CourseTableData> tables;  // the course's tables of the run (tables.xlsx, report.md)
 };
 
-// Runs the scenario and writes every output of the contract (README "Output of imubench run") into a run directory
+// Runs the scenario and writes every output of the contract (docs/outputs.md) into a run directory
 // that appears only when complete.
 RunResult runScenario(const Scenario& s, const RunOptions& o);
 
