@@ -35,6 +35,10 @@ add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_
 add_test(NAME cli_french COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_french_test.sh $<TARGET_FILE:imubench>)
 # imubench campaign: percentiles against a Rayleigh distribution, here = GNU parallel + --collect byte for byte, retry.txt.
 add_test(NAME campaign COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/campaign_test.sh $<TARGET_FILE:imubench> ${PROJECT_SOURCE_DIR})
+# ... and on a real Slurm: a single-node cluster the test starts as root (munged, slurmctld, slurmd), the plan's job array
+# submitted with sbatch --wait, --collect equal to the local run (about 12 s; skipped, exit 77, without root or slurm-wlm).
+add_test(NAME campaign_slurm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/campaign_slurm_test.sh $<TARGET_FILE:imubench> ${PROJECT_SOURCE_DIR})
+set_tests_properties(campaign_slurm PROPERTIES SKIP_RETURN_CODE 77 LABELS slurm TIMEOUT 400)
 add_subdirectory(firmware)
 
 # The bad-input catalogue (each case: exit 2, one message naming file/line/key, no directory left).
