@@ -9,6 +9,7 @@
 #include <cmark-gfm.h>
 
 #include <cctype>
+#include <cstdio>
 #include <cstdlib>
 #include <mutex>
 #include <vector>
@@ -28,6 +29,20 @@ std::string htmlEscape(const std::string& s) {
       o += "&quot;";
     else
       o += c;
+  }
+  return o;
+}
+
+std::string urlSegment(const std::string& s) {
+  std::string o;
+  for (unsigned char c : s) {
+    if (std::isalnum(c) || c == '-' || c == '.' || c == '_' || c == '~') {
+      o += static_cast<char>(c);
+    } else {
+      char b[4];
+      std::snprintf(b, sizeof(b), "%%%02X", c);
+      o += b;
+    }
   }
   return o;
 }

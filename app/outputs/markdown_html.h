@@ -7,6 +7,9 @@ namespace imubench {
 
 // Text as HTML: & < > " escaped.
 std::string htmlEscape(const std::string& s);
+// A path segment as a URL (a student's folder in a page's link): every byte outside RFC 3986's unreserved set
+// percent-encoded.
+std::string urlSegment(const std::string& s);
 
 // Markdown as report.md writes it (headings, paragraphs, lists, tables, code blocks, `code`, **bold**, links; images are
 // left out: the page draws its own plots) as HTML. Any Markdown table a section adds to report.md (the course's

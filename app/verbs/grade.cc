@@ -14,7 +14,7 @@
 #include <stdexcept>
 
 #include "app/config/scenario.h"
-#include "app/outputs/markdown_html.h"  // htmlEscape
+#include "app/outputs/markdown_html.h"  // htmlEscape, urlSegment
 #include "app/outputs/report_page.h"    // the pages' style sheet
 #include "app/outputs/xlsx.h"
 #include "app/verbs/run.h"
@@ -347,21 +347,6 @@ void writeGradeXlsx(const std::string& path, const std::vector<Column>& cols, co
   worksheet_set_column(ws, 1, static_cast<lxw_col_t>(cols.size() - 1), 14, nullptr);
   const lxw_error e = workbook_close(wb);
   if (e != LXW_NO_ERROR) throw std::runtime_error(path + ": write error (" + lxw_strerror(e) + ")");
-}
-
-// A path segment as a URL: every byte outside the unreserved set percent-encoded.
-std::string urlSegment(const std::string& s) {
-  std::string o;
-  for (unsigned char c : s) {
-    if (std::isalnum(c) || c == '-' || c == '.' || c == '_' || c == '~') {
-      o += static_cast<char>(c);
-    } else {
-      char b[4];
-      std::snprintf(b, sizeof(b), "%%%02X", c);
-      o += b;
-    }
-  }
-  return o;
 }
 
 std::string gradeIndexHtml(const Scenario& s, const GradeOptions& o, const std::vector<Column>& cols,

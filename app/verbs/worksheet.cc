@@ -15,7 +15,7 @@
 #include <sstream>
 
 #include "app/config/scenario.h"
-#include "app/outputs/markdown_html.h"  // htmlEscape
+#include "app/outputs/markdown_html.h"  // htmlEscape, urlSegment
 #include "app/outputs/report_page.h"    // the pages' style sheet and CSP
 #include "app/util/parallel.h"
 #include "app/util/progress.h"
@@ -406,21 +406,6 @@ std::vector<HandedCell> readWorksheetCsv(const std::string& path, const std::vec
 }
 
 namespace {
-
-// A path segment as a URL: every byte outside the unreserved set percent-encoded.
-std::string urlSegment(const std::string& s) {
-  std::string o;
-  for (unsigned char c : s) {
-    if (std::isalnum(c) || c == '-' || c == '.' || c == '_' || c == '~') {
-      o += static_cast<char>(c);
-    } else {
-      char b[4];
-      std::snprintf(b, sizeof(b), "%%%02X", c);
-      o += b;
-    }
-  }
-  return o;
-}
 
 // OUT/index.html, the teacher's page: every student's device, worksheet and key, and how to grade.
 std::string teacherIndex(const Scenario& base, const WorksheetOptions& o, const std::vector<std::string>& names,
