@@ -422,6 +422,7 @@ void writeMeasurements(const std::string& path, const std::string& imu_csv) {
 bool drawMeasurements(const std::string& dir, Lang l, std::string& error) {
   std::ostringstream g;
   g << "set terminal pngcairo size 1400,900 font 'DejaVu Sans,11'\nset output 'measurements.png'\n"
+    << (l == Lang::fr ? "set decimalsign ','\n" : "")  // the tick labels only: the CSV keeps its points
     << "set datafile separator ','\nset key outside right\nset grid\nset multiplot layout 2,1 title "
     << gnuplotQuoted(tr(l, "measurements.csv: the chip's samples as the driver converted them",
                         "measurements.csv : les échantillons de la puce convertis par le pilote"))
