@@ -15,11 +15,11 @@ english='the|of|and|is|are|with|without|from|for|every|each|this|that|its|an|by|
 prose() {
   sed -E 's/`[^`]*`//g; s/--?[A-Za-z][-A-Za-z]*//g; s/<[^>]*>//g; s/\{[^}]*\}//g' |
     tr ' \t()[];' '\n' | sed -E 's/[,:]+$//' | grep -vE '[_./*=@,]' |
-    grep -vxE 'run|replay|score|simreal|bench|sweep|report-all|grade|resolve|schema|list|scenario|dir|en|fr|build|imubench|VERBE|OPTIONS' || true
+    grep -vxE 'run|replay|score|simreal|bench|sweep|report-all|grade|worksheet|campaign|resolve|schema|list|scenario|spec|dir|en|fr|build|imubench|VERBE|OPTIONS|TP' || true
 }
 english_in() { prose | grep -iwE "^($english)$" | sort -u | tr '\n' ' '; }
 
-for verb in run score simreal bench sweep report-all resolve schema; do
+for verb in run replay score simreal bench sweep report-all grade worksheet campaign resolve schema list; do
   fr="$("$bin" "$verb" --help --lang fr 2>&1)"
   words="$(printf '%s\n' "$fr" | english_in)"
   check "$verb --help --lang fr has no English word (found: $words)" test -z "$words"

@@ -74,8 +74,8 @@ fi
   --out "$tmp/sat" >"$tmp/sat.out" 2>"$tmp/sat.err"
 check "run (shake at ±2 g) exits 0" test $? -eq 0
 check "run: the saturation is said, in French" grep -q "accéléromètre saturé" "$tmp/sat.err"
-check "run: its warnings say « attention »" grep -q '^imubench : attention : ' "$tmp/sat.err"
-sed 's/^imubench : attention : //' "$tmp/sat.err" >"$tmp/sat.warnings"
+check "run: its warnings say « avertissement »" grep -q '^imubench : avertissement : ' "$tmp/sat.err"
+sed 's/^imubench : avertissement : //' "$tmp/sat.err" >"$tmp/sat.warnings"
 check "run: its warnings are French" no_english txt "$tmp/sat.warnings"
 check "run: its report is French" no_english md "$tmp/sat/report.md"
 "$bin" run "$src/scenarios/spin_36dps.yaml" --lang fr --no-video --duration 3 --set firmware.registers.CTRL3_C=0x02 \

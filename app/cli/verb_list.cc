@@ -50,9 +50,12 @@ int cmdList(const std::string& dir, const std::string& lang_arg) {
 Verb addListVerb(CLI::App& app) {
   auto dir = std::make_shared<std::string>(imubenchHome() + "/scenarios");
   auto lang = std::make_shared<std::string>();
-  CLI::App* list = app.add_subcommand("list", "List the scenarios with their descriptions");
-  list->add_option("--dir", *dir, "Scenario folder");
-  list->add_option("--lang", *lang, "en or fr: the descriptions and numbers (default LC_ALL/LC_MESSAGES/LANG)")
+  CLI::App* list = app.add_subcommand("list", msgText("List the scenarios with their descriptions",
+              "Lister les scénarios avec leur description"));
+  list->add_option("--dir", *dir, msgText("Scenario folder",
+              "Dossier des scénarios"));
+  list->add_option("--lang", *lang, msgText("en or fr: the descriptions and numbers (default LC_ALL/LC_MESSAGES/LANG)",
+              "en ou fr : les descriptions et les nombres (par défaut LC_ALL/LC_MESSAGES/LANG)"))
       ->check(CLI::IsMember({"en", "fr"}));
   return {list, [dir, lang] { return cmdList(*dir, *lang); }};
 }

@@ -80,18 +80,28 @@ int cmdReplay(const std::string& input, double rate, const std::string& estimato
 
 Verb addReplayVerb(CLI::App& app) {
   auto a = std::make_shared<ReplayArgs>();
-  CLI::App* replay = app.add_subcommand("replay", "Run logged samples (CSV) through the firmware estimators");
-  replay->add_option("--input", a->in, "CSV with t_s, gyro_x_dps, gyro_y_dps, gyro_z_dps, acc_x_g, acc_y_g, acc_z_g")
+  CLI::App* replay = app.add_subcommand("replay", msgText("Run logged samples (CSV) through the firmware estimators",
+              "Rejouer des échantillons enregistrés (CSV) dans les estimateurs du firmware"));
+  replay->add_option("--input", a->in, msgText("CSV with t_s, gyro_x_dps, gyro_y_dps, gyro_z_dps, acc_x_g, acc_y_g, acc_z_g",
+              "CSV avec t_s, gyro_x_dps, gyro_y_dps, gyro_z_dps, acc_x_g, acc_y_g, acc_z_g"))
       ->required();
-  replay->add_option("--rate", a->rate, "Sample rate of the log [Hz] (dt = 1 / rate)")->required()->check(CLI::Range(0.1, 100000.0));
-  replay->add_option("--estimators", a->estimators, "Comma-separated estimators (default: all)")
+  replay->add_option("--rate", a->rate, msgText("Sample rate of the log [Hz] (dt = 1 / rate)",
+              "Fréquence d'échantillonnage de l'enregistrement [Hz] (dt = 1 / fréquence)"))->required()->check(CLI::Range(0.1, 100000.0));
+  replay->add_option("--estimators", a->estimators, msgText("Comma-separated estimators (default: all)",
+              "Estimateurs séparés par des virgules (par défaut : tous)"))
       ->check(estimatorList());
-  replay->add_option("--set", a->sets, "An estimator parameter: estimators.NAME.KEY=value");
-  replay->add_option("--out", a->out, "Output directory")->required();
-  replay->add_flag("--force", a->force, "Replace an existing non-empty output directory");
-  replay->add_option("--mask", a->opt.mask, "Truth rows scored where this 0/1 column is 1 (default: movement if present; none)");
-  replay->add_option("--heading-align", a->align, "Score heading/total too, after aligning it: none (default), first, mean");
-  replay->add_option("--lang", a->lang, "en or fr: what it prints (default LC_ALL/LC_MESSAGES/LANG)")
+  replay->add_option("--set", a->sets, msgText("An estimator parameter: estimators.NAME.KEY=value",
+              "Un paramètre d'estimateur : estimators.NOM.CLÉ=valeur"));
+  replay->add_option("--out", a->out, msgText("Output directory",
+              "Dossier de sortie"))->required();
+  replay->add_flag("--force", a->force, msgText("Replace an existing non-empty output directory",
+              "Remplace un dossier de sortie existant et non vide"));
+  replay->add_option("--mask", a->opt.mask, msgText("Truth rows scored where this 0/1 column is 1 (default: movement if present; none)",
+              "Lignes de vérité notées là où cette colonne 0/1 vaut 1 (par défaut : movement s'il existe ; none : toutes)"));
+  replay->add_option("--heading-align", a->align, msgText("Score heading/total too, after aligning it: none (default), first, mean",
+              "Note aussi le cap et l'erreur totale, après alignement du cap : none (par défaut), first, mean"));
+  replay->add_option("--lang", a->lang, msgText("en or fr: what it prints (default LC_ALL/LC_MESSAGES/LANG)",
+              "en ou fr : ce qu'il affiche (par défaut LC_ALL/LC_MESSAGES/LANG)"))
       ->check(CLI::IsMember({"en", "fr"}));
   replay->get_option("--rate")->check(finiteNumber());
   return {replay, [a] {

@@ -74,7 +74,7 @@ int cmdRun(const std::string& file, const std::string& out, bool force, bool no_
   // The summary in the run's language (outputs.lang, --lang); numbers with the decimal comma under fr.
   const Lang L = s.lang;
   auto num = [L](double v, int d) { return number(L, v, d); };
-  for (const auto& w : r.stats.warnings) std::fprintf(stderr, tr(L, "imubench: warning: %s\n", "imubench : attention : %s\n"), w.c_str());
+  for (const auto& w : r.stats.warnings) std::fprintf(stderr, tr(L, "imubench: warning: %s\n", "imubench : avertissement : %s\n"), w.c_str());
   std::printf(tr(L, "%s: %s s simulated, %lld physics steps in %s s wall (%s steps/s)\n",
                  "%s : %s s simulées, %lld pas de physique en %s s de temps réel (%s pas/s)\n"),
               s.name.c_str(), num(s.duration_s, 3).c_str(), r.stats.steps, num(r.stats.wall_s, 2).c_str(),

@@ -329,7 +329,7 @@ void writeResults(RunDir& dir, const CampaignSpec& s, const std::string& rows, L
       links.push_back({"ecdf_" + name + ".png", "ecdf_" + name + ".png"});
     else
       std::fprintf(stderr, "%s%s\n", msgText("imubench: warning: an ECDF plot was not drawn: ",
-                                             "imubench : attention : une courbe de répartition n'a pas été tracée : "),
+                                             "imubench : avertissement : une courbe de répartition n'a pas été tracée : "),
                    error.c_str());
   }
   writeFile(dir.file("index.html"),

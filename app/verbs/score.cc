@@ -142,30 +142,36 @@ int runScore(const ScoreOptions& o) {
     if (!rows.empty() && n > 0 && !std::isfinite(r.scores[0].tilt_rms_deg))
       std::fprintf(stderr,
                    msgText("imubench: warning: %s: nothing scored (no row with a truth%s): left out of the means\n",
-                           "imubench: avertissement : %s: rien n'est noté (aucune ligne avec une vérité%s) : fichier "
+                           "imubench : avertissement : %s: rien n'est noté (aucune ligne avec une vérité%s) : fichier "
                            "exclu des moyennes\n"),
                    r.file.c_str(), o.mask == "none" ? "" : msgText(" inside the mask", " dans le masque"));
   // Markdown (also printed).
   std::ostringstream md;
-  md << "Inclination RMS [deg] per file (rows with a finite truth" << (rows.empty() || o.mask == "none" ? "" : " and the mask")
-     << "), replay at " << fmt(o.rate_hz, 3) << " Hz\n\n| file | scored rows |";
+  // In the messages' language (score has no run of its own): under French the words and the decimal comma.
+  const Lang L = messageLang();
+  auto num = [L](double v, int d) { return L == Lang::fr ? number(L, v, d) : fmt(v, d); };
+  md << tr(L, "Inclination RMS [deg] per file (rows with a finite truth", "Inclinaison RMS [°] par fichier (lignes avec une vérité finie")
+     << (rows.empty() || o.mask == "none" ? "" : tr(L, " and the mask", " et le masque"))
+     << tr(L, "), replay at ", "), rejouées à ") << num(o.rate_hz, 3) << " Hz\n\n| " << tr(L, "file", "fichier") << " | "
+     << tr(L, "scored rows", "lignes notées") << " |";
   for (const auto& s : specs) md << " " << s.name << " |";
   md << "\n|---|---|";
   for (size_t k = 0; k < n; ++k) md << "---|";
   md << "\n";
   for (const auto& r : rows) {
     md << "| " << markdownCell(r.file) << " | " << r.scored_rows << " |";
-    for (size_t k = 0; k < n; ++k) md << " " << fmt(r.scores[k].tilt_rms_deg, 2) << " |";
+    for (size_t k = 0; k < n; ++k) md << " " << num(r.scores[k].tilt_rms_deg, 2) << " |";
     md << "\n";
   }
-  md << "| **mean** | |";
-  for (size_t k = 0; k < n; ++k) md << " **" << fmt(mean[k], 2) << "** |";
-  md << "\n| worst | |";
-  for (size_t k = 0; k < n; ++k) md << " " << fmt(worst[k], 2) << " |";
+  md << "| **" << tr(L, "mean", "moyenne") << "** | |";
+  for (size_t k = 0; k < n; ++k) md << " **" << num(mean[k], 2) << "** |";
+  md << "\n| " << tr(L, "worst", "pire") << " | |";
+  for (size_t k = 0; k < n; ++k) md << " " << num(worst[k], 2) << " |";
   md << "\n";
   if (heading) {
-    md << "| heading RMS, mean (" << o.heading_align << " alignment) | |";
-    for (size_t k = 0; k < n; ++k) md << " " << fmt(hmean[k], 2) << " |";
+    md << "| " << tr(L, "heading RMS, mean (", "cap RMS, moyenne (alignement ") << o.heading_align
+       << tr(L, " alignment) | |", ") | |");
+    for (size_t k = 0; k < n; ++k) md << " " << num(hmean[k], 2) << " |";
     md << "\n";
   }
   std::fputs(md.str().c_str(), stdout);
@@ -200,7 +206,8 @@ int runScore(const ScoreOptions& o) {
     writeFile(dir.file("score.yaml"), y.str());
   }
   dir.commit();
-  std::printf("written: %s/score.csv, score.md, score.yaml\n", dir.finalPath().c_str());
+  std::printf(msgText("written: %s/score.csv, score.md, score.yaml\n", "écrits : %s/score.csv, score.md, score.yaml\n"),
+              dir.finalPath().c_str());
   return 0;
 }
 

@@ -1,6 +1,7 @@
 #include "app/verbs/simreal.h"
 
 #include "app/outputs/markdown_html.h"
+#include "app/util/lang.h"
 #include "app/pipeline/serial_table.h"  // csvTextField
 #include "app/verbs/simreal_scoring.h"
 
@@ -82,18 +83,25 @@ bool isFused(const std::string& name) {  // a ranked filter (the registry's rank
   return e && e->ranked_filter;
 }
 
+// The tables in the messages' language (simreal has no run of its own): under French the words and the decimal comma;
+// English exactly as before.
+std::string num(double v, int d) { return messageLang() == Lang::fr ? number(Lang::fr, v, d) : fmt(v, d); }
+
 // One row per recording: real / sim inclination RMS of every estimator.
 void perFileTable(std::ostream& md, const std::vector<FileResult>& rows, const std::vector<EstimatorSpec>& specs) {
   const size_t n = specs.size();
-  md << "Sim vs real: inclination RMS [deg] over the movement rows, real recording / its trajectory through the virtual "
-        "LSM6DS3 (gyro offsets from the leading rest in both)\n\n| file | kind |";
-  for (const auto& s : specs) md << " " << s.name << " real / sim |";
+  md << msgText("Sim vs real: inclination RMS [deg] over the movement rows, real recording / its trajectory through the "
+                "virtual LSM6DS3 (gyro offsets from the leading rest in both)\n\n| file | kind |",
+                "Simulation et réalité : inclinaison RMS [°] sur les lignes en mouvement, enregistrement réel / sa "
+                "trajectoire à travers le LSM6DS3 virtuel (offsets du gyromètre pris sur le repos initial des deux)\n\n"
+                "| fichier | type |");
+  for (const auto& s : specs) md << " " << s.name << msgText(" real / sim |", " réel / simulé |");
   md << "\n|---|---|";
   for (size_t k = 0; k < n; ++k) md << "---|";
   md << "\n";
   for (const auto& r : rows) {
     md << "| " << markdownCell(r.file) << " | " << markdownCell(r.kind) << " |";
-    for (size_t k = 0; k < n; ++k) md << " " << fmt(r.real[k].tilt_rms_deg, 2) << " / " << fmt(r.sim[k].tilt_rms_deg, 2) << " |";
+    for (size_t k = 0; k < n; ++k) md << " " << num(r.real[k].tilt_rms_deg, 2) << " / " << num(r.sim[k].tilt_rms_deg, 2) << " |";
     md << "\n";
   }
 }
@@ -107,8 +115,11 @@ double perKindTable(std::ostream& md, const std::vector<FileResult>& rows, const
   groups.push_back("all");
   std::string ranked;
   for (const auto& n : rankedFilters()) ranked += (ranked.empty() ? "" : ", ") + n;
-  md << "\nMeans per motion kind (real / sim, ratio sim/real) and Spearman's rho of the fused estimators (" << ranked
-     << ") between sim and real\n\n| kind | files | rho |";
+  md << msgText("\nMeans per motion kind (real / sim, ratio sim/real) and Spearman's rho of the fused estimators (",
+                "\nMoyennes par type de mouvement (réel / simulé, rapport simulé/réel) et rho de Spearman des filtres de "
+                "fusion (")
+     << ranked << msgText(") between sim and real\n\n| kind | files | rho |",
+                          ") entre simulation et réalité\n\n| type | fichiers | rho |");
   for (const auto& s : specs) md << " " << s.name << " |";
   md << "\n|---|---|---|";
   for (size_t k = 0; k < n; ++k) md << "---|";
@@ -134,9 +145,10 @@ double perKindTable(std::ostream& md, const std::vector<FileResult>& rows, const
     }
     const double rho = spearman(fs_, fr);
     if (g == "all") rho_all = rho;
-    md << "| " << markdownCell(g) << " | " << count << " | " << fmt(rho, 2) << " |";
+    md << "| " << (g == "all" ? std::string(msgText("all", "tous")) : markdownCell(g)) << " | " << count << " | " << num(rho, 2)
+       << " |";
     for (size_t k = 0; k < n; ++k)
-      md << " " << fmt(real[k], 2) << " / " << fmt(sim[k], 2) << " (" << fmt(sim[k] / real[k], 2) << ") |";
+      md << " " << num(real[k], 2) << " / " << num(sim[k], 2) << " (" << num(sim[k] / real[k], 2) << ") |";
     md << "\n";
   }
   return rho_all;
@@ -144,12 +156,16 @@ double perKindTable(std::ostream& md, const std::vector<FileResult>& rows, const
 
 // The signals on the same trajectory: RMS of real - sim per axis.
 void signalTable(std::ostream& md, const std::vector<FileResult>& rows) {
-  md << "\nSignals on the same trajectory: RMS of real - sim per axis after removing each sensor's constant offset "
-        "(and the real signal's RMS), movement rows\n\n| file | gyro x, y, z [dps] | accel x, y, z [g] |\n|---|---|---|\n";
+  md << msgText("\nSignals on the same trajectory: RMS of real - sim per axis after removing each sensor's constant offset "
+                "(and the real signal's RMS), movement rows\n\n| file | gyro x, y, z [dps] | accel x, y, z [g] |\n|---|---|---|\n",
+                "\nSignaux sur la même trajectoire : RMS de réel - simulé par axe, une fois retiré le décalage constant de "
+                "chaque capteur (et RMS du signal réel), lignes en mouvement\n\n| fichier | gyromètre x ; y ; z [°/s] | "
+                "accéléromètre x ; y ; z [g] |\n|---|---|---|\n");
   for (const auto& r : rows) {
     md << "| " << markdownCell(r.file) << " |";
     for (int a = 0; a < 6; ++a) {
-      md << (a % 3 ? ", " : " ") << fmt(r.signal_rms[a], a < 3 ? 1 : 3) << " (" << fmt(r.signal_real_rms[a], a < 3 ? 1 : 3) << ")";
+      md << (a % 3 ? msgText(", ", " ; ") : " ") << num(r.signal_rms[a], a < 3 ? 1 : 3) << " ("
+         << num(r.signal_real_rms[a], a < 3 ? 1 : 3) << ")";
       if (a % 3 == 2) md << " |";
     }
     md << "\n";
@@ -162,19 +178,22 @@ void syntheticTable(std::ostream& md, const std::vector<FileResult>& rows, const
   std::vector<std::string> hand_names;
   const std::vector<double> syn = syntheticMeans(specs, p.est_sets, p.scenario_sets, jobs, &hand_names);
   std::vector<double> fr, fs_;
-  md << "\nWithout a recording: the synthetic scenarios (";
+  md << msgText("\nWithout a recording: the synthetic scenarios (", "\nSans enregistrement : les scénarios synthétiques (");
   for (size_t i = 0; i < hand_names.size(); ++i) md << (i ? ", " : "") << hand_names[i];
-  md << "), mean tilt RMS after calibration, against the real mean over the recordings\n\n| estimator | real | synthetic |\n|---|---|---|\n";
+  md << msgText("), mean tilt RMS after calibration, against the real mean over the recordings\n\n| estimator | real | synthetic |\n|---|---|---|\n",
+                "), inclinaison RMS moyenne après étalonnage, face à la moyenne réelle sur les enregistrements\n\n"
+                "| estimateur | réel | synthétique |\n|---|---|---|\n");
   for (size_t k = 0; k < specs.size(); ++k) {
     double real = 0, scored = 0;
     for (const auto& r : rows)
       if (std::isfinite(r.real[k].tilt_rms_deg)) real += r.real[k].tilt_rms_deg, ++scored;
     real = scored > 0 ? real / scored : NAN;
-    md << "| " << specs[k].name << " | " << fmt(real, 2) << " | " << fmt(syn[k], 2) << " |\n";
+    md << "| " << specs[k].name << " | " << num(real, 2) << " | " << num(syn[k], 2) << " |\n";
     if (isFused(specs[k].name)) fr.push_back(real), fs_.push_back(syn[k]);
   }
-  md << "\nRank correlation of the fused estimators, synthetic hand scenarios vs real: rho = " << fmt(spearman(fs_, fr), 3)
-     << "\n";
+  md << msgText("\nRank correlation of the fused estimators, synthetic hand scenarios vs real: rho = ",
+                "\nCorrélation des rangs des filtres de fusion, scénarios synthétiques de la main face au réel : rho = ")
+     << num(spearman(fs_, fr), 3) << "\n";
 }
 
 void writeSimRealFiles(RunDir& dir, const std::vector<FileResult>& rows, const std::vector<EstimatorSpec>& specs,
@@ -201,13 +220,16 @@ int runSimReal(const SimRealOptions& o) {
   perFileTable(md, rows, p.specs);
   const double rho_all = perKindTable(md, rows, p.specs);
   signalTable(md, rows);
-  md << "\nOverall rank correlation of the fused estimators, sim vs real: rho = " << fmt(rho_all, 3) << "\n";
+  md << msgText("\nOverall rank correlation of the fused estimators, sim vs real: rho = ",
+                "\nCorrélation des rangs des filtres de fusion sur l'ensemble, simulation et réalité : rho = ")
+     << num(rho_all, 3) << "\n";
   if (o.synthetic) syntheticTable(md, rows, p, o.jobs);
   std::fputs(md.str().c_str(), stdout);
   if (!dir) return 0;
   writeSimRealFiles(*dir, rows, p.specs, md.str());
   dir->commit();
-  std::printf("written: %s/simreal.csv, simreal.md\n", dir->finalPath().c_str());
+  std::printf(msgText("written: %s/simreal.csv, simreal.md\n", "écrits : %s/simreal.csv, simreal.md\n"),
+              dir->finalPath().c_str());
   return 0;
 }
 

@@ -164,7 +164,7 @@ std::map<std::string, std::string> readKinds(const std::string& path) {
             stderr,
             msgText("imubench: warning: %s:%llu: '%s' is given a kind again (first at line %llu, '%s'): '%s' is "
                     "used\n",
-                    "imubench: avertissement : %s:%llu: « %s » reçoit un type une seconde fois (d'abord ligne "
+                    "imubench : avertissement : %s:%llu: « %s » reçoit un type une seconde fois (d'abord ligne "
                     "%llu, « %s ») : « %s » est retenu\n"),
             path.c_str(), static_cast<unsigned long long>(n), file.c_str(),
             static_cast<unsigned long long>(it->second.second), it->second.first.c_str(), kind.c_str());
@@ -254,7 +254,7 @@ Prepared prepare(const SimRealOptions& o) {
     if (n_missing)
       std::fprintf(stderr,
                    msgText("imubench: warning: %s: no kind for %zu recording%s of %s (counted as 'unknown'): %s\n",
-                           "imubench: avertissement : %s: aucun type pour %zu enregistrement%s de %s (type "
+                           "imubench : avertissement : %s: aucun type pour %zu enregistrement%s de %s (type "
                            "« unknown » retenu) : %s\n"),
                    kinds_file.c_str(), n_missing, n_missing == 1 ? "" : "s", o.dir.c_str(), missing.c_str());
   }
