@@ -104,6 +104,19 @@ check "replay: what it prints is French" no_english txt "$tmp/rp.out" "$tmp/rp.e
 check "list --lang fr exits 0" test $? -eq 0
 check "list --lang fr: every description is French" no_english txt "$tmp/list.out"
 
+# 6. score and simreal on a recording made of a run's truth (its q_* renamed true_q_*: the truth to score against).
+"$bin" run "$src/scenarios/spin_36dps.yaml" --duration 6 --no-video --out "$tmp/recrun" >/dev/null 2>&1
+mkdir -p "$tmp/rec"
+sed '1s/,q_w,q_x,q_y,q_z,/,true_q_w,true_q_x,true_q_y,true_q_z,/' "$tmp/recrun/truth.csv" >"$tmp/rec/spin.csv"
+"$bin" score "$tmp/rec" --rate 1000 --estimators madgwick,vqf --lang fr --out "$tmp/sco" >"$tmp/sco.out" 2>"$tmp/sco.err"
+check "score exits 0" test $? -eq 0
+check "score: what it prints is French" no_english txt "$tmp/sco.out" "$tmp/sco.err"
+check "score: score.md is French" no_english md "$tmp/sco/score.md"
+"$bin" simreal "$tmp/rec" --no-synthetic --estimators madgwick,vqf --jobs 1 --lang fr --out "$tmp/sr" >"$tmp/sr.out" 2>"$tmp/sr.err"
+check "simreal exits 0" test $? -eq 0
+check "simreal: what it prints is French" no_english txt "$tmp/sr.out" "$tmp/sr.err"
+check "simreal: simreal.md is French" no_english md "$tmp/sr/simreal.md"
+
 # The check itself finds English: the same report in English is caught.
 "$bin" run "$src/scenarios/spin_36dps.yaml" --lang en --no-video --duration 3 --out "$tmp/en" >/dev/null 2>&1
 if no_english md "$tmp/en/report.md" >/dev/null; then
