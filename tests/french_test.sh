@@ -117,6 +117,15 @@ check "simreal exits 0" test $? -eq 0
 check "simreal: what it prints is French" no_english txt "$tmp/sr.out" "$tmp/sr.err"
 check "simreal: simreal.md is French" no_english md "$tmp/sr/simreal.md"
 
+# 7. campaign: its page and what it prints.
+printf 'scenarios: [%s]\nset: { duration_s: 3 }\nestimators: [madgwick]\ndevices: 2\npass: "tilt_rms_deg < 1"\n' \
+  "$src/scenarios/spin_36dps.yaml" >"$tmp/camp.yaml"
+"$bin" campaign "$tmp/camp.yaml" --lang fr --out "$tmp/camp" >"$tmp/camp.out" 2>"$tmp/camp.err"
+check "campaign exits 0" test $? -eq 0
+check "campaign: what it prints is French" no_english txt "$tmp/camp.out" "$tmp/camp.err"
+check "campaign: campaign.md is French" no_english md "$tmp/camp/campaign.md"
+check "campaign: index.html is French" no_english html "$tmp/camp/index.html"
+
 # The check itself finds English: the same report in English is caught.
 "$bin" run "$src/scenarios/spin_36dps.yaml" --lang en --no-video --duration 3 --out "$tmp/en" >/dev/null 2>&1
 if no_english md "$tmp/en/report.md" >/dev/null; then
