@@ -126,6 +126,20 @@ check "campaign: what it prints is French" no_english txt "$tmp/camp.out" "$tmp/
 check "campaign: campaign.md is French" no_english md "$tmp/camp/campaign.md"
 check "campaign: index.html is French" no_english html "$tmp/camp/index.html"
 
+# 8. report-all on a folder of one scenario, with its runs' index; worksheet for two students (their pages and the key).
+mkdir -p "$tmp/cat"
+sed 's/^duration_s: .*/duration_s: 4/' "$src/scenarios/spin_36dps.yaml" | sed 's/for_s: 5 }/for_s: 1 }/' >"$tmp/cat/spin.yaml"
+"$bin" report-all --dir "$tmp/cat" --runs "$tmp/catruns" --lang fr >"$tmp/cat.out" 2>"$tmp/cat.err"
+check "report-all exits 0" test $? -eq 0
+check "report-all: what it prints is French" no_english txt "$tmp/cat.out" "$tmp/cat.err"
+check "report-all: its index.html is French" no_english html "$tmp/catruns/index.html"
+"$bin" worksheet "$src/scenarios/tp/s6_4_calibration.yaml" --student Alice --student Bob --lang fr --no-video \
+  --out "$tmp/ws" >"$tmp/ws.out" 2>"$tmp/ws.err"
+check "worksheet exits 0" test $? -eq 0
+check "worksheet: what it prints is French" no_english txt "$tmp/ws.out" "$tmp/ws.err"
+check "worksheet: the teacher's page is French" no_english html "$tmp/ws/index.html"
+check "worksheet: the student's page is French" no_english html "$tmp/ws/students/Alice/worksheet.html"
+
 # The check itself finds English: the same report in English is caught.
 "$bin" run "$src/scenarios/spin_36dps.yaml" --lang en --no-video --duration 3 --out "$tmp/en" >/dev/null 2>&1
 if no_english md "$tmp/en/report.md" >/dev/null; then

@@ -452,7 +452,7 @@ int runCatalogue(const CatalogueOptions& o) {
                            "report.html de chaque exécution est lié ci-dessous."),
                         md.str(), links));
     runs->commit();
-    std::printf("runs: %s (index.html)\n", runs->finalPath().c_str());
+    std::printf(tr(lang, "runs: %s (index.html)\n", "simulations : %s (index.html)\n"), runs->finalPath().c_str());
   }
   if (!o.out.empty()) writeFile(o.out, md.str());
   return 0;

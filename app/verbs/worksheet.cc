@@ -415,7 +415,7 @@ std::string teacherIndex(const Scenario& base, const WorksheetOptions& o, const 
   const std::string title = std::string(tr(l, "imubench worksheet: ", "imubench worksheet : ")) + base.name;
   h << "<!DOCTYPE html>\n<html lang=\"" << langName(l) << "\">\n<head>\n<meta charset=\"utf-8\">\n"
     << report_page::kNoScriptCsp << "<title>" << htmlEscape(title) << "</title>\n<style>" << report_page::kStyle
-    << "</style>\n</head>\n<body>\n<h1>" << htmlEscape(title) << "</h1>\n<p>" << htmlEscape(base.description)
+    << "</style>\n</head>\n<body>\n<h1>" << htmlEscape(title) << "</h1>\n<p>" << htmlEscape(scenarioDescription(base, l))
     << "</p>\n<p>"
     << tr(l, "Hand out each student's folder students/NAME/ only: key/ holds the answers. Grading, once the worksheet.csv "
              "files are collected one folder per student in HANDIN:",

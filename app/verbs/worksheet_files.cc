@@ -262,7 +262,7 @@ void writeWorksheetXlsx(const std::string& path, const StudentSheet& sh) {
   format_set_border(input, LXW_BORDER_THIN);
   lxw_worksheet* intro = addSheet(wb, tr(l, "instructions", "consignes"), path);
   worksheet_write_string(intro, 0, 0, (sh.s.name + " — " + sh.name).c_str(), bold);
-  worksheet_write_string(intro, 1, 0, plain(sh.s.description).c_str(), nullptr);
+  worksheet_write_string(intro, 1, 0, plain(scenarioDescription(sh.s, l)).c_str(), nullptr);
   worksheet_write_string(intro, 2, 0, seedText(sh).c_str(), nullptr);
   worksheet_write_string(intro, 3, 0,
                          tr(l, "Your data: measurements.csv (the chip's samples as the driver converted them), "
@@ -337,7 +337,7 @@ std::string worksheetHtml(const StudentSheet& sh, bool has_plot, bool has_video)
   const Lang l = sh.s.lang;
   std::ostringstream body;
   const std::string title = std::string(tr(l, "Worksheet: ", "Fiche de TP : ")) + sh.s.name + " — " + sh.name;
-  body << "<h1>" << htmlEscape(title) << "</h1>\n<p>" << htmlEscape(plain(sh.s.description)) << "</p>\n<p><b>"
+  body << "<h1>" << htmlEscape(title) << "</h1>\n<p>" << htmlEscape(plain(scenarioDescription(sh.s, l))) << "</p>\n<p><b>"
        << htmlEscape(seedText(sh)) << "</b></p>\n<p>" << htmlEscape(handInText(l)) << "</p>\n<p>"
        << tr(l, "Your data: ", "Vos données : ") << "<a href=\"measurements.csv\">measurements.csv</a> "
        << tr(l, "(the chip's samples as the driver converted them)", "(les échantillons de la puce convertis par le pilote)")
