@@ -102,6 +102,13 @@ bash "$tmp/part/retry.txt"
 check "after retry.txt, --collect is complete" test $? -eq 0
 check "... and byte-identical to the local run" cmp -s "$tmp/local/campaign_stats.csv" "$tmp/coll2/campaign_stats.csv"
 
+# Runs with no estimate (shorter than the calibration) are said, left out of the statistics, and fail the yield.
+printf 'scenarios: [%s]\nset: { duration_s: 1.5 }\ndevices: 2\npass: "tilt_rms_deg < 1"\n' "$tmp/flat.yaml" >"$tmp/short.yaml"
+"$bin" campaign "$tmp/short.yaml" --out "$tmp/short" >/dev/null 2>"$tmp/short.err"
+check "a campaign of unscored runs still exits 0" test $? -eq 0
+check "... and says so" grep -q "accel_tilt: 2 of 2 runs not scored" "$tmp/short.err"
+check "... scored_runs 0, yield 0" test "$(stat_of "$tmp/short/campaign_stats.csv" accel_tilt scored_runs),$(stat_of "$tmp/short/campaign_stats.csv" accel_tilt yield_fraction)" = "0,0.000000"
+
 # 3. Bad specs: exit 2 naming the file, line, column and key; nothing written.
 bad() {  # bad NAME EXPECTED_MESSAGE YAML
   printf '%s\n' "$3" >"$tmp/bad.yaml"

@@ -257,6 +257,14 @@ void writeResults(RunDir& dir, const CampaignSpec& s, const std::string& rows, L
   md << "|\n";
   for (const Group& g : groups) {
     const Stats st = statsOf(s, g);
+    if (st.scored < st.runs)  // a run with no estimate (shorter than the calibration, IF_INC off, ...): said, never a 0
+      std::fprintf(stderr,
+                   msgText("imubench: warning: %s, %s: %lld of %lld runs not scored (no estimate: see one with imubench "
+                           "run); left out of the statistics, counted as failing the yield\n",
+                           "imubench : avertissement : %s, %s : %lld simulations sur %lld non notées (aucune estimation : "
+                           "en lancer une avec imubench run) ; exclues des statistiques, comptées en échec dans le "
+                           "rendement\n"),
+                   g.key.substr(0, g.key.rfind(',')).c_str(), g.estimator.c_str(), st.runs - st.scored, st.runs);
     stats += g.scenario;
     for (const auto& v : g.grid) stats += "," + v;
     stats += "," + g.estimator + "," + std::to_string(st.runs) + "," + std::to_string(st.scored) + "," +
