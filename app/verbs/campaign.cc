@@ -96,17 +96,22 @@ void flattenSets(const Ctx& c, const YAML::Node& n, const std::string& path,
   out.push_back({path, n});
 }
 
+// The grid point's values, as the CSVs and the runs' --set print them; the last axis varies fastest.
+std::vector<std::string> gridValues(const CampaignSpec& s, long long grid_point) {
+  std::vector<std::string> v(s.params.size());
+  for (size_t a = s.params.size(); a-- > 0;) {
+    const auto& values = s.params[a].second;
+    v[a] = gridText(values[static_cast<size_t>(grid_point % static_cast<long long>(values.size()))]);
+    grid_point /= static_cast<long long>(values.size());
+  }
+  return v;
+}
+
 // One run's overrides: the spec's, the grid point's, the device's seed.
 std::vector<std::string> runSets(const CampaignSpec& s, long long grid_point, int device) {
   std::vector<std::string> sets = s.sets;
-  long long rest = grid_point;
-  std::vector<std::string> grid(s.params.size());
-  for (size_t a = s.params.size(); a-- > 0;) {  // the last axis varies fastest
-    const auto& values = s.params[a].second;
-    grid[a] = s.params[a].first + "=" + gridText(values[static_cast<size_t>(rest % static_cast<long long>(values.size()))]);
-    rest /= static_cast<long long>(values.size());
-  }
-  sets.insert(sets.end(), grid.begin(), grid.end());
+  const std::vector<std::string> values = gridValues(s, grid_point);
+  for (size_t a = 0; a < values.size(); ++a) sets.push_back(s.params[a].first + "=" + values[a]);
   sets.push_back("seed=" + std::to_string(device));
   return sets;
 }
@@ -129,17 +134,6 @@ RunIndex decompose(const CampaignSpec& s, long long k) {
   r.grid = k % s.gridSize();
   r.scenario = static_cast<size_t>(k / s.gridSize());
   return r;
-}
-
-// The grid point's values, as the CSVs print them.
-std::vector<std::string> gridValues(const CampaignSpec& s, long long grid_point) {
-  std::vector<std::string> v(s.params.size());
-  for (size_t a = s.params.size(); a-- > 0;) {
-    const auto& values = s.params[a].second;
-    v[a] = gridText(values[static_cast<size_t>(grid_point % static_cast<long long>(values.size()))]);
-    grid_point /= static_cast<long long>(values.size());
-  }
-  return v;
 }
 
 std::string csvHeader(const CampaignSpec& s) {

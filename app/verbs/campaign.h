@@ -10,8 +10,8 @@
 // SPEC (a YAML file, checked like a scenario: errors at file:line:col and key):
 //   scenarios: [scenarios/shake.yaml, ...]       # relative to the spec's folder, else to IMUBENCH_HOME
 //   set: { duration_s: 20 }                      # optional: overrides for every run (key.path: value)
-//   param: { estimators.complementary.cutoff_hz: [0.05, 0.2, 1.0] }  # optional grid: lists or "lo:hi:n"
-//   estimators: [complementary, madgwick]        # optional (default: each scenario's)
+//   param: { estimators.NAME.KEY: [0.05, 0.2, 1.0] }  # optional grid: lists or "lo:hi:n" (docs/campaign.md)
+//   estimators: [NAME, ...]                      # optional (default: each scenario's)
 //   devices: 50                                  # seeds 1..50: each a chip error draw (and its noise)
 //   metric: tilt_rms_deg                         # optional (default tilt_rms_deg)
 //   pass: "tilt_rms_deg < 1"                     # optional: the yield's criterion (< <= > >=, on `metric`)
