@@ -32,6 +32,8 @@ pkg_check_modules(XLSXWRITER REQUIRED IMPORTED_TARGET xlsxwriter)  # tables.xlsx
 # The pages' Markdown -> HTML (libcmark-gfm-dev, libcmark-gfm-extensions-dev: the table extension; the .pc links both).
 pkg_check_modules(CMARK_GFM REQUIRED IMPORTED_TARGET libcmark-gfm)
 pkg_check_modules(FREETYPE REQUIRED IMPORTED_TARGET freetype2)     # the video panel's text (libfreetype-dev)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)    # imubench live's web server (libcpp-httplib-dev)
+find_package(JPEG REQUIRED)                                        # imubench live's frames (libjpeg-dev: libjpeg-turbo)
 
 # Where the launcher's CLI finds models/ and scenarios/ by default (overridable with IMUBENCH_HOME at run time).
 set(IMUBENCH_HOME "${CMAKE_CURRENT_SOURCE_DIR}")
@@ -145,12 +147,14 @@ add_library(imubench_app STATIC
   app/verbs/simreal.cc
   app/verbs/simreal_scoring.cc
   app/verbs/campaign.cc
+  app/verbs/live.cc
+  app/verbs/live_server.cc
   app/outputs/sinks.cc
   app/outputs/video.cc
   app/outputs/sketch_score.cc
   app/verbs/run.cc)
 find_package(Threads REQUIRED)
-target_link_libraries(imubench_app PUBLIC PkgConfig::XLSXWRITER PkgConfig::CMARK_GFM Threads::Threads imubench_avr imubench_sim imubench_render imubench_sensors imubench_firmware yaml-cpp
+target_link_libraries(imubench_app PUBLIC PkgConfig::XLSXWRITER PkgConfig::CMARK_GFM PkgConfig::HTTPLIB JPEG::JPEG Threads::Threads imubench_avr imubench_sim imubench_render imubench_sensors imubench_firmware yaml-cpp
                       nlohmann_json::nlohmann_json ZLIB::ZLIB)
 target_compile_definitions(imubench_app PUBLIC IMUBENCH_HOME="${IMUBENCH_HOME}")
 # Where a PIL run finds the sketch's ELF (tests/firmware builds it); IMUBENCH_BUILD_DIR overrides it at run time.
@@ -159,7 +163,7 @@ set_source_files_properties(app/pipeline/pil_run.cc app/pipeline/sketch_build.cc
 add_executable(imubench app/cli/main.cc
   app/cli/verb_run.cc app/cli/verb_replay.cc app/cli/verb_score.cc app/cli/verb_simreal.cc app/cli/verb_bench.cc
   app/cli/verb_sweep.cc app/cli/verb_report_all.cc app/cli/verb_grade.cc app/cli/verb_worksheet.cc app/cli/verb_resolve.cc
-  app/cli/verb_schema.cc app/cli/verb_list.cc app/cli/verb_campaign.cc
+  app/cli/verb_schema.cc app/cli/verb_list.cc app/cli/verb_campaign.cc app/cli/verb_live.cc
   app/cli/bench.cc app/cli/pil_bench.cc app/cli/cli_lang.cc)
 find_package(benchmark REQUIRED)
 target_link_libraries(imubench PRIVATE imubench_app CLI11::CLI11 nlohmann_json::nlohmann_json benchmark::benchmark)

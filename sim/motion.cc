@@ -86,17 +86,10 @@ MotionDriver::MotionDriver(const World& w, const std::vector<Segment>& segments,
     tracks_[j].locked = contains(locked_joints, w.joints[j].name);
     tracks_[j].has_servo = w.joints[j].actuator >= 0;
   }
+  blend_s_ = blend_s;
   double t = 0;
   for (const auto& seg : segments) {
-    for (const auto& c : seg.commands) {
-      const DrivenJoint* dj = w.joint(c.joint);
-      if (!dj) throw SimError(w.model_path + ": the motion names joint '" + c.joint + "', which this setup lacks");
-      const size_t j = static_cast<size_t>(dj - w.joints.data());
-      if (tracks_[j].locked && c.kind != PieceKind::Hold)
-        throw SimError("joint '" + c.joint + "' is locked and cannot be moved");
-      if (!tracks_[j].has_servo && c.kind != PieceKind::Hold && c.kind != PieceKind::Free)
-        throw SimError(w.model_path + ": joint '" + c.joint + "' has no servo to drive it");
-    }
+    checkCommands(w, seg);
     for (size_t j = 0; j < w.joints.size(); ++j) {
       Piece p;
       p.t0 = t;
@@ -147,24 +140,76 @@ MotionDriver::MotionDriver(const World& w, const std::vector<Segment>& segments,
     end.t1 = std::numeric_limits<double>::infinity();
     tr.pieces.push_back(end);
     const size_t n = tr.pieces.size();
-    // Edge half-widths of the rate pieces: half the blend, never more than half of either neighbour.
-    auto edge = [&](size_t k) {  // at the boundary between pieces k-1 and k
-      if (k == 0 || k >= n) return 0.0;
-      const Piece &a = tr.pieces[k - 1], &b = tr.pieces[k];
-      if (a.kind == PieceKind::Free || b.kind == PieceKind::Free) return 0.0;
-      return std::min({blend_s / 2, (a.t1 - a.t0) / 2, (b.t1 - b.t0) / 2});
-    };
     tr.run.resize(n);
     tr.before.assign(n, 0.0);
     tr.base.assign(n, 0.0);
     tr.resolved.assign(n, false);
     for (size_t k = 0; k < n; ++k) {
-      tr.pieces[k].h0 = edge(k);
-      tr.pieces[k].h1 = edge(k + 1);
+      tr.pieces[k].h0 = edge(tr, k);
+      tr.pieces[k].h1 = edge(tr, k + 1);
       tr.run[k] = (k == 0 || tr.pieces[k - 1].kind == PieceKind::Free) ? k : tr.run[k - 1];
     }
   }
   for (auto& tr : tracks_) resolve(tr, w);
+}
+
+void MotionDriver::checkCommands(const World& w, const Segment& seg) const {
+  for (const auto& c : seg.commands) {
+    const DrivenJoint* dj = w.joint(c.joint);
+    if (!dj) throw SimError(w.model_path + ": the motion names joint '" + c.joint + "', which this setup lacks");
+    const size_t j = static_cast<size_t>(dj - w.joints.data());
+    if (tracks_[j].locked && c.kind != PieceKind::Hold)
+      throw SimError("joint '" + c.joint + "' is locked and cannot be moved");
+    if (!tracks_[j].has_servo && c.kind != PieceKind::Hold && c.kind != PieceKind::Free)
+      throw SimError(w.model_path + ": joint '" + c.joint + "' has no servo to drive it");
+  }
+}
+
+// Edge half-widths of the rate pieces: half the blend, never more than half of either neighbour.
+double MotionDriver::edge(const Track& tr, size_t k) const {
+  if (k == 0 || k >= tr.pieces.size()) return 0.0;
+  const Piece &a = tr.pieces[k - 1], &b = tr.pieces[k];
+  if (a.kind == PieceKind::Free || b.kind == PieceKind::Free) return 0.0;
+  return std::min({blend_s_ / 2, (a.t1 - a.t0) / 2, (b.t1 - b.t0) / 2});
+}
+
+void MotionDriver::append(const World& w, const Segment& seg) {
+  if (seg.pose) throw SimError("a pose segment cannot be appended to a motion");
+  if (!(seg.duration > 0)) throw SimError("an appended segment needs a duration > 0");
+  checkCommands(w, seg);
+  const double t0 = total_, t1 = total_ + seg.duration;
+  for (size_t j = 0; j < tracks_.size(); ++j) {
+    Track& tr = tracks_[j];
+    // The endless hold at the end (index k) makes room for the new piece and follows it.
+    const size_t k = tr.pieces.size() - 1;
+    Piece p;
+    p.t0 = t0;
+    p.t1 = t1;
+    p.freq_hz = seg.freq_hz;
+    for (const auto& c : seg.commands)
+      if (c.joint == w.joints[j].name) {
+        p.kind = c.kind;
+        p.value = c.value;
+      }
+    if (p.kind == PieceKind::Sine) p.fade = seg.fade_s > 0 ? seg.fade_s : defaultSineFade(p.freq_hz, seg.duration);
+    Piece end = tr.pieces[k];
+    end.t0 = t1;
+    tr.pieces[k] = p;
+    tr.pieces.push_back(end);
+    tr.pieces[k].h0 = edge(tr, k);
+    if (k > 0) tr.pieces[k - 1].h1 = tr.pieces[k].h0;
+    tr.pieces[k].h1 = tr.pieces[k + 1].h0 = edge(tr, k + 1);
+    tr.run.push_back(tr.pieces[k].kind == PieceKind::Free ? k + 1 : tr.run[k]);
+    tr.base.push_back(0.0);
+    tr.resolved.push_back(false);
+    tr.before.push_back(0.0);
+    const size_t run = tr.run[k];
+    if (tr.resolved[run]) {  // the run has started: its displacements so far are known (resolve does the rest later)
+      if (p.kind == PieceKind::Move) tr.pieces[k].delta = p.value - (tr.base[run] + tr.before[k]);
+      if (tr.run[k + 1] == run) tr.before[k + 1] = tr.before[k] + tr.pieces[k].full();
+    }
+  }
+  total_ = t1;
 }
 
 // Fixes the base of every run that has started (the joint's position then) and, from it, its moves' displacements.
@@ -186,7 +231,9 @@ void MotionDriver::resolve(Track& tr, const World& w) {
 }
 
 Reference MotionDriver::inRun(const Track& tr, size_t run, double t) const {
-  size_t k = run;
+  // From the piece before the current one when t is not earlier (apply's t - h, t, t + h), else from the run's start.
+  size_t k = std::max(run, tr.current > 0 ? tr.current - 1 : 0);
+  if (k >= tr.pieces.size() || tr.pieces[k].t0 > t || tr.run[k] != run) k = run;
   while (k + 1 < tr.pieces.size() && tr.run[k + 1] == run && t >= tr.pieces[k].t1) ++k;
   // Pieces before k-1 are over (a rate's edge reaches at most half a neighbour into it); k+1 may have started its edge.
   const size_t lo = std::max(run, k == 0 ? 0 : k - 1);

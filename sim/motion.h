@@ -81,6 +81,13 @@ class MotionDriver {
 
   double duration() const { return total_; }
 
+  // Adds a segment after the last one (imubench live: the motion a person asks for, planned a little ahead of the
+  // physics). The result is the driver the whole list would have made, provided that (a) the segment lasts at least
+  // blend_s, so no rate edge already planned gets narrower, and (b) the physics has not yet reached the last
+  // segment's end minus blend_s / 2, where a rate piece's closing edge begins. Pose segments cannot be appended.
+  // Throws SimError as the constructor does for a command it cannot take.
+  void append(const World& w, const Segment& seg);
+
   // Where a free body starts for these segments: at the first pose segment's first pose (or flat at (0, 0, 1)).
   static PoseSample startPose(const std::vector<Segment>& segments);
   // The velocity it starts with (timestep h): when the motion opens with a pose segment, the velocity that carried the
@@ -122,8 +129,12 @@ class MotionDriver {
   void resolve(Track& tr, const World& w);
   Reference inRun(const Track& tr, size_t run, double t) const;  // the reference of one run's pieces at t
 
+  void checkCommands(const World& w, const Segment& seg) const;
+  double edge(const Track& tr, size_t k) const;  // the rate edges' half-width at the boundary before piece k
+
   std::vector<Track> tracks_;
   double total_ = 0;
+  double blend_s_ = 0;
 
   // The free body's pose pieces (hand setup), each with the offset that makes it start where the previous one ended.
   struct PosePiece {

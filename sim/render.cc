@@ -150,6 +150,7 @@ void Renderer::render(const mjModel* m, mjData* d, const double* ghost, const do
   cell_w += pad / 2 + 2;
   // An LCD cell: a digit and a margin (wider letters overhang it a little, as they are centred).
   const int lcd_cell = f.width("0") + 2;
+  if (r.panel_w < 0 && !s_.panel) r.panel_w = 0;  // the scene alone (imubench live draws its own panel)
   if (r.panel_w < 0) {
     // The header's words in a row, each a pad from the next, never over its label ("degrés").
     int header = 2 * pad + f.width(overlay.header.label);
@@ -196,6 +197,7 @@ void Renderer::render(const mjModel* m, mjData* d, const double* ghost, const do
   for (int yy = 0; yy < s_.height; ++yy)
     std::memcpy(rgb.data() + row_bytes * yy, tmp.data() + row_bytes * (s_.height - 1 - yy), row_bytes);
 
+  if (pw == 0) return;
   // The side panel, drawn on the frame (rows from the top) with FreeType: UTF-8 as it is, accents and all.
   Canvas c{rgb.data(), s_.width, s_.height};
   c.clip_right = pw;

@@ -21,6 +21,7 @@ struct RenderSettings {
   bool high_quality = false;     // 4x MSAA, shadows, reflections (slow on llvmpipe) instead of none of them
   std::string track_body = "board";
   std::string font_path = defaultPanelFontPath();  // the side panel's TrueType font (sim/panel_text.h)
+  bool panel = true;  // false: no side panel, the scene fills the frame
 };
 
 // What the video draws beside the scene, in a side panel on the left: the scene is rendered in the rest of the frame, so

@@ -65,7 +65,7 @@ int main(int argc, char** argv) {
   localiseApp(app);
   const std::vector<Verb> verbs = {addRunVerb(app),    addReplayVerb(app),    addScoreVerb(app),   addSimRealVerb(app),
                                    addBenchVerb(app),  addSweepVerb(app),     addReportAllVerb(app), addGradeVerb(app),
-                                   addWorksheetVerb(app), addCampaignVerb(app),
+                                   addWorksheetVerb(app), addCampaignVerb(app), addLiveVerb(app),
                                    addResolveVerb(app), addSchemaVerb(app), addListVerb(app)};
   localiseVerbs(app);
   if (argc > 1 && argv[1][0] != '-') {

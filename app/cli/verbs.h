@@ -26,6 +26,7 @@ Verb addReportAllVerb(CLI::App& app);
 Verb addGradeVerb(CLI::App& app);
 Verb addWorksheetVerb(CLI::App& app);
 Verb addCampaignVerb(CLI::App& app);
+Verb addLiveVerb(CLI::App& app);
 Verb addResolveVerb(CLI::App& app);
 Verb addSchemaVerb(CLI::App& app);
 Verb addListVerb(CLI::App& app);

@@ -163,17 +163,20 @@ PilFirmware::PilFirmware(const Scenario& s, Lsm6ds3Chip& chip, const SimHooks& h
       last_zero_read_t_ = t;
     if (hooks_.pil_read) hooks_.pil_read(first, bytes, n, t);
   };
-  for (const auto& p : s.presses) {  // a button to ground: low while held (the sketch's INPUT_PULLUP reads high else)
-    auto cycle = [&](double t) { return static_cast<uint64_t>(std::llround(std::max(0.0, t - s.boot_s) * avr::kUnoHz)); };
-    uno_->setDigitalPin(p.pin, false, std::max<uint64_t>(1, cycle(p.at_s)));
-    uno_->setDigitalPin(p.pin, true, cycle(p.at_s + p.hold_s));
-  }
+  for (const auto& p : s.presses) press(p);
   // The pots at rest until the first sample (0 deg).
   uno_->setAnalogMillivolts(0, (PotentiometerParams::rigRoll().counts_0 + 0.5) * 5000.0 / 1024.0);
   uno_->setAnalogMillivolts(1, (PotentiometerParams::rigPitch().counts_0 + 0.5) * 5000.0 / 1024.0);
 }
 
 PilFirmware::~PilFirmware() = default;
+
+void PilFirmware::press(const Scenario::Press& p) {
+  // A button to ground: low while held (the sketch's INPUT_PULLUP reads high else).
+  auto cycle = [&](double t) { return static_cast<uint64_t>(std::llround(std::max(0.0, t - s_.boot_s) * avr::kUnoHz)); };
+  uno_->setDigitalPin(p.pin, false, std::max<uint64_t>(1, cycle(p.at_s)));
+  uno_->setDigitalPin(p.pin, true, cycle(p.at_s + p.hold_s));
+}
 
 void PilFirmware::step(const TruthSample& sample) {
   recent_.push_back(sample);
@@ -247,6 +250,7 @@ void PilFirmware::onLine(const std::string& line, uint64_t cycle) {
     serial_lines_.push_back(
         {t, line, tr.q, still, values && last_zero_read_t_ >= 0 && prev_line_t_ < last_zero_read_t_, false});
     if (values) prev_line_t_ = t;
+    if (hooks_.serial) hooks_.serial(serial_lines_.back());
   }
   if (!s_.sketch.empty() || line.compare(0, 2, "E,") != 0) return;  // E lines: the example sketch's estimates
   std::vector<std::string> f;

@@ -46,6 +46,8 @@ class PilFirmware {
   // The AVR runs up to the sample's instant (the chip still holds what it published before); then the ADC inputs are
   // set from this sample for the next interval.
   void step(const TruthSample& sample);
+  // A push button held from p.at_s for p.hold_s (simulated time, not before the AVR's present instant).
+  void press(const Scenario::Press& p);
   // The chip's output sample as imu.csv shows it (the registers' values, read without touching BDU or STATUS).
   void imuRow(const ChipEvent& ev, ImuRow& row) const;
   // serial.txt's text, the loop's measured period / jitter / CPU load, warnings.

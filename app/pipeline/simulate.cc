@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 #include <memory>
 
 #include "app/pipeline/chip_reader.h"
@@ -174,20 +175,33 @@ SimStats simulate(const Scenario& s, const SimHooks& hooks) {
     firmware.applyCalibration(row);
     if (hooks.imu) hooks.imu(row);
   };
+  const LiveHooks* live = hooks.live;
+  std::vector<Scenario::Press> presses;
   Handoff<Batch> sensing([&](Batch& b) {
     for (size_t i = 0, f = 0; i < b.truth.size(); ++i) {
       sample = b.truth[i];
       if (hooks.truth) hooks.truth(sample);
+      if (live && live->presses && pil) {
+        presses.clear();
+        live->presses(sample.t, presses);
+        for (const auto& p : presses) pil->press(p);
+      }
       if (pil) pil->step(sample);
       chip.feed(chipInput(sample), on_event);
       firmware.step(sample.t, sample);
       for (; f < b.frame_at.size() && b.frame_at[f] == i; ++f) drawFrame(view, b, f, sample, hooks);
     }
   });
-  const long long n = std::llround(s.duration_s / s.timestep_s), batch_steps = 256;
+  long long n = std::llround(s.duration_s / s.timestep_s);
+  const long long batch_steps = live ? std::max(1LL, live->batch_steps) : 256;
+  if (live) n = std::numeric_limits<long long>::max();
   double next_frame = 0;
   TruthSample truth;
   for (long long i = 0; i < n; ++i) {
+    if (live && !live->step(d->time, w, driver)) {
+      n = i;
+      break;
+    }
     mj_step1(m, d);
     driver.apply(w, d->time);
     readTruthKinematics(w, tj, truth);

@@ -87,6 +87,18 @@ struct EstimateRow {
   TruthSample truth;             // the truth at the same instant
 };
 
+// imubench live (app/verbs/live.h): a run without an end, whose motion a person gives while it goes.
+struct LiveHooks {
+  // On the physics thread before every step, with the step's time, the world and the run's motion driver: the live
+  // lab paces the run to the wall clock and appends the motion it plans (MotionDriver::append). false: the run ends
+  // there (simulate() returns normally).
+  std::function<bool(double t, const World& w, MotionDriver& driver)> step;
+  // On the sensing thread before each sample reaches the emulated Uno (firmware.mode pil): the push buttons pressed
+  // since the last call, their at_s in simulated time (not before the sample's).
+  std::function<void(double t, std::vector<Scenario::Press>& presses)> presses;
+  long long batch_steps = 10;  // physics steps a batch hands the sensing thread (a run's 256 would lag 0.26 s)
+};
+
 // Called on simulate()'s worker thread (one thread, in simulated-time order; simulate() returns after the last). An
 // exception a hook throws ends the run and comes out of simulate().
 struct SimHooks {
@@ -98,6 +110,8 @@ struct SimHooks {
   std::function<void(World&, const TruthSample&)> frame;
   std::function<void(const std::string&)> lcd;      // pil: the Grove LCD's text changed (2 lines, then "rgb r,g,b")
   std::function<void(uint8_t reg, const uint8_t* bytes, int n, double t)> pil_read;  // pil: a read of the chip ended
+  std::function<void(const SimStats::SerialLine&)> serial;  // pil: the sketch ended a line (as serial.csv gets it)
+  const LiveHooks* live = nullptr;  // imubench live: no duration, the motion given as the run goes
 };
 
 // The scenario's world as simulate() starts it (its model and timestep, start positions, locks, the wedge's board

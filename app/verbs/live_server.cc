@@ -1,0 +1,198 @@
+// imubench live's web server: cpp-httplib (Debian libcpp-httplib-dev) serving the page (web/live/), dygraphs and the
+// JSON API the page uses (docs/live.md). Bound to 127.0.0.1 unless --listen says otherwise, and then every request needs
+// the random token the printed URL carries.
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <thread>
+
+#include "app/outputs/report_html.h"  // dygraphsDir
+#include "app/pipeline/simulate.h"    // imubenchHome
+#include "app/util/lang.h"
+#include "app/util/process.h"
+#include "app/util/run_dir.h"
+#include "app/verbs/live.h"
+// Last: it brings <resolv.h>, whose _res macro would rewrite Eigen's parameter names.
+#include <httplib.h>
+
+namespace imubench {
+
+namespace {
+
+constexpr size_t kMaxBody = 16 * 1024;  // a request body beyond this is refused (400)
+
+std::string readWhole(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw std::runtime_error(path + msgText(": cannot read", " : lecture impossible"));
+  std::ostringstream o;
+  o << f.rdbuf();
+  return o.str();
+}
+
+std::string randomToken() {
+  std::random_device rd;
+  std::string t;
+  static const char* const kHex = "0123456789abcdef";
+  for (int i = 0; i < 32; ++i) t += kHex[rd() % 16];
+  return t;
+}
+
+std::string dump(const nlohmann::json& j) { return j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace); }
+
+void replyJson(httplib::Response& res, const nlohmann::json& j, int status = 200) {
+  res.status = status;
+  res.set_header("Cache-Control", "no-store");
+  res.set_content(dump(j), "application/json; charset=utf-8");
+}
+
+void replyError(httplib::Response& res, int status, const std::string& message) {
+  replyJson(res, {{"error", message}}, status);
+}
+
+}  // namespace
+
+int serveLive(LiveLab& lab, const LiveServerOptions& o) {
+  const Lang L = messageLang();
+  // The page's files, read once (a missing one is the installation's fault: said before anything listens).
+  const std::string web = imubenchHome() + "/web/live";
+  struct File {
+    const char* path;
+    std::string type, body;
+  };
+  std::vector<File> files = {{"/", "text/html; charset=utf-8", readWhole(web + "/index.html")},
+                             {"/live.js", "text/javascript; charset=utf-8", readWhole(web + "/live.js")},
+                             {"/live.css", "text/css; charset=utf-8", readWhole(web + "/live.css")},
+                             {"/dygraph.min.js", "text/javascript; charset=utf-8",
+                              readWhole(dygraphsDir() + "/dygraph.min.js")},
+                             {"/dygraph.min.css", "text/css; charset=utf-8", readWhole(dygraphsDir() + "/dygraph.min.css")}};
+  for (auto& f : files)  // no source-map fetch from the page
+    if (const size_t at = f.body.find("//# sourceMappingURL"); at != std::string::npos) f.body.erase(at);
+
+  const bool local = o.listen == "127.0.0.1" || o.listen == "localhost" || o.listen == "::1";
+  const std::string token = local ? "" : randomToken();
+  httplib::Server svr;
+  svr.set_payload_max_length(1024 * 1024);
+  svr.set_read_timeout(5, 0);
+  svr.set_write_timeout(5, 0);
+  svr.set_pre_routing_handler([&](const httplib::Request& req, httplib::Response& res) {
+    if (token.empty()) return httplib::Server::HandlerResponse::Unhandled;
+    const std::string given =
+        req.has_param("token") ? req.get_param_value("token") : req.get_header_value("X-Imubench-Token");
+    if (given == token) return httplib::Server::HandlerResponse::Unhandled;
+    replyError(res, 403, msgText("this lab needs the token its URL carries", "ce labo demande le jeton que porte son URL"));
+    return httplib::Server::HandlerResponse::Handled;
+  });
+  svr.set_exception_handler([](const httplib::Request&, httplib::Response& res, std::exception_ptr ep) {
+    std::string what = "unknown error";
+    try {
+      std::rethrow_exception(ep);
+    } catch (const std::exception& e) {
+      what = e.what();
+    } catch (...) {
+    }
+    replyError(res, 500, what);
+  });
+  for (const auto& f : files)
+    svr.Get(f.path, [&f](const httplib::Request&, httplib::Response& res) {
+      res.set_header("Cache-Control", "no-store");
+      res.set_content(f.body, f.type.c_str());
+    });
+  svr.Get("/api/info", [&](const httplib::Request&, httplib::Response& res) {
+    nlohmann::json j = lab.info();
+    j["token_required"] = !token.empty();
+    replyJson(res, j);
+  });
+  svr.Get("/api/state", [&](const httplib::Request&, httplib::Response& res) { replyJson(res, lab.state()); });
+  svr.Get("/api/frame.jpg", [&](const httplib::Request&, httplib::Response& res) {
+    std::string jpeg;
+    long long n = 0;
+    double t = 0;
+    if (!lab.frame(jpeg, n, t)) return replyError(res, 503, msgText("no frame rendered yet", "aucune image rendue pour l'instant"));
+    res.set_header("Cache-Control", "no-store");
+    res.set_header("X-Frame", std::to_string(n));
+    char tb[32];
+    std::snprintf(tb, sizeof(tb), "%.4f", t);
+    res.set_header("X-Sim-Time", tb);
+    res.set_content(jpeg, "image/jpeg");
+  });
+  // Server-Sent Events: the state 25 times a second, until the page goes or the lab stops.
+  svr.Get("/api/stream", [&](const httplib::Request&, httplib::Response& res) {
+    res.set_header("Cache-Control", "no-store");
+    res.set_chunked_content_provider("text/event-stream", [&lab](size_t, httplib::DataSink& sink) {
+      const std::string event = "data: " + dump(lab.state()) + "\n\n";
+      if (!sink.write(event.data(), event.size())) return false;
+      std::this_thread::sleep_for(std::chrono::milliseconds(40));
+      return !stopRequested() && lab.failure().empty();
+    });
+  });
+  auto post = [&](const char* path, nlohmann::json (LiveLab::*handler)(const nlohmann::json&)) {
+    svr.Post(path, [&lab, handler](const httplib::Request& req, httplib::Response& res) {
+      if (req.body.size() > kMaxBody)
+        return replyError(res, 400, msgText("the request's body is over 16 KiB", "le corps de la requête dépasse 16 Kio"));
+      const nlohmann::json body = nlohmann::json::parse(req.body, nullptr, false);
+      if (body.is_discarded())
+        return replyError(res, 400, msgText("the request's body is not JSON", "le corps de la requête n'est pas du JSON"));
+      try {
+        replyJson(res, (lab.*handler)(body));
+      } catch (const LiveRequestError& e) {
+        replyError(res, 400, e.what());
+      }
+    });
+  };
+  post("/api/target", &LiveLab::setTargets);
+  post("/api/press", &LiveLab::press);
+  post("/api/impulse", &LiveLab::impulse);
+  post("/api/record", &LiveLab::record);
+
+  int port = o.port;
+  if (port == 0) {
+    port = svr.bind_to_any_port(o.listen.c_str());
+    if (port < 0) port = 0;
+  } else if (!svr.bind_to_port(o.listen.c_str(), port)) {
+    port = 0;
+  }
+  if (port <= 0)
+    throw ScenarioError("--listen " + o.listen + " --port " + std::to_string(o.port) +
+                        msgText(": cannot listen there (the port is taken or the address is not this machine's)",
+                                " : écoute impossible (le port est pris ou l'adresse n'est pas celle de cette machine)"));
+  lab.start();
+  std::thread server([&] { svr.listen_after_bind(); });
+  const std::string host = o.listen.find(':') != std::string::npos ? "[" + o.listen + "]" : o.listen;
+  const std::string url = "http://" + host + ":" + std::to_string(port) + "/" + (token.empty() ? "" : "?token=" + token);
+  std::printf(tr(L, "imubench live: %s (%s, %s); Ctrl-C stops it\n", "imubench live : %s (%s, %s) ; Ctrl-C pour arrêter\n"),
+              url.c_str(), lab.scenario().name.c_str(), setupName(lab.scenario().setup));
+  std::fflush(stdout);
+  if (o.browser) {
+    const char* display = std::getenv("DISPLAY");
+    const char* wayland = std::getenv("WAYLAND_DISPLAY");
+    if (((display && *display) || (wayland && *wayland)) && inPath("xdg-open")) {
+      std::thread([url] {  // a browser that xdg-open starts in the foreground must not hold the server
+        try {
+          ProcessOptions po;
+          po.out = po.err = ProcessOptions::Out::Null;
+          runProcess({"xdg-open", url}, po);
+        } catch (...) {
+        }
+      }).detach();
+    } else {
+      std::printf("%s", tr(L, "  (no display here: open the URL in a browser)\n",
+                           "  (pas d'écran ici : ouvrez l'URL dans un navigateur)\n"));
+    }
+  }
+  std::string failure;
+  while (!stopRequested()) {
+    failure = lab.failure();
+    if (!failure.empty()) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  svr.stop();
+  server.join();
+  lab.stop();
+  if (!failure.empty()) throw SimError(failure);
+  std::printf("%s", tr(L, "imubench live: stopped\n", "imubench live : arrêté\n"));
+  return 0;
+}
+
+}  // namespace imubench
