@@ -34,6 +34,10 @@ add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_
 # The command line in French: every verb's --help and CLI11's parse errors under --lang fr or a French locale.
 add_test(NAME cli_french COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_french_test.sh $<TARGET_FILE:imubench>)
 # imubench campaign: percentiles against a Rayleigh distribution, here = GNU parallel + --collect byte for byte, retry.txt.
+# imubench live through its API (docs/live.md): real time, the truth and madgwick after a target, a recording re-run.
+add_test(NAME live_api COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/live_api_test.sh $<TARGET_FILE:imubench> ${PROJECT_SOURCE_DIR}
+         ${CMAKE_CURRENT_BINARY_DIR}/live_api)
+set_tests_properties(live_api PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)
 add_test(NAME campaign COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/campaign_test.sh $<TARGET_FILE:imubench> ${PROJECT_SOURCE_DIR})
 # ... and on a real Slurm: a single-node cluster the test starts as root (munged, slurmctld, slurmd), the plan's job array
 # submitted with sbatch --wait, --collect equal to the local run (about 12 s; skipped, exit 77, without root or slurm-wlm).

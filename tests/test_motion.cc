@@ -216,3 +216,50 @@ TEST(Motion, UnknownOrLockedJointIsRefused) {
   World r = loadWorld(imubenchHome() + "/models/rig.xml");
   EXPECT_THROW(MotionDriver(r, {{1, 0, {{"roll", PieceKind::Move, 1}}}}, 0.1, {}, {"roll"}), SimError);
 }
+
+// imubench live plans its motion a segment at a time (MotionDriver::append): the driver it ends with is the one the
+// whole list makes, and an append never changes the reference before the previous end minus blend_s / 2.
+TEST(Motion, AppendedSegmentsMakeTheDriverTheWholeListMakes) {
+  World w = tableWorld();
+  const double blend = 0.04;
+  const std::vector<Segment> segs = {{0.04, 0, {}},
+                                     {0.04, 0, {{"yaw", PieceKind::Rate, 0.3}}},
+                                     {0.08, 0, {{"yaw", PieceKind::Rate, 0.9}, {"x", PieceKind::Rate, 0.05}}},
+                                     {0.04, 0, {{"x", PieceKind::Rate, -0.02}}},
+                                     {0.5, 0, {{"y", PieceKind::Move, 0.03}}},
+                                     {1.5, 3, {{"x", PieceKind::Sine, 0.01}}},
+                                     {0.04, 0, {{"yaw", PieceKind::Rate, -0.4}}},
+                                     {0.3, 0, {}}};
+  MotionDriver whole(w, segs, blend, {}, {});
+  MotionDriver grown(w, {segs[0]}, blend, {}, {});
+  double end = segs[0].duration;
+  for (size_t k = 1; k < segs.size(); ++k) {
+    std::vector<std::vector<double>> before(w.joints.size());
+    for (size_t j = 0; j < w.joints.size(); ++j)
+      for (double t = 0; t < end - blend / 2; t += 0.0013) before[j].push_back(grown.reference(j, t).p);
+    grown.append(w, segs[k]);
+    for (size_t j = 0; j < w.joints.size(); ++j) {
+      size_t i = 0;
+      for (double t = 0; t < end - blend / 2; t += 0.0013, ++i)
+        ASSERT_EQ(grown.reference(j, t).p, before[j][i]) << "append " << k << " changed the past at t=" << t;
+    }
+    end += segs[k].duration;
+  }
+  EXPECT_NEAR(grown.duration(), whole.duration(), 1e-12);
+  for (size_t j = 0; j < w.joints.size(); ++j)
+    for (double t = 0; t < whole.duration() + 0.5; t += 0.0007) {
+      const Reference a = whole.reference(j, t), b = grown.reference(j, t);
+      ASSERT_NEAR(a.p, b.p, 1e-12) << w.joints[j].name << " t=" << t;
+      ASSERT_NEAR(a.v, b.v, 1e-9) << w.joints[j].name << " t=" << t;
+      ASSERT_NEAR(a.a, b.a, 1e-6) << w.joints[j].name << " t=" << t;
+    }
+  // The move lands on its target, wherever the earlier pieces took the joint.
+  EXPECT_NEAR(grown.reference(index(w, "y"), 1.0).p, 0.03, 1e-12);
+  Segment pose;
+  pose.duration = 1;
+  PoseSample a, b;
+  b.t = 1;
+  pose.pose = std::make_shared<PoseTrack>(std::vector<PoseSample>{a, b});
+  EXPECT_THROW(grown.append(w, pose), SimError);
+  EXPECT_THROW(grown.append(w, {1, 0, {{"nope", PieceKind::Rate, 1}}}), SimError);
+}

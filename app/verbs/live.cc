@@ -125,7 +125,7 @@ LiveLab::LiveLab(const Scenario& in, const LiveOptions& o) : orig_(in), s_(in), 
     truth_ = t;
     sim_t_ = t.t;
     const double h = s_.timestep_s;
-    if ((rec_ == Rec::on || rec_ == Rec::stopping) && t.t > rec_t0_ - h / 2) {
+    if (recordingNow() && t.t > rec_t0_ - h / 2) {
       if (rec_ == Rec::stopping && t.t > rec_t1_ - h / 2) {
         rec_ = Rec::stopped;
         rec_cv_.notify_all();
@@ -157,7 +157,7 @@ LiveLab::LiveLab(const Scenario& in, const LiveOptions& o) : orig_(in), s_(in), 
     serial_.push_back(l);
     if (serial_.size() > 50) serial_.pop_front();
     ++serial_total_;
-    if ((rec_ == Rec::on || rec_ == Rec::stopping) && l.t >= rec_t0_) rec_serial_.push_back(l);
+    if (recordingNow() && l.t >= rec_t0_) rec_serial_.push_back(l);
   };
   hooks_.frame_hz = o_.frame_hz;
   hooks_.frame = [this](World& view, const TruthSample& t) {
@@ -174,7 +174,7 @@ LiveLab::LiveLab(const Scenario& in, const LiveOptions& o) : orig_(in), s_(in), 
     for (auto p : presses_) {
       p.at_s = t;
       out.push_back(p);
-      if ((rec_ == Rec::on || rec_ == Rec::stopping) && t >= rec_t0_) rec_presses_.push_back({p.pin, t - rec_t0_, p.hold_s});
+      if (recordingNow() && t >= rec_t0_) rec_presses_.push_back({p.pin, t - rec_t0_, p.hold_s});
     }
     presses_.clear();
   };
@@ -212,6 +212,10 @@ void LiveLab::runSimulation() {
   stop_ = true;
   frame_cv_.notify_all();
   rec_cv_.notify_all();
+}
+
+bool LiveLab::recordingNow() const {
+  return rec_ == Rec::on || rec_ == Rec::stop_requested || rec_ == Rec::stopping;
 }
 
 bool LiveLab::physicsStep(double t, const World& w, MotionDriver& driver) {

@@ -84,6 +84,7 @@ class LiveLab {
   struct Impulse {
     std::string kind;
   };
+  bool recordingNow() const;  // samples from rec_t0_ on belong to the recording (mu_ held)
   bool physicsStep(double t, const World& w, MotionDriver& driver);  // SimHooks::live.step
   void planTick(const World& w, MotionDriver& driver);
   void pace(double t);

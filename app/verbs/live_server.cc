@@ -73,6 +73,12 @@ int serveLive(LiveLab& lab, const LiveServerOptions& o) {
   const bool local = o.listen == "127.0.0.1" || o.listen == "localhost" || o.listen == "::1";
   const std::string token = local ? "" : randomToken();
   httplib::Server svr;
+  // SO_REUSEADDR alone: cpp-httplib's default adds SO_REUSEPORT, which would let a second lab (or any program of this
+  // user) listen on the same port and take half of the page's connections.
+  svr.set_socket_options([](socket_t sock) {
+    int yes = 1;
+    setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, reinterpret_cast<const void*>(&yes), sizeof(yes));
+  });
   svr.set_payload_max_length(1024 * 1024);
   svr.set_read_timeout(5, 0);
   svr.set_write_timeout(5, 0);
