@@ -11,6 +11,7 @@
 #include <fstream>
 
 #include "app/outputs/sinks.h"
+#include "app/outputs/sketch_score.h"
 #include "app/pipeline/serial_table.h"
 #include "app/util/lang.h"
 #include "app/util/run_dir.h"
@@ -499,6 +500,33 @@ nlohmann::json LiveLab::state() const {
   }
   j["serial"] = lines;
   j["serial_total"] = serial_total_;
+  // The angles the sketch last printed under outputs.serial.angles' labels, beside the truth in their convention.
+  j["sketch"] = nullptr;
+  const auto& sa = s_.serial_angles;
+  if (sa.any()) {
+    const std::string* labels[3] = {&sa.roll, &sa.pitch, &sa.yaw};
+    static const char* const kKeys[3] = {"roll_deg", "pitch_deg", "yaw_deg"};
+    for (auto it = serial_.rbegin(); it != serial_.rend(); ++it) {
+      nlohmann::json printed = nlohmann::json::object(), truth = nlohmann::json::object();
+      bool any = false;
+      const std::vector<SerialValue> vals = parseSerialLine(it->text);
+      for (int k = 0; k < 3; ++k) {
+        printed[kKeys[k]] = nullptr;
+        truth[kKeys[k]] = nullptr;
+        if (labels[k]->empty()) continue;
+        for (const auto& v : vals)
+          if (v.label == *labels[k]) {
+            printed[kKeys[k]] = angleOrNull(v.value);
+            truth[kKeys[k]] = angleOrNull(trueSketchAngle(it->q_true, sa.convention, k));
+            any = true;
+            break;
+          }
+      }
+      if (!any) continue;
+      j["sketch"] = {{"convention", sa.convention}, {"t_s", it->t}, {"printed", printed}, {"truth", truth}};
+      break;
+    }
+  }
   j["serial_values"] = values;
   const bool recording = rec_ == Rec::starting || rec_ == Rec::on || rec_ == Rec::stop_requested || rec_ == Rec::stopping;
   j["recording"] = recording;
