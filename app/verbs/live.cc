@@ -105,8 +105,9 @@ LiveLab::LiveLab(const Scenario& in, const LiveOptions& o) : orig_(in), s_(in), 
       if (c.first == j.name) j.velocity = c.second == JointControl::velocity;
     j.movable = std::find(s_.locked.begin(), s_.locked.end(), j.name) == s_.locked.end();
     for (const auto& v : s_.start)
-      if (v.joint == j.name) j.target = j.plan = v.si;
+      if (v.joint == j.name) j.target = j.plan = j.actual = v.si;
     const DrivenJoint* dj = w.joint(j.name);
+    j.qpos = dj ? dj->qpos : -1;
     const bool limited = dj && w.m->jnt_limited[dj->joint];
     if (j.velocity) {
       j.min = -kLiveMotorMaxDps, j.max = kLiveMotorMaxDps, j.target = 0;
@@ -166,6 +167,11 @@ LiveLab::LiveLab(const Scenario& in, const LiveOptions& o) : orig_(in), s_(in), 
     if (!view_model_) view_model_.reset(mj_copyModel(nullptr, view.m.get()));
     frame_qpos_.assign(view.d->qpos, view.d->qpos + view.m->nq);
     frame_qpos_t_ = t.t;
+    {
+      std::lock_guard<std::mutex> state(mu_);
+      for (auto& j : joints_)
+        if (j.qpos >= 0 && j.qpos < view.m->nq) j.actual = view.d->qpos[j.qpos];
+    }
     ++frame_qpos_n_;
     frame_cv_.notify_all();
   };
@@ -449,8 +455,9 @@ nlohmann::json LiveLab::state() const {
   nlohmann::json joints = nlohmann::json::object(), targets = nlohmann::json::object();
   for (const auto& js : joints_) {
     targets[js.name] = toUnit(js, js.target);
-    double value = js.plan;
-    if (js.velocity) value = js.v;
+    // Where the joint is (a speed for one in velocity control: the planned one): the truth's joints every step, the
+    // others as the last frame had them.
+    double value = js.velocity ? js.v : js.actual;
     static const char* const kTruthJoints[3] = {"yaw", "roll", "pitch"};
     for (int k = 0; k < 3; ++k)
       if (js.name == kTruthJoints[k] && truth_.has_joint[k] && !js.velocity) value = truth_.joints[k];
@@ -559,7 +566,7 @@ nlohmann::json LiveLab::setTargets(const nlohmann::json& body) {
                              msgText("' is locked (setup.locked)", " » est bloquée (setup.locked)"));
     const double v = jsonNumber(value, "joints." + name);
     if (v < j->min || v > j->max)
-      throw LiveRequestError("joints." + name + msgText(": ", " : ") + number(messageLang(), v, 6) +
+      throw LiveRequestError("joints." + name + msgText(": ", " : ") + significant(messageLang(), v, 6) +
                              msgText(" is out of range [", " est hors de l'intervalle [") +
                              number(messageLang(), j->min, 3) + ", " + number(messageLang(), j->max, 3) + "]");
     set.emplace_back(j, j->hinge || j->velocity ? v * kDeg : v);

@@ -80,6 +80,8 @@ class LiveLab {
     double target = 0;        // SI (rad, m, rad/s)
     double plan = 0;          // the planned position at the plan's end (SI); velocity joints: unused
     double v = 0;             // the last tick's rate (SI)
+    int qpos = -1;            // its address in qpos
+    double actual = 0;        // where it was at the last frame (SI)
   };
   struct Impulse {
     std::string kind;
