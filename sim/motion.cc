@@ -8,10 +8,7 @@
 
 namespace imubench {
 
-namespace {
-
-// A velocity step of 1 at tau = 0 smoothed over [-h, h]: its displacement, velocity and acceleration at tau.
-Reference smoothedStep(double tau, double h) {
+Reference smoothedRateStep(double tau, double h) {
   Reference r;
   if (h <= 0) {
     if (tau > 0) r.p = tau, r.v = 1;
@@ -22,8 +19,6 @@ Reference smoothedStep(double tau, double h) {
   const Smooth e = smootherstep((tau + h) / (2 * h));
   return {2 * h * e.w, e.s, e.ds / (2 * h)};
 }
-
-}  // namespace
 
 double MotionDriver::Piece::full() const {
   switch (kind) {
@@ -54,7 +49,7 @@ Reference MotionDriver::Piece::contribution(double t) const {
       break;
     }
     case PieceKind::Rate: {
-      const Reference on = smoothedStep(t - t0, h0), off = smoothedStep(t - t1, h1);
+      const Reference on = smoothedRateStep(t - t0, h0), off = smoothedRateStep(t - t1, h1);
       r.p = value * (on.p - off.p);
       r.v = value * (on.v - off.v);
       r.a = value * (on.a - off.a);

@@ -64,6 +64,10 @@ struct Segment {
 
 enum class ControlMode { Position, Velocity };
 
+// A velocity step of 1 at tau = 0 smoothed over [-h, h] by a quintic smootherstep: its displacement, velocity and
+// acceleration at tau. A rate piece is value x (this at its start - this at its end); h = 0 is a sharp step.
+Reference smoothedRateStep(double tau, double h);
+
 
 class MotionDriver {
  public:

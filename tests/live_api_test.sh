@@ -162,6 +162,31 @@ kill -INT "$pid"
 wait "$pid"
 check "Ctrl-C ends it with exit 0" test $? -eq 0
 
+# The hand: six pose coordinates; its recording is a pose trajectory the re-run follows exactly.
+start hand "$src/scenarios/hand_slow_rotation.yaml" --no-view --out "$out/rec_hand"
+check "the hand's coordinates" test "$(api /api/info | json '",".join(x["name"] for x in j["joints"])')" = "x,y,z,roll,pitch,yaw"
+post /api/record '{"action": "start"}' >/dev/null
+post /api/target '{"joints": {"roll": 30, "yaw": 50, "x": 0.1}}' >/dev/null
+sleep 2.5
+api /api/state >"$out/state.json"
+check "the hand's truth: roll 30 and yaw 50 within 1 deg" holds 'abs(j["truth"]["roll_deg"] - 30) < 1 and abs(j["truth"]["yaw_deg"] - 50) < 1'
+check "a hand's record stop" test "$(post /api/record '{"action": "stop"}')" = 200
+hscen=$(json 'j["scenario"]' <"$out/body")
+hdir=$(json 'j["run_dir"]' <"$out/body")
+check "the hand's recording is a pose trajectory" grep -q 'trajectory: {file: recording-1.pose.csv' "$hscen"
+"$bin" run "$hscen" --no-video --out "$out/rerun_hand" >/dev/null 2>"$out/rerun_hand.err"
+check "the hand's re-run: its truth is the live truth within 0.001 deg" "$py" - "$hdir/live_truth.csv" "$out/rerun_hand/truth.csv" <<'EOF'
+import csv, sys
+a = list(csv.DictReader(open(sys.argv[1])))
+b = list(csv.DictReader(open(sys.argv[2])))
+assert len(a) == len(b) and len(a) > 2000, (len(a), len(b))
+worst = max(abs(float(x[k]) - float(y[k])) for x, y in zip(a, b) for k in ("roll_deg", "pitch_deg", "yaw_deg"))
+print("     hand replay vs live, max |difference|:", worst)
+sys.exit(not worst < 0.001)
+EOF
+kill -INT "$pid"
+wait "$pid"
+
 # Another address: the URL's token is needed for every request.
 start token --listen 0.0.0.0 --no-view
 check "--listen 0.0.0.0 prints a URL with a token" grep -q 'token=[0-9a-f]\{32\}' "$out/token.out"

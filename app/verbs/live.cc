@@ -80,23 +80,83 @@ void writeFileAtomically(const std::string& path, const std::string& text) {
 
 }  // namespace
 
+// The hand's pose in the live lab: six coordinates (x, y, z from the start position [m]; roll, pitch, yaw of the course's
+// R = Rz(yaw) Rx(roll) Ry(pitch)), each a sum of one rate piece per tick with the motion driver's smoothed edges
+// (half-width half a tick), so the hand moves as a joint of the rig would. Appended on the physics thread, read there by
+// the pose servo and by the recording's thread (hence the lock).
+class LivePose : public PoseSource {
+ public:
+  LivePose(double tick_s, const Eigen::Vector3d& p0) : T_(tick_s), p0_(p0) {}
+  double start() const override { return 0; }
+  double end() const override { return 1e6; }
+  PoseSample at(double t) const override {
+    std::lock_guard<std::mutex> lock(mu_);
+    std::array<double, 6> c{};
+    const long long n = static_cast<long long>(v_.size());
+    const long long k = std::clamp(static_cast<long long>(std::floor(t / T_)), 0LL, n);
+    // Ticks before k - 1 are over (an edge reaches half a tick past its boundary): their displacement is the prefix sum.
+    const long long lo = std::max(0LL, k - 1), hi = std::min(n - 1, k + 1);
+    if (lo > 0 || n > 0) c = sum_[static_cast<size_t>(std::min(lo, n))];
+    for (long long m = lo; m <= hi; ++m) {
+      const double on = smoothedRateStep(t - m * T_, T_ / 2).p, off = smoothedRateStep(t - (m + 1) * T_, T_ / 2).p;
+      for (int i = 0; i < 6; ++i) c[i] += v_[static_cast<size_t>(m)][i] * (on - off);
+    }
+    PoseSample s;
+    s.t = t;
+    s.p = p0_ + Eigen::Vector3d(c[0], c[1], c[2]);
+    s.q = quatFromEuler({c[3], c[4], c[5]});
+    return s;
+  }
+  void append(const std::array<double, 6>& v) {
+    std::lock_guard<std::mutex> lock(mu_);
+    if (sum_.empty()) sum_.push_back({});
+    std::array<double, 6> next = sum_.back();
+    for (int i = 0; i < 6; ++i) next[i] += v[i] * T_;
+    v_.push_back(v);
+    sum_.push_back(next);
+  }
+
+ private:
+  const double T_;
+  const Eigen::Vector3d p0_;
+  mutable std::mutex mu_;
+  std::vector<std::array<double, 6>> v_;    // each tick's rates (m/s, rad/s)
+  std::vector<std::array<double, 6>> sum_;  // sum_[k]: the displacement of ticks 0..k-1
+};
+
 LiveLab::LiveLab(const Scenario& in, const LiveOptions& o) : orig_(in), s_(in), o_(o) {
   s_.duration_s = 1e6;  // no end: the person stops it
   s_.temp_end_c = s_.temp_start_c;
   s_.blend_s = o_.tick_s;
   s_.motion.clear();
-  MotionSpec hold;
-  hold.kind = MotionKind::hold;
-  hold.duration_s = o_.tick_s;
-  s_.motion.push_back(hold);
+  MotionSpec first;
+  first.kind = MotionKind::hold;
+  first.duration_s = o_.tick_s;
+  if (s_.setup == SetupKind::hand) {
+    // The hand follows one endless pose segment, the live pose, from flat at 1 m (where a hand scenario starts).
+    pose_ = std::make_shared<LivePose>(o_.tick_s, MotionDriver::startPose({}).p);
+    pose_->append({});  // the first tick at rest, as the other setups' first hold
+    first.kind = MotionKind::trajectory;
+    first.duration_s = s_.duration_s;
+    first.track = pose_;
+  }
+  planned_end_ = o_.tick_s;
+  s_.motion.push_back(first);
   s_.video.enabled = false;
   s_.presses.clear();
-  if (s_.setup == SetupKind::hand)
-    throw ScenarioError(msgText("imubench live moves the rig, the table, the wedge's board and the motor bench; the hand "
-                                "setup's pose is not yet live (setup: hand)",
-                                "imubench live déplace le banc à cardans, la table, la cale et le banc moteur ; la pose du "
-                                "montage hand n'est pas encore pilotable en direct (setup: hand)"));
   const World w = scenarioWorld(s_);
+  if (s_.setup == SetupKind::hand) {
+    static const char* const kCoordinates[6] = {"x", "y", "z", "roll", "pitch", "yaw"};
+    for (int i = 0; i < 6; ++i) {
+      JointState j;
+      j.name = kCoordinates[i];
+      j.hinge = i >= 3;
+      j.min = j.hinge ? -180 : -kHandReachM;
+      j.max = j.hinge ? 180 : kHandReachM;
+      if (i == 3) j.min = -85, j.max = 85;  // roll is the middle angle: gimbal lock at +-90
+      joints_.push_back(j);
+    }
+  }
   for (const SetupJoint& sj : setupInfo(s_.setup).joints) {
     JointState j;
     j.name = sj.name;
@@ -230,7 +290,7 @@ bool LiveLab::physicsStep(double t, const World& w, MotionDriver& driver) {
   pace(t);
   // The next tick is planned while the current one still has more than a rate edge's half-width to go.
   const double h = w.m->opt.timestep;
-  while (driver.duration() - t < o_.tick_s / 2 + 3 * h) planTick(w, driver);
+  while (planned_end_ - t < o_.tick_s / 2 + 3 * h) planTick(w, driver);
   return true;
 }
 
@@ -264,7 +324,7 @@ double LiveLab::toUnit(const JointState& j, double si) const { return j.hinge ? 
 void LiveLab::planTick(const World& w, MotionDriver& driver) {
   std::lock_guard<std::mutex> lock(mu_);
   const double T = o_.tick_s;
-  const double t0 = driver.duration();
+  const double t0 = planned_end_;
   // The recording's ends fall on tick boundaries: its motion is exactly the segments appended in between.
   if (rec_ == Rec::starting) {
     rec_ = Rec::on;
@@ -288,7 +348,7 @@ void LiveLab::planTick(const World& w, MotionDriver& driver) {
   Segment seg;
   MotionSpec spec;
   const bool at_rest = std::all_of(joints_.begin(), joints_.end(), [](const JointState& j) { return j.v == 0; });
-  if (!impulses_.empty() && at_rest) {
+  if (!impulses_.empty() && at_rest && !pose_) {
     // A shake or a tap: a sine on the setup's joints, about where they are (it ends where it began, at rest).
     const bool shake = impulses_.front().kind == "shake";
     impulses_.pop_front();
@@ -335,7 +395,14 @@ void LiveLab::planTick(const World& w, MotionDriver& driver) {
     }
     if (spec.values.empty()) spec.kind = MotionKind::hold;
   }
-  driver.append(w, seg);
+  if (pose_) {
+    std::array<double, 6> v{};
+    for (size_t i = 0; i < 6 && i < joints_.size(); ++i) v[i] = joints_[i].v;
+    pose_->append(v);
+  } else {
+    driver.append(w, seg);
+  }
+  planned_end_ += seg.duration;
   if (rec_ == Rec::on) {
     // Consecutive equal segments make one (the same reference: every piece lasts at least blend_s, so no edge moves).
     MotionSpec* last = rec_motion_.empty() ? nullptr : &rec_motion_.back();
@@ -352,7 +419,7 @@ void LiveLab::planTick(const World& w, MotionDriver& driver) {
   }
   if (rec_ == Rec::stop_requested) {
     rec_ = Rec::stopping;
-    rec_t1_ = driver.duration();
+    rec_t1_ = planned_end_;
     rec_cv_.notify_all();
   }
 }
@@ -434,8 +501,9 @@ nlohmann::json LiveLab::info() const {
     j["buttons"].push_back({{"pin", 5}, {"label", tr(L, "D5 filter", "D5 filtre")}});
   }
   j["impulses"] = nlohmann::json::array();
-  const bool shakeable = std::any_of(joints_.begin(), joints_.end(),
-                                     [](const JointState& x) { return x.movable && !x.velocity && x.name != "yaw"; });
+  const bool shakeable = !pose_ && std::any_of(joints_.begin(), joints_.end(), [](const JointState& x) {
+    return x.movable && !x.velocity && x.name != "yaw";
+  });
   if (shakeable) j["impulses"] = {"shake", "tap"};
   j["frame"] = {{"width", o_.frame_width}, {"height", o_.frame_height}, {"hz", o_.frame_hz}, {"enabled", o_.render}};
   j["tick_s"] = o_.tick_s;
@@ -457,7 +525,7 @@ nlohmann::json LiveLab::state() const {
     targets[js.name] = toUnit(js, js.target);
     // Where the joint is (a speed for one in velocity control: the planned one): the truth's joints every step, the
     // others as the last frame had them.
-    double value = js.velocity ? js.v : js.actual;
+    double value = js.velocity ? js.v : pose_ ? js.plan : js.actual;  // the hand's body is exactly at its reference
     static const char* const kTruthJoints[3] = {"yaw", "roll", "pitch"};
     for (int k = 0; k < 3; ++k)
       if (js.name == kTruthJoints[k] && truth_.has_joint[k] && !js.velocity) value = truth_.joints[k];
@@ -679,6 +747,30 @@ nlohmann::json LiveLab::finishRecording() {
   rec.temp_end_c = rec.temp_start_c;
   rec.blend_s = o_.tick_s;
   const std::string yaml_path = base + ".yaml";
+  if (pose_) {
+    // The hand: its reference pose at every physics step of the recording (the pose servo puts the body exactly
+    // there), played back as a trajectory without smoothing; the spline through 1 kHz samples of this motion is it.
+    const std::string pose_name = "recording-" + std::to_string(k) + ".pose.csv";
+    std::string csv = "t_s,q_w,q_x,q_y,q_z,pos_x_m,pos_y_m,pos_z_m\n";
+    const long long n = std::llround((t1 - t0) / orig_.timestep_s);
+    char row[256];
+    for (long long i = 0; i <= n; ++i) {
+      const PoseSample p = pose_->at(t0 + static_cast<double>(i) * orig_.timestep_s);
+      const Eigen::Quaterniond q = canonical(p.q);
+      std::snprintf(row, sizeof(row), "%.6f,%.15g,%.15g,%.15g,%.15g,%.15g,%.15g,%.15g\n",
+                    static_cast<double>(i) * orig_.timestep_s, q.w(), q.x(), q.y(), q.z(), p.p.x(), p.p.y(), p.p.z());
+      csv += row;
+    }
+    writeFileAtomically(o_.out_dir + "/" + pose_name, csv);
+    MotionSpec m;
+    m.kind = MotionKind::trajectory;
+    m.duration_s = t1 - t0;
+    m.trajectory.file = pose_name;  // beside the scenario
+    m.trajectory.cutoff_hz = 0;
+    rec.motion = {m};
+    rec.start.clear();
+    moving = false;  // a trajectory starts at its own speed
+  }
   writeFileAtomically(yaml_path, "# " + rec.description + "\n# imubench run " + yaml_path +
                                      " follows the same reference from the same start.\n" + toYaml(rec));
   const Scenario loaded = loadScenario(yaml_path);

@@ -45,6 +45,8 @@ struct LiveOptions {
   bool render = true;        // false: no 3-D view (no GL context)
 };
 
+class LivePose;
+
 class LiveLab {
  public:
   // `s`: the scenario as loaded (its motion is ignored: the person gives it). Throws ScenarioError for a setup with
@@ -103,7 +105,9 @@ class LiveLab {
 
   mutable std::mutex mu_;
   mutable std::condition_variable state_cv_;
-  std::vector<JointState> joints_;
+  std::vector<JointState> joints_;  // the setup's joints, or the hand's six pose coordinates
+  std::shared_ptr<LivePose> pose_;  // the hand: its live pose (null for the other setups)
+  double planned_end_ = 0;          // the end of the motion planned so far (physics thread; read under mu_)
   std::deque<Impulse> impulses_;
   std::vector<Scenario::Press> presses_;
   // The state the server reads (written by the sensing thread).
