@@ -80,6 +80,8 @@ int serveLive(LiveLab& lab, const LiveServerOptions& o) {
     setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, reinterpret_cast<const void*>(&yes), sizeof(yes));
   });
   svr.set_payload_max_length(1024 * 1024);
+  // Each open page holds a thread for its event stream and a record stop one for the re-run: room for a few pages.
+  svr.new_task_queue = [] { return new httplib::ThreadPool(32); };
   svr.set_read_timeout(5, 0);
   svr.set_write_timeout(5, 0);
   svr.set_pre_routing_handler([&](const httplib::Request& req, httplib::Response& res) {
