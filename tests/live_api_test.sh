@@ -187,6 +187,18 @@ EOF
 kill -INT "$pid"
 wait "$pid"
 
+# A machine that cannot keep up (1.5 ms of extra work per 1 ms step): the state says so and time slows, never jumps.
+IMUBENCH_LIVE_LOAD_US=1500 start slow --no-view --out "$out/rec_slow"
+sleep 2
+for i in $(seq 1 10); do api /api/state | json 'j["t_s"]'; sleep 0.2; done >"$out/slow_t.txt"
+api /api/state >"$out/state.json"
+echo "     under load: $(json '"realtime_factor %.3f, keeping_up %s" % (j["realtime_factor"], j["keeping_up"])' <"$out/state.json")"
+check "under load the state says it cannot keep up" holds 'not j["keeping_up"] and 0.2 < j["realtime_factor"] < 0.8'
+check "under load time slows and never jumps (steps of 0.2 s wall advance less than 0.2 s)" \
+  "$py" -c "import sys; t = [float(x) for x in open(sys.argv[1])]; d = [b - a for a, b in zip(t, t[1:])]; print('     steps:', ['%.3f' % x for x in d]); sys.exit(not (all(0 < x < 0.2 for x in d)))" "$out/slow_t.txt"
+kill -INT "$pid"
+wait "$pid"
+
 # Another address: the URL's token is needed for every request.
 start token --listen 0.0.0.0 --no-view
 check "--listen 0.0.0.0 prints a URL with a token" grep -q 'token=[0-9a-f]\{32\}' "$out/token.out"

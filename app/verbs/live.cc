@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
@@ -181,6 +182,7 @@ LiveLab::LiveLab(const Scenario& in, const LiveOptions& o) : orig_(in), s_(in), 
     joints_.push_back(j);
   }
   est_.assign(s_.estimators.size(), {NAN, NAN, NAN});
+  if (const char* load = std::getenv("IMUBENCH_LIVE_LOAD_US")) load_us_ = std::max(0.0, std::atof(load));
 
   hooks_.truth = [this](const TruthSample& t) {
     std::lock_guard<std::mutex> lock(mu_);
@@ -287,6 +289,11 @@ bool LiveLab::recordingNow() const {
 
 bool LiveLab::physicsStep(double t, const World& w, MotionDriver& driver) {
   if (stop_) return false;
+  if (load_us_ > 0) {  // a machine too slow for real time, made on purpose (the test of the slowdown)
+    const double until = wallNow() + load_us_ * 1e-6;
+    while (wallNow() < until) {
+    }
+  }
   pace(t);
   // The next tick is planned while the current one still has more than a rate edge's half-width to go.
   const double h = w.m->opt.timestep;

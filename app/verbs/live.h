@@ -148,6 +148,7 @@ class LiveLab {
   long long jpeg_n_ = 0;
   double jpeg_t_ = 0;
 
+  double load_us_ = 0;  // $IMUBENCH_LIVE_LOAD_US: wall time spent per physics step on top of the step (tests)
   std::atomic<bool> stop_{false};
   std::string failure_;
   std::thread sim_thread_, render_thread_;
