@@ -96,7 +96,7 @@ struct LiveHooks {
   // On the sensing thread before each sample reaches the emulated Uno (firmware.mode pil): the push buttons pressed
   // since the last call, their at_s in simulated time (not before the sample's).
   std::function<void(double t, std::vector<Scenario::Press>& presses)> presses;
-  long long batch_steps = 10;  // physics steps a batch hands the sensing thread (a run's 256 would lag 0.26 s)
+  long long batch_steps = 5;   // physics steps a batch hands the sensing thread (a run's 256 would lag 0.26 s)
 };
 
 // Called on simulate()'s worker thread (one thread, in simulated-time order; simulate() returns after the last). An

@@ -247,7 +247,7 @@ LiveLab::LiveLab(const Scenario& in, const LiveOptions& o) : orig_(in), s_(in), 
     }
     presses_.clear();
   };
-  live_.batch_steps = 10;
+  live_.batch_steps = 5;
   hooks_.live = &live_;
 }
 
@@ -261,6 +261,7 @@ void LiveLab::start() {
 void LiveLab::stop() {
   stop_ = true;
   frame_cv_.notify_all();
+  jpeg_cv_.notify_all();
   rec_cv_.notify_all();
   if (sim_thread_.joinable()) sim_thread_.join();
   if (render_thread_.joinable()) render_thread_.join();
@@ -467,6 +468,7 @@ void LiveLab::renderLoop() {
       jpeg_.swap(jpeg);
       jpeg_t_ = t;
       ++jpeg_n_;
+      jpeg_cv_.notify_all();
     }
   } catch (const std::exception& e) {
     std::lock_guard<std::mutex> lock(mu_);
@@ -474,9 +476,11 @@ void LiveLab::renderLoop() {
   }
 }
 
-bool LiveLab::frame(std::string& jpeg, long long& number, double& t) const {
-  std::lock_guard<std::mutex> lock(frame_mu_);
-  if (jpeg_n_ == 0) return false;
+bool LiveLab::frame(std::string& jpeg, long long& number, double& t, long long after, double timeout_s) const {
+  std::unique_lock<std::mutex> lock(frame_mu_);
+  if (timeout_s > 0)
+    jpeg_cv_.wait_for(lock, std::chrono::duration<double>(timeout_s), [&] { return stop_ || jpeg_n_ > after; });
+  if (jpeg_n_ == 0 || jpeg_n_ <= after) return false;
   jpeg = jpeg_;
   number = jpeg_n_;
   t = jpeg_t_;
@@ -512,7 +516,8 @@ nlohmann::json LiveLab::info() const {
     return x.movable && !x.velocity && x.name != "yaw";
   });
   if (shakeable) j["impulses"] = {"shake", "tap"};
-  j["frame"] = {{"width", o_.frame_width}, {"height", o_.frame_height}, {"hz", o_.frame_hz}, {"enabled", o_.render}};
+  j["frame"] = {{"width", o_.frame_width}, {"height", o_.frame_height}, {"hz", o_.frame_hz}, {"enabled", o_.render},
+                {"after", true}};  // GET api/frame.jpg?after=N waits for the next frame
   j["tick_s"] = o_.tick_s;
   return j;
 }

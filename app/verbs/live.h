@@ -2,7 +2,7 @@
 // (docs/live.md). The engine: one simulate() run with no end (SimHooks::live), whose motion is planned a tick at a time
 // from the targets the person sets, and whose state the server (app/verbs/live_server.cc) reads.
 //
-// The motion. Every tick (tick_s, 40 ms) the planner appends one segment to the run's MotionDriver, a little before
+// The motion. Every tick (tick_s, 20 ms) the planner appends one segment to the run's MotionDriver, a little before
 // the physics gets there: for each joint a `rate` piece whose speed heads for the joint's target within kLiveMaxRate and
 // kLiveMaxAccel (the acceleration of the driver's smoothed velocity edges included), or a `hold` when nothing moves; a
 // shake or a tap is a `sine` segment. So the motion is the same machinery as a scenario's (a servo following a smooth
@@ -32,16 +32,17 @@ struct LiveRequestError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// The planner's bounds on a joint moved by hand: a brisk wrist, well inside the schema's rate limits.
-constexpr double kLiveMaxRateDps = 180, kLiveMaxAccelDps2 = 720;   // hinges
-constexpr double kLiveMaxRateMps = 0.5, kLiveMaxAccelMps2 = 2.0;   // slides
+// The planner's bounds on a joint moved by hand: a brisk wrist (a quarter turn in about 0.6 s), well inside the
+// schema's rate limits.
+constexpr double kLiveMaxRateDps = 180, kLiveMaxAccelDps2 = 1800;  // hinges
+constexpr double kLiveMaxRateMps = 0.5, kLiveMaxAccelMps2 = 4.0;   // slides
 constexpr double kLiveMotorMaxDps = 3000;                          // a joint in velocity control: its speed target
 
 struct LiveOptions {
   std::string out_dir;       // where recordings go (recording-K.yaml and the run directory recording-K/)
-  double tick_s = 0.04;      // the planner's segment length (also the scenario's blend_s)
+  double tick_s = 0.02;      // the planner's segment length (also the scenario's blend_s)
   int frame_width = 640, frame_height = 480;
-  double frame_hz = 25;      // the 3-D view's frames per second of simulated time
+  double frame_hz = 30;      // the 3-D view's frames per second of simulated time
   bool render = true;        // false: no 3-D view (no GL context)
 };
 
@@ -69,8 +70,9 @@ class LiveLab {
   nlohmann::json impulse(const nlohmann::json& body);
   nlohmann::json record(const nlohmann::json& body);
 
-  // The latest frame of the 3-D view: false when none has been rendered yet.
-  bool frame(std::string& jpeg, long long& number, double& t) const;
+  // The latest frame of the 3-D view, waiting up to timeout_s for one numbered above `after` (0: any): false when
+  // there is none (yet).
+  bool frame(std::string& jpeg, long long& number, double& t, long long after = 0, double timeout_s = 0) const;
 
   const Scenario& scenario() const { return s_; }
 
@@ -139,7 +141,8 @@ class LiveLab {
   mutable std::condition_variable rec_cv_;
   // Frames.
   mutable std::mutex frame_mu_;
-  std::condition_variable frame_cv_;
+  std::condition_variable frame_cv_;         // new positions for the renderer
+  mutable std::condition_variable jpeg_cv_;  // a new frame encoded
   std::unique_ptr<mjModel, void (*)(mjModel*)> view_model_{nullptr, mj_deleteModel};
   std::vector<mjtNum> frame_qpos_;
   double frame_qpos_t_ = 0;

@@ -82,6 +82,7 @@ int serveLive(LiveLab& lab, const LiveServerOptions& o) {
   svr.set_payload_max_length(1024 * 1024);
   // Each open page holds a thread for its event stream and a record stop one for the re-run: room for a few pages.
   svr.new_task_queue = [] { return new httplib::ThreadPool(32); };
+  svr.set_keep_alive_max_count(1000);  // the page's frames and posts on a few connections
   svr.set_read_timeout(5, 0);
   svr.set_write_timeout(5, 0);
   svr.set_pre_routing_handler([&](const httplib::Request& req, httplib::Response& res) {
@@ -113,11 +114,22 @@ int serveLive(LiveLab& lab, const LiveServerOptions& o) {
     replyJson(res, j);
   });
   svr.Get("/api/state", [&](const httplib::Request&, httplib::Response& res) { replyJson(res, lab.state()); });
-  svr.Get("/api/frame.jpg", [&](const httplib::Request&, httplib::Response& res) {
+  // ?after=N: the first frame numbered above N, waiting up to a second for it (the page asks for the next frame as soon
+  // as it has one: no polling delay).
+  svr.Get("/api/frame.jpg", [&](const httplib::Request& req, httplib::Response& res) {
     std::string jpeg;
-    long long n = 0;
+    long long n = 0, after = 0;
     double t = 0;
-    if (!lab.frame(jpeg, n, t)) return replyError(res, 503, msgText("no frame rendered yet", "aucune image rendue pour l'instant"));
+    if (req.has_param("after")) {
+      const std::string a = req.get_param_value("after");
+      char* end = nullptr;
+      after = std::strtoll(a.c_str(), &end, 10);
+      if (a.empty() || *end != '\0' || after < 0)
+        return replyError(res, 400, msgText("after: expected a frame number", "after : un numéro d'image est attendu"));
+    }
+    if (!lab.frame(jpeg, n, t, after, req.has_param("after") ? 1.0 : 0.0))
+      return replyError(res, 503, after > 0 ? msgText("no newer frame within 1 s", "pas d'image plus récente en 1 s")
+                                            : msgText("no frame rendered yet", "aucune image rendue pour l'instant"));
     res.set_header("Cache-Control", "no-store");
     res.set_header("X-Frame", std::to_string(n));
     char tb[32];
@@ -125,13 +137,13 @@ int serveLive(LiveLab& lab, const LiveServerOptions& o) {
     res.set_header("X-Sim-Time", tb);
     res.set_content(jpeg, "image/jpeg");
   });
-  // Server-Sent Events: the state 25 times a second, until the page goes or the lab stops.
+  // Server-Sent Events: the state 50 times a second, until the page goes or the lab stops.
   svr.Get("/api/stream", [&](const httplib::Request&, httplib::Response& res) {
     res.set_header("Cache-Control", "no-store");
     res.set_chunked_content_provider("text/event-stream", [&lab](size_t, httplib::DataSink& sink) {
       const std::string event = "data: " + dump(lab.state()) + "\n\n";
       if (!sink.write(event.data(), event.size())) return false;
-      std::this_thread::sleep_for(std::chrono::milliseconds(40));
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
       return !stopRequested() && lab.failure().empty();
     });
   });
