@@ -120,7 +120,7 @@ class Sim:
             "joints": self.joints, "estimators": ["accel_tilt", "madgwick"], "sketch": self.sketch,
             "buttons": [{"pin": 4, "label": "D4 recalibrer" if fr else "D4 recalibrate"},
                         {"pin": 5, "label": "D5 filtre" if fr else "D5 filter"}] if self.sketch else [],
-            "impulses": ["shake", "tap"], "frame": {"width": 640, "height": 480},
+            "impulses": ["shake", "tap"], "frame": {"width": 640, "height": 480, "hz": 25, "enabled": True},
             "token_required": self.args.token is not None,
         }
 
@@ -428,8 +428,8 @@ def main():
     if args.setup is None:
         name = os.path.basename(args.scenario or "")
         args.setup = next((s for s in ("table", "motor_bench", "wedge") if s.split("_")[0] in name), "rig")
-    if args.listen and args.token is None:
-        args.token = secrets.token_hex(16)
+    if args.listen not in (None, "127.0.0.1", "localhost", "::1") and args.token is None:  # as the real one: another
+        args.token = secrets.token_hex(16)                                                  # address needs a token
     def interrupted(*_):
         raise KeyboardInterrupt
 

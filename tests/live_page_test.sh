@@ -110,8 +110,9 @@ else
 fi
 stop_server
 
-# 2. --listen: a token in the URL, every request refused without it; English, no sketch.
-start_server "$out/token" --lang en --listen 127.0.0.1
+# 2. --listen: a token in the URL, every request refused without it; English, no sketch. 127.0.0.2 is this machine
+# too (127/8 is the loopback), but not the default address: the server asks for its token.
+start_server "$out/token" --lang en --listen 127.0.0.2
 check "the server with --listen answers api/info" test -n "$url"
 if [ -n "$url" ]; then
   check "with --listen the printed URL carries a token" grep -Eq '[?&]token=[0-9A-Fa-f]+' <<<"$url"

@@ -59,6 +59,7 @@ var STRINGS = {
     time_s: 'time [s]',
     frame_caption: 'image %s · t = %s s',
     frame_error: 'no image: %s',
+    view_off: 'No 3-D view (imubench live --no-view): drag here all the same.',
   },
   fr: {
     title: 'imubench — laboratoire en direct',
@@ -111,6 +112,7 @@ var STRINGS = {
     time_s: 'temps [s]',
     frame_caption: 'image %s · t = %s s',
     frame_error: 'pas d’image\u00a0: %s',
+    view_off: 'Pas de vue 3D (imubench live --no-view)\u00a0: faites glisser ici quand même.',
   },
 };
 var lang = /^fr\b/i.test(navigator.language || '') ? 'fr' : 'en';
@@ -360,6 +362,13 @@ function syncTargets(s) {
 }
 
 function setText(e, text) { if (e && e.textContent !== text) e.textContent = text; }
+// Text whose `backquoted` parts are commands, shown as code.
+function setRich(e, text) {
+  e.textContent = '';
+  text.split('`').forEach(function (part, k) {
+    if (part) e.appendChild(k % 2 ? el('code', {}, part) : document.createTextNode(part));
+  });
+}
 
 // ---------------------------------------------------------------------------------------------------------------------
 // The HUD: a row per source of angles (truth, accelerometer, potentiometers, each estimator), roll / pitch / yaw.
@@ -378,7 +387,9 @@ function buildHud() {
   var body = table.appendChild(el('tbody'));
   hudRows().forEach(function (r) {
     var row = body.appendChild(el('tr', {id: 'hud-' + r.id, 'class': r.estimator ? 'estimator' : r.id}));
-    row.appendChild(el('th', {}, r.label));
+    var th = row.appendChild(el('th'));
+    th.appendChild(el('i', {'class': 'swatch' + (r.id === 'truth' ? ' dashed' : '')})).style.borderColor = sourceColour(r.id);
+    th.appendChild(document.createTextNode(r.label));
     AXES.forEach(function (a) { row.appendChild(el('td', {id: 'hud-' + r.id + '-' + a}, '—')); });
     if (r.id === 'pots') row.hidden = true;  // until a state has them
   });
@@ -470,6 +481,25 @@ RollingPlot.prototype.push = function (t, values) {
   if (drop) this.rows.splice(0, drop);
   this.dirty = true;
 };
+// The y range: the shown values', at least minSpan wide (a still board's noise is not drawn as a storm), with a margin.
+RollingPlot.prototype.range = function (from) {
+  var lo = Infinity, hi = -Infinity;
+  for (var r = 0; r < this.rows.length; ++r) {
+    var row = this.rows[r];
+    if (row[0] < from) continue;
+    for (var k = 1; k < row.length; ++k) {
+      var v = row[k];
+      if (v === null) continue;
+      if (v < lo) lo = v;
+      if (v > hi) hi = v;
+    }
+  }
+  if (lo > hi) return [-1, 1];
+  var min = this.opt.minSpan || 0, mid = (lo + hi) / 2;
+  if (hi - lo < min) { lo = mid - min / 2; hi = mid + min / 2; }
+  var pad = (hi - lo) * 0.06 || 1;
+  return [lo - pad, hi + pad];
+};
 RollingPlot.prototype.draw = function (tNow) {
   if (!this.dirty || !this.rows.length || !this.labels.length) return;
   this.dirty = false;
@@ -481,13 +511,14 @@ RollingPlot.prototype.draw = function (tNow) {
   this.labels.forEach(function (l) {
     series[l] = {strokeWidth: self.opt.width ? self.opt.width(l) : 1.4, strokePattern: self.opt.dash ? self.opt.dash(l) : null};
   });
-  var o = {labels: labels, colors: colors, series: series, dateWindow: span};
+  var o = {labels: labels, colors: colors, series: series, dateWindow: span, valueRange: this.range(span[0])};
   if (this.legend.dataset.labels !== labels.join('\n')) {  // the legend: a swatch and a name per series
     this.legend.dataset.labels = labels.join('\n');
     this.legend.textContent = '';
     this.labels.forEach(function (l, i) {
       var item = self.legend.appendChild(el('span'));
-      item.appendChild(el('i', {'class': 'swatch'})).style.borderColor = colors[i];
+      var dashed = self.opt.dash && self.opt.dash(l);
+      item.appendChild(el('i', {'class': 'swatch' + (dashed ? ' dashed' : '')})).style.borderColor = colors[i];
       item.appendChild(document.createTextNode(l));
     });
   }
@@ -496,8 +527,9 @@ RollingPlot.prototype.draw = function (tNow) {
     this.graph = new Dygraph(this.div, this.rows, Object.assign(o, {
       title: this.opt.title, ylabel: this.opt.ylabel, xlabel: tr('time_s'), legend: 'never', connectSeparatedPoints: false, animatedZooms: false, interactionModel: {},
       axes: {x: {axisLabelFormatter: f, valueFormatter: function (v) { return num(v, 2); }, pixelsPerLabel: 50},
-             y: {axisLabelFormatter: f, valueFormatter: function (v) { return num(v, 1); }, axisLabelWidth: 44}},
-      includeZero: !!this.opt.includeZero, rightGap: 4}));
+             y: {axisLabelFormatter: f, valueFormatter: function (v) { return num(v, 1); }, axisLabelWidth: 44,
+                 pixelsPerLabel: 22}},
+      rightGap: 4}));
   } else {
     o.file = this.rows;
     this.graph.updateOptions(o);
@@ -506,17 +538,22 @@ RollingPlot.prototype.draw = function (tNow) {
 
 var plots = {}, plotter = null;
 function sourceLabel(id) { return id === 'truth' || id === 'accel' || id === 'pots' ? tr(id) : id; }
+// Each source's colour, the same in the HUD and the plots.
+function sourceColour(id) {
+  if (id === 'truth') return '#000000';
+  if (id === 'accel') return '#999999';
+  if (id === 'pots') return '#a0522d';
+  var k = info.estimators.indexOf(id);
+  return k >= 0 ? PALETTE[k % PALETTE.length] : '#555555';
+}
 function buildPlots() {
   var colourOf = {};
-  colourOf[tr('truth')] = '#000000';
-  colourOf[tr('accel')] = '#999999';
-  colourOf[tr('pots')] = '#a0522d';
-  info.estimators.forEach(function (name, k) { colourOf[name] = PALETTE[k % PALETTE.length]; });
+  ['truth', 'accel', 'pots'].concat(info.estimators).forEach(function (id) { colourOf[sourceLabel(id)] = sourceColour(id); });
   var angleOptions = function (axis) {
     return {title: tr('plot_' + axis), ylabel: '', maxSeries: 3 + info.estimators.length, wrap: axis === 'yaw' ? 360 : 0,
             colour: function (l) { return colourOf[l] || '#555'; },
             width: function (l) { return l === tr('truth') ? 2 : 1.4; },
-            dash: function (l) { return l === tr('truth') ? [6, 4] : null; }, includeZero: false};
+            dash: function (l) { return l === tr('truth') ? [6, 4] : null; }, minSpan: 10};
   };
   AXES.forEach(function (a) { plots[a] = new RollingPlot($('plot-' + a), $('plot-' + a + '-legend'), angleOptions(a)); });
   plotter = new RollingPlot($('plotter'), $('plotter-legend'), {title: '', ylabel: '', maxSeries: 8, wrap: 0,
@@ -592,17 +629,21 @@ function bindSerial() {
 
 // ---------------------------------------------------------------------------------------------------------------------
 // The 3-D view: a new frame is fetched when the state's counter passes the one shown and the previous has loaded
-// (never two requests at once). fetch() rather than img.src: the frame's number and time come in its headers.
-var frame = {wanted: -1, shown: -1, inFlight: false, retryAt: 0, url: null, incoming: null, since: 0,
-             loads: [], fetchMs: 0, fetches: 0};  // loads: the last second's load times (the view's rate)
+// (never two requests at once). fetch() rather than img.src: the frame's number and time come in its headers. A
+// server whose states carry no counter gets a request per frame period (info.frame.hz) instead.
+var frame = {enabled: true, counted: false, wanted: 0, shown: -1, inFlight: false, retryAt: 0, url: null, incoming: null,
+             since: 0, periodMs: 40, loads: [], fetchMs: 0, fetches: 0};  // loads: the last second's (the view's rate)
 function wantFrame(n) {
-  if (typeof n === 'number' && n > frame.wanted) frame.wanted = n;
+  frame.counted = typeof n === 'number';
+  if (frame.counted && n > frame.wanted) frame.wanted = n;
   loadFrame();
 }
 function loadFrame() {
-  if (frame.inFlight || frame.wanted <= frame.shown || performance.now() < frame.retryAt) return;
+  var now = performance.now();
+  if (!frame.enabled || frame.inFlight || now < frame.retryAt) return;
+  if (frame.counted ? frame.wanted < 1 || frame.wanted <= frame.shown : now - frame.since < frame.periodMs) return;
   frame.inFlight = true;
-  frame.since = performance.now();
+  frame.since = now;
   var n = frame.wanted;
   fetch(apiUrl('api/frame.jpg', {n: n}), {cache: 'no-store'}).then(function (r) {
     if (!r.ok) throw new Error(r.status + ' ' + r.statusText);
@@ -624,6 +665,11 @@ function bindView() {
   var img = $('view');
   img.width = info.frame && info.frame.width || 640;
   img.height = info.frame && info.frame.height || 480;
+  frame.enabled = !(info.frame && info.frame.enabled === false);
+  if (info.frame && info.frame.hz > 0) frame.periodMs = 1000 / info.frame.hz;
+  img.hidden = !frame.enabled;
+  $('view-off').hidden = frame.enabled;
+  setText($('view-off'), tr('view_off'));
   img.addEventListener('load', function () {
     var f = frame.incoming;
     if (!f) return;
@@ -639,7 +685,7 @@ function bindView() {
     while (frame.loads[0] < now - 1000) frame.loads.shift();
     img.dataset.frame = f.n;
     setText($('view-caption'), tr('frame_caption', f.n, num(f.t, 2)));
-    if (selftest) selftest.frameLoaded(f.n, performance.now());
+    if (selftest) selftest.frameLoaded(f.n, f.t, performance.now());
     loadFrame();
   });
   img.addEventListener('error', function () { frameFailed('JPEG'); });
@@ -851,7 +897,7 @@ function build() {
   setText($('keys-help'), STRINGS.en['keys_' + info.setup] !== undefined ? tr('keys_' + info.setup) : '');
   $('view-box').classList.toggle('movable', Object.keys(setupMap(DRAG)).length > 0);
   setText($('serial-paused'), tr('serial_paused'));
-  setText($('no-sketch'), tr('no_sketch'));
+  setRich($('no-sketch'), tr('no_sketch'));
   $('serial-box').hidden = !info.sketch;
   $('no-sketch').hidden = !!info.sketch;
   $('lcd-box').hidden = true;
@@ -875,7 +921,7 @@ function start() {
     connect();
     watchStream();
   }).catch(function (e) {
-    setText($('st-text'), tr('no_info', e.message));
+    setRich($('st-text'), tr('no_info', e.message));
     setTimeout(start, 2000);
   });
 }
@@ -883,7 +929,7 @@ function start() {
 // ---------------------------------------------------------------------------------------------------------------------
 // #selftest: the input-to-screen latency, measured on the page's own events. At a slider's input event (a real one,
 // dispatched by the test) the time is taken; then (a) the first state whose joint moved at least 0.5 (° or the joint's
-// unit) toward the new target, (b) the first frame image loaded after that state, of its frame or a later one. An
+// unit) toward the new target, (b) the first frame image loaded after that state and rendered at its time or later. An
 // input starts a measurement when none runs and the joint is at rest; the results go into <pre id="selftest"> as JSON.
 function Selftest() {
   this.errors = [];
@@ -922,12 +968,15 @@ Selftest.prototype.state = function (s, now) {
   if (dir !== 0 && typeof v === 'number' && (v - c.v0) * dir >= 0.5) {
     c.stateMs = now - c.t0;
     c.stateAt = now;
-    c.stateFrame = s.frame;
+    c.stateFrame = typeof s.frame === 'number' ? s.frame : -1;
+    c.stateT = s.t_s;
   }
 };
-Selftest.prototype.frameLoaded = function (n, now) {
+Selftest.prototype.frameLoaded = function (n, t, now) {
+  // A frame of that state's time or later (X-Sim-Time), else of its counter or later.
   var c = this.current;
-  if (!c || c.stateMs === null || n < c.stateFrame || now < c.stateAt) return;
+  if (!c || c.stateMs === null || now < c.stateAt) return;
+  if (isFinite(t) && typeof c.stateT === 'number' ? t < c.stateT - 1e-6 : n < c.stateFrame) return;
   this.samples.push({joint: c.joint, state_ms: c.stateMs, screen_ms: now - c.t0, hud0: c.hud0, frame0: c.frame0});
   this.current = null;
 };
