@@ -172,8 +172,12 @@ function post(path, body) {
 }
 function getJson(path) {
   return fetch(apiUrl(path), {cache: 'no-store'}).then(function (r) {
-    if (!r.ok) return r.text().then(function (text) { throw new Error(r.status + ' ' + r.statusText + (text ? ': ' + text : '')); });
-    return r.json();
+    if (r.ok) return r.json();
+    return r.text().then(function (text) {
+      var reply = null;
+      try { reply = JSON.parse(text); } catch (e) { /* not JSON */ }
+      throw new Error(r.status + ' ' + r.statusText + ((reply && reply.error) || text ? ': ' + ((reply && reply.error) || text) : ''));
+    });
   });
 }
 
@@ -515,7 +519,10 @@ RollingPlot.prototype.draw = function (tNow) {
   if (this.legend.dataset.labels !== labels.join('\n')) {  // the legend: a swatch and a name per series
     this.legend.dataset.labels = labels.join('\n');
     this.legend.textContent = '';
-    this.labels.forEach(function (l, i) {
+    var order = this.labels.map(function (l, i) { return i; });  // the dashed one (the truth) first, drawn last
+    order.sort(function (a, b) { return !!(self.opt.dash && self.opt.dash(self.labels[b])) - !!(self.opt.dash && self.opt.dash(self.labels[a])) || a - b; });
+    order.forEach(function (i) {
+      var l = self.labels[i];
       var item = self.legend.appendChild(el('span'));
       var dashed = self.opt.dash && self.opt.dash(l);
       item.appendChild(el('i', {'class': 'swatch' + (dashed ? ' dashed' : '')})).style.borderColor = colors[i];
@@ -759,14 +766,14 @@ function renderRecord() {
 
 // ---------------------------------------------------------------------------------------------------------------------
 // The status line and the alerts.
-var connection = {open: false, everOpen: false};
+var connection = {open: false, everOpen: false, detail: ''};  // detail: why the last attempt failed
 function renderStatus(s) {
   var dot = $('st-conn');
   dot.classList.toggle('on', connection.open);
   dot.title = connection.open ? tr('connected') : tr('disconnected');
   if (s) setText($('st-text'), tr('status', num(s.t_s, 1), num(s.realtime_factor, 2)));
   $('alert-conn').hidden = connection.open || !connection.everOpen;
-  setText($('alert-conn'), tr('conn_lost'));
+  setText($('alert-conn'), tr('conn_lost') + (connection.detail ? ' (' + connection.detail + ')' : ''));
   if (!s) return;
   $('alert-slow').hidden = s.keeping_up !== false;
   setText($('alert-slow'), tr('slow', num(s.realtime_factor, 2)));
@@ -861,9 +868,11 @@ function reconnect() {
   stream.timer = setTimeout(function () {
     stream.timer = null;
     getJson('api/info').then(function (again) {
+      connection.detail = '';
       if (infoKey(again) !== infoKey(info)) { location.reload(); return; }
       connect();
-    }).catch(function () {
+    }).catch(function (e) {
+      connection.detail = e.message;  // e.g. 403: a server started again has another token
       stream.retryMs = Math.min(stream.retryMs * 2, 8000);
       reconnect();
     });
