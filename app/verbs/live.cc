@@ -11,6 +11,7 @@
 #include <fstream>
 
 #include "app/outputs/sinks.h"
+#include "app/outputs/sketch_score.h"
 #include "app/pipeline/serial_table.h"
 #include "app/util/lang.h"
 #include "app/util/run_dir.h"
@@ -104,8 +105,9 @@ LiveLab::LiveLab(const Scenario& in, const LiveOptions& o) : orig_(in), s_(in), 
       if (c.first == j.name) j.velocity = c.second == JointControl::velocity;
     j.movable = std::find(s_.locked.begin(), s_.locked.end(), j.name) == s_.locked.end();
     for (const auto& v : s_.start)
-      if (v.joint == j.name) j.target = j.plan = v.si;
+      if (v.joint == j.name) j.target = j.plan = j.actual = v.si;
     const DrivenJoint* dj = w.joint(j.name);
+    j.qpos = dj ? dj->qpos : -1;
     const bool limited = dj && w.m->jnt_limited[dj->joint];
     if (j.velocity) {
       j.min = -kLiveMotorMaxDps, j.max = kLiveMotorMaxDps, j.target = 0;
@@ -125,7 +127,7 @@ LiveLab::LiveLab(const Scenario& in, const LiveOptions& o) : orig_(in), s_(in), 
     truth_ = t;
     sim_t_ = t.t;
     const double h = s_.timestep_s;
-    if ((rec_ == Rec::on || rec_ == Rec::stopping) && t.t > rec_t0_ - h / 2) {
+    if (recordingNow() && t.t > rec_t0_ - h / 2) {
       if (rec_ == Rec::stopping && t.t > rec_t1_ - h / 2) {
         rec_ = Rec::stopped;
         rec_cv_.notify_all();
@@ -157,7 +159,7 @@ LiveLab::LiveLab(const Scenario& in, const LiveOptions& o) : orig_(in), s_(in), 
     serial_.push_back(l);
     if (serial_.size() > 50) serial_.pop_front();
     ++serial_total_;
-    if ((rec_ == Rec::on || rec_ == Rec::stopping) && l.t >= rec_t0_) rec_serial_.push_back(l);
+    if (recordingNow() && l.t >= rec_t0_) rec_serial_.push_back(l);
   };
   hooks_.frame_hz = o_.frame_hz;
   hooks_.frame = [this](World& view, const TruthSample& t) {
@@ -165,6 +167,11 @@ LiveLab::LiveLab(const Scenario& in, const LiveOptions& o) : orig_(in), s_(in), 
     if (!view_model_) view_model_.reset(mj_copyModel(nullptr, view.m.get()));
     frame_qpos_.assign(view.d->qpos, view.d->qpos + view.m->nq);
     frame_qpos_t_ = t.t;
+    {
+      std::lock_guard<std::mutex> state(mu_);
+      for (auto& j : joints_)
+        if (j.qpos >= 0 && j.qpos < view.m->nq) j.actual = view.d->qpos[j.qpos];
+    }
     ++frame_qpos_n_;
     frame_cv_.notify_all();
   };
@@ -174,7 +181,7 @@ LiveLab::LiveLab(const Scenario& in, const LiveOptions& o) : orig_(in), s_(in), 
     for (auto p : presses_) {
       p.at_s = t;
       out.push_back(p);
-      if ((rec_ == Rec::on || rec_ == Rec::stopping) && t >= rec_t0_) rec_presses_.push_back({p.pin, t - rec_t0_, p.hold_s});
+      if (recordingNow() && t >= rec_t0_) rec_presses_.push_back({p.pin, t - rec_t0_, p.hold_s});
     }
     presses_.clear();
   };
@@ -212,6 +219,10 @@ void LiveLab::runSimulation() {
   stop_ = true;
   frame_cv_.notify_all();
   rec_cv_.notify_all();
+}
+
+bool LiveLab::recordingNow() const {
+  return rec_ == Rec::on || rec_ == Rec::stop_requested || rec_ == Rec::stopping;
 }
 
 bool LiveLab::physicsStep(double t, const World& w, MotionDriver& driver) {
@@ -444,8 +455,9 @@ nlohmann::json LiveLab::state() const {
   nlohmann::json joints = nlohmann::json::object(), targets = nlohmann::json::object();
   for (const auto& js : joints_) {
     targets[js.name] = toUnit(js, js.target);
-    double value = js.plan;
-    if (js.velocity) value = js.v;
+    // Where the joint is (a speed for one in velocity control: the planned one): the truth's joints every step, the
+    // others as the last frame had them.
+    double value = js.velocity ? js.v : js.actual;
     static const char* const kTruthJoints[3] = {"yaw", "roll", "pitch"};
     for (int k = 0; k < 3; ++k)
       if (js.name == kTruthJoints[k] && truth_.has_joint[k] && !js.velocity) value = truth_.joints[k];
@@ -495,6 +507,33 @@ nlohmann::json LiveLab::state() const {
   }
   j["serial"] = lines;
   j["serial_total"] = serial_total_;
+  // The angles the sketch last printed under outputs.serial.angles' labels, beside the truth in their convention.
+  j["sketch"] = nullptr;
+  const auto& sa = s_.serial_angles;
+  if (sa.any()) {
+    const std::string* labels[3] = {&sa.roll, &sa.pitch, &sa.yaw};
+    static const char* const kKeys[3] = {"roll_deg", "pitch_deg", "yaw_deg"};
+    for (auto it = serial_.rbegin(); it != serial_.rend(); ++it) {
+      nlohmann::json printed = nlohmann::json::object(), truth = nlohmann::json::object();
+      bool any = false;
+      const std::vector<SerialValue> vals = parseSerialLine(it->text);
+      for (int k = 0; k < 3; ++k) {
+        printed[kKeys[k]] = nullptr;
+        truth[kKeys[k]] = nullptr;
+        if (labels[k]->empty()) continue;
+        for (const auto& v : vals)
+          if (v.label == *labels[k]) {
+            printed[kKeys[k]] = angleOrNull(v.value);
+            truth[kKeys[k]] = angleOrNull(trueSketchAngle(it->q_true, sa.convention, k));
+            any = true;
+            break;
+          }
+      }
+      if (!any) continue;
+      j["sketch"] = {{"convention", sa.convention}, {"t_s", it->t}, {"printed", printed}, {"truth", truth}};
+      break;
+    }
+  }
   j["serial_values"] = values;
   const bool recording = rec_ == Rec::starting || rec_ == Rec::on || rec_ == Rec::stop_requested || rec_ == Rec::stopping;
   j["recording"] = recording;
@@ -527,7 +566,7 @@ nlohmann::json LiveLab::setTargets(const nlohmann::json& body) {
                              msgText("' is locked (setup.locked)", " » est bloquée (setup.locked)"));
     const double v = jsonNumber(value, "joints." + name);
     if (v < j->min || v > j->max)
-      throw LiveRequestError("joints." + name + msgText(": ", " : ") + number(messageLang(), v, 6) +
+      throw LiveRequestError("joints." + name + msgText(": ", " : ") + significant(messageLang(), v, 6) +
                              msgText(" is out of range [", " est hors de l'intervalle [") +
                              number(messageLang(), j->min, 3) + ", " + number(messageLang(), j->max, 3) + "]");
     set.emplace_back(j, j->hinge || j->velocity ? v * kDeg : v);

@@ -80,10 +80,13 @@ class LiveLab {
     double target = 0;        // SI (rad, m, rad/s)
     double plan = 0;          // the planned position at the plan's end (SI); velocity joints: unused
     double v = 0;             // the last tick's rate (SI)
+    int qpos = -1;            // its address in qpos
+    double actual = 0;        // where it was at the last frame (SI)
   };
   struct Impulse {
     std::string kind;
   };
+  bool recordingNow() const;  // samples from rec_t0_ on belong to the recording (mu_ held)
   bool physicsStep(double t, const World& w, MotionDriver& driver);  // SimHooks::live.step
   void planTick(const World& w, MotionDriver& driver);
   void pace(double t);
