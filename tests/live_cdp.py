@@ -203,10 +203,12 @@ def wait_for_rest(cdp, url, joint, seconds):
     return False
 
 
-def thumb(cdp, slider_id):
-    """The centre of a range input's thumb (Chromium's thumb is about 16 px wide)."""
+def thumb(cdp, slider_id, value=None):
+    """The centre of a range input's thumb at its value or at `value` (Chromium's thumb is about 16 px wide)."""
     left, top, width, height = cdp.eval(RECT % slider_id)
     lo, hi, v = cdp.eval("(function(){var s=document.getElementById('%s');return [+s.min,+s.max,+s.value];})()" % slider_id)
+    if value is not None:
+        v = min(hi, max(lo, value))
     frac = (v - lo) / (hi - lo) if hi > lo else 0.5
     return left + 8 + frac * (width - 16), top + height / 2
 
@@ -230,9 +232,10 @@ def main_checks(cdp, args, check):
     roll0 = cdp.eval(HUD_NUM % "roll")
     hash0 = cdp.wait_for(VIEW_HASH, 3)
     # The drag of slider-roll's thumb, to the right.
+    # To 45° (or -45° from a positive roll): within ±90°, where the course's roll is the roll joint's angle.
     x, y = thumb(cdp, "slider-roll")
-    right = cdp.eval("+document.getElementById('slider-roll').value") <= 0  # toward the farther end
-    cdp.drag(x, y, x + (150 if right else -150), y)
+    x1, _ = thumb(cdp, "slider-roll", 45 if cdp.eval("+document.getElementById('slider-roll').value") <= 0 else -45)
+    cdp.drag(x, y, x1, y)
     sample = cdp.wait_for("window.liveSelftest && window.liveSelftest.samples >= 1 && window.liveSelftest", 6)
     check("the page measured the slider's input-to-screen latency", bool(sample), json.dumps(cdp.eval("window.liveSelftest")))
     target_roll = api(args.url, "api/state")["targets"].get("roll")
@@ -246,11 +249,12 @@ def main_checks(cdp, args, check):
     hash1 = cdp.wait_for(VIEW_HASH, 3)
     check("the view's image changed (pixels and frame number)", hash0 and hash1 and hash0.split(":")[0] != hash1.split(":")[0]
           and hash0.split(":")[1] != hash1.split(":")[1], "%s -> %s" % (hash0, hash1))
-    # Three more drags (slider-pitch, alternately right and left): more latency samples.
+    # Three more drags (slider-pitch, 20° right, left, right): more latency samples.
     for k in range(3):
         n = cdp.eval("window.liveSelftest.samples")
         x, y = thumb(cdp, "slider-pitch")
-        cdp.drag(x, y, x + (60 if k % 2 == 0 else -60), y, steps=6)
+        x1, _ = thumb(cdp, "slider-pitch", cdp.eval("+document.getElementById('slider-pitch').value") + (20 if k % 2 == 0 else -20))
+        cdp.drag(x, y, x1, y, steps=6)
         cdp.wait_for("window.liveSelftest.samples + window.liveSelftest.timeouts > %d" % n, 6)
         wait_for_rest(cdp, args.url, "pitch", 5)
     # A key: ArrowRight on the view raises the yaw target.
@@ -274,6 +278,10 @@ def main_checks(cdp, args, check):
         print("    latency: input -> state %s ms, input -> screen %s ms (first drag); over %d drags from rest: median %s ms, worst %s ms"
               % (r.get("state_latency_ms"), r.get("screen_latency_ms"), r.get("samples", 0),
                  r.get("screen_latency_ms_median"), r.get("screen_latency_ms_max")), flush=True)
+        print("    of which (medians): the POST answered %s ms after the input; the frame rendered at the moved state's time "
+              "or later shown %s ms after that state (the first frame of any time after it: %s ms after the input)"
+              % (r.get("post_ms_median"), r.get("frame_after_state_ms_median"), r.get("first_frame_after_state_ms_median")),
+              flush=True)
         print("    page: %s states/s, %s frames/s (%s ms from a frame's request to its load on average), a redraw %s ms on "
               "average (the plots %s ms), %s ms at worst" % (r.get("states_per_s"), r.get("frames_per_s"), r.get("frame_fetch_ms_mean"),
                                                             r.get("render_ms_mean"), r.get("plots_ms_mean"), r.get("render_ms_max")), flush=True)
@@ -312,6 +320,11 @@ def main():
     p.add_argument("--mode", choices=["main", "token"], default="main")
     p.add_argument("--lang", choices=["fr", "en"], default="fr")
     args = p.parse_args()
+
+    def terminated(*_):  # timeout(1)'s SIGTERM: Chromium is still stopped (the finally below)
+        raise SystemExit(1)
+
+    signal.signal(signal.SIGTERM, terminated)
     check = Checks()
     profile = os.path.join(args.out, "profile" if args.mode == "main" else "profile-token")
     proc = None

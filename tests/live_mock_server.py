@@ -203,8 +203,17 @@ class Sim:
             "lcd": lcd, "lcd_rgb": lcd_rgb, "serial": list(self.serial), "serial_total": self.serial_total,
             "serial_values": list(self.serial_values), "recording": self.recording_since is not None,
             "record_t_s": round(self.t - self.recording_since, 3) if self.recording_since is not None else None,
-            "warnings": warnings,
+            "warnings": warnings, "sketch": self.sketch_angles(),
         }
+
+    def sketch_angles(self):
+        """The angles the fake sketch last printed (its "roulis" and "tangage"), and the truth then (its convention)."""
+        if not self.sketch or not self.serial_values or "roulis" not in self.serial_values[-1]:
+            return None
+        v = self.serial_values[-1]
+        return {"convention": "choice1", "t_s": round(self.t, 3),
+                "printed": {"roll_deg": v["roulis"], "pitch_deg": v["tangage"], "yaw_deg": None},
+                "truth": {"roll_deg": v["roulis"], "pitch_deg": v["tangage"], "yaw_deg": None}}
 
     # The POSTs: each returns the reply's JSON or raises Bad.
     def set_targets(self, body):

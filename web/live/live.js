@@ -36,6 +36,7 @@ var STRINGS = {
     hud_angle: 'angles (°)',
     roll: 'roll φ', pitch: 'pitch θ', yaw: 'yaw ψ',
     truth: 'truth', accel: 'accelerometer', pots: 'potentiometers',
+    sketch_printed: 'your sketch (printed)', sketch_truth: 'truth (%s)',
     lcd: 'LCD',
     actions: 'Actions',
     impulse_shake: 'Shake', impulse_tap: 'Tap',
@@ -89,6 +90,7 @@ var STRINGS = {
     hud_angle: 'angles (°)',
     roll: 'ROULIS φ', pitch: 'TANGAGE θ', yaw: 'LACET ψ',
     truth: 'vérité', accel: 'accéléromètre', pots: 'potentiomètres',
+    sketch_printed: 'votre programme (affiché)', sketch_truth: 'vérité (%s)',
     lcd: 'Écran LCD',
     actions: 'Actions',
     impulse_shake: 'Secouer', impulse_tap: 'Tapoter',
@@ -243,6 +245,7 @@ function pump() {
   sender.lastSent = performance.now();
   postAndReport('api/target', {joints: joints}).catch(function () {}).then(function () {
     sender.inFlight = false;
+    if (selftest) selftest.posted(performance.now());
     pump();
   });
 }
@@ -261,8 +264,11 @@ function keyStep(j) {
 
 // ---------------------------------------------------------------------------------------------------------------------
 // Moving the bench: the drag on the view and the keys, per setup. A drag sets targets relative to where it started.
-var DRAG = {  // axis -> [joint, units per pixel (null: a 400th of the range)]; down and right are positive
-  rig: {x: ['yaw', 0.5], y: ['pitch', 0.5], yShift: ['roll', 0.5]},
+// axis -> [joint, units per pixel (null: a 400th of the range)], right and down positive. The view looks at the bench
+// from +X0 (X0 toward the viewer, Y0 to the right): what is grabbed follows the mouse. Right turns the near side right
+// (+yaw), down tips it down (+pitch), Shift+up lifts the right side (+roll: Y toward Z), down brings the table near (+x).
+var DRAG = {
+  rig: {x: ['yaw', 0.5], y: ['pitch', 0.5], yShift: ['roll', -0.5]},
   table: {x: ['yaw', 0.5], y: ['x', null]},
   motor_bench: {x: ['yaw', null]},
   wedge: {},
@@ -377,8 +383,11 @@ function setRich(e, text) {
 // ---------------------------------------------------------------------------------------------------------------------
 // The HUD: a row per source of angles (truth, accelerometer, potentiometers, each estimator), roll / pitch / yaw.
 var AXES = ['roll', 'pitch', 'yaw'];
+// The potentiometers and the sketch's printed angles (outputs.serial.angles) only while a state has them.
+var OPTIONAL_ROWS = {pots: true, sketch: true, 'sketch-truth': true};
 function hudRows() {
-  var rows = [{id: 'truth', label: tr('truth')}, {id: 'accel', label: tr('accel')}, {id: 'pots', label: tr('pots')}];
+  var rows = [{id: 'truth', label: tr('truth')}, {id: 'accel', label: tr('accel')}, {id: 'pots', label: tr('pots')},
+              {id: 'sketch', label: tr('sketch_printed')}, {id: 'sketch-truth', label: tr('sketch_truth', '…')}];
   info.estimators.forEach(function (name) { rows.push({id: name, label: name, estimator: true}); });
   return rows;
 }
@@ -393,21 +402,25 @@ function buildHud() {
     var row = body.appendChild(el('tr', {id: 'hud-' + r.id, 'class': r.estimator ? 'estimator' : r.id}));
     var th = row.appendChild(el('th'));
     th.appendChild(el('i', {'class': 'swatch' + (r.id === 'truth' ? ' dashed' : '')})).style.borderColor = sourceColour(r.id);
-    th.appendChild(document.createTextNode(r.label));
+    th.appendChild(el('span', {'class': 'label'}, r.label));
     AXES.forEach(function (a) { row.appendChild(el('td', {id: 'hud-' + r.id + '-' + a}, '—')); });
-    if (r.id === 'pots') row.hidden = true;  // until a state has them
+    if (OPTIONAL_ROWS[r.id]) row.hidden = true;  // until a state has them
   });
 }
 function sourceAngles(s, id) {
   if (id === 'truth') return s.truth;
   if (id === 'accel') return s.accel;
   if (id === 'pots') return s.pots;
+  if (id === 'sketch') return s.sketch ? s.sketch.printed : null;
+  if (id === 'sketch-truth') return s.sketch ? s.sketch.truth : null;
   return s.estimates ? s.estimates[id] : null;
 }
 function renderHud(s) {
+  if (s.sketch && s.sketch.convention)
+    setText(document.querySelector('#hud-sketch-truth .label'), tr('sketch_truth', s.sketch.convention));
   hudRows().forEach(function (r) {
     var a = sourceAngles(s, r.id);
-    if (r.id === 'pots') $('hud-pots').hidden = !a;
+    if (OPTIONAL_ROWS[r.id]) $('hud-' + r.id).hidden = !a;
     AXES.forEach(function (axis) { setText($('hud-' + r.id + '-' + axis), num(a ? a[axis + '_deg'] : null, 1)); });
   });
 }
@@ -532,7 +545,7 @@ RollingPlot.prototype.draw = function (tNow) {
   if (!this.graph) {
     var f = function (v) { return num(v, Math.abs(v) >= 100 || v === Math.round(v) ? 0 : 1); };
     this.graph = new Dygraph(this.div, this.rows, Object.assign(o, {
-      title: this.opt.title, ylabel: this.opt.ylabel, xlabel: tr('time_s'), legend: 'never', connectSeparatedPoints: false, animatedZooms: false, interactionModel: {},
+      title: this.opt.title, ylabel: this.opt.ylabel, xlabel: tr('time_s'), connectSeparatedPoints: false, animatedZooms: false, interactionModel: {},
       axes: {x: {axisLabelFormatter: f, valueFormatter: function (v) { return num(v, 2); }, pixelsPerLabel: 50},
              y: {axisLabelFormatter: f, valueFormatter: function (v) { return num(v, 1); }, axisLabelWidth: 44,
                  pixelsPerLabel: 22}},
@@ -544,21 +557,33 @@ RollingPlot.prototype.draw = function (tNow) {
 };
 
 var plots = {}, plotter = null;
-function sourceLabel(id) { return id === 'truth' || id === 'accel' || id === 'pots' ? tr(id) : id; }
+// Without dygraphs' legend plugin: its legend is ours (above), and the plugin measures an em in the DOM at every draw
+// (a forced layout of the whole page, 25 times a second, even with legend: 'never').
+function dropDygraphsLegend() {
+  if (Dygraph.PLUGINS && Dygraph.Plugins && Dygraph.Plugins.Legend)
+    Dygraph.PLUGINS = Dygraph.PLUGINS.filter(function (p) { return p !== Dygraph.Plugins.Legend; });
+}
+function sourceLabel(id) {
+  if (id === 'sketch') return tr('sketch_printed');
+  return id === 'truth' || id === 'accel' || id === 'pots' ? tr(id) : id;
+}
 // Each source's colour, the same in the HUD and the plots.
 function sourceColour(id) {
   if (id === 'truth') return '#000000';
   if (id === 'accel') return '#999999';
   if (id === 'pots') return '#a0522d';
+  if (id === 'sketch') return '#e6007e';
+  if (id === 'sketch-truth') return '#555555';
   var k = info.estimators.indexOf(id);
   return k >= 0 ? PALETTE[k % PALETTE.length] : '#555555';
 }
 function buildPlots() {
+  dropDygraphsLegend();
   var colourOf = {};
-  ['truth', 'accel', 'pots'].concat(info.estimators).forEach(function (id) { colourOf[sourceLabel(id)] = sourceColour(id); });
+  ['truth', 'accel', 'pots', 'sketch'].concat(info.estimators).forEach(function (id) { colourOf[sourceLabel(id)] = sourceColour(id); });
   var angleOptions = function (axis) {
-    return {title: tr('plot_' + axis), ylabel: '', maxSeries: 3 + info.estimators.length, wrap: axis === 'yaw' ? 360 : 0,
-            colour: function (l) { return colourOf[l] || '#555'; },
+    return {title: tr('plot_' + axis), ylabel: '', maxSeries: 4 + info.estimators.length, wrap: axis === 'yaw' ? 360 : 0,
+            colour: function (l) { return colourOf[l] || '#555555'; },
             width: function (l) { return l === tr('truth') ? 2 : 1.4; },
             dash: function (l) { return l === tr('truth') ? [6, 4] : null; }, minSpan: 10};
   };
@@ -569,7 +594,7 @@ function buildPlots() {
 function pushPlots(s) {
   AXES.forEach(function (axis) {
     var v = {};
-    ['accel', 'pots'].concat(info.estimators, ['truth']).forEach(function (id) {  // the truth last: drawn on top
+    ['accel', 'pots'].concat(info.estimators, ['sketch', 'truth']).forEach(function (id) {  // the truth last: on top
       var a = sourceAngles(s, id);
       if (a && typeof a[axis + '_deg'] === 'number') v[sourceLabel(id)] = a[axis + '_deg'];
     });
@@ -938,7 +963,8 @@ function start() {
 // ---------------------------------------------------------------------------------------------------------------------
 // #selftest: the input-to-screen latency, measured on the page's own events. At a slider's input event (a real one,
 // dispatched by the test) the time is taken; then (a) the first state whose joint moved at least 0.5 (° or the joint's
-// unit) toward the new target, (b) the first frame image loaded after that state and rendered at its time or later. An
+// unit) toward the new target, (b) the first frame image loaded after that state and rendered at its time or later
+// (X-Sim-Time: it shows the move; also kept: the first frame loaded after that state, whatever its time). An
 // input starts a measurement when none runs and the joint is at rest; the results go into <pre id="selftest"> as JSON.
 function Selftest() {
   this.errors = [];
@@ -964,6 +990,9 @@ Selftest.prototype.input = function (joint, value) {
   this.current = {joint: joint, t0: performance.now(), v0: last.joints[joint], target: value, hud0: this.hud(),
                   frame0: frame.shown, stateMs: null, stateAt: null, stateFrame: null};
 };
+Selftest.prototype.posted = function (now) {  // the first POST answered after the input
+  if (this.current && this.current.postMs === undefined) this.current.postMs = now - this.current.t0;
+};
 Selftest.prototype.state = function (s, now) {
   this.states++;
   var c = this.current;
@@ -985,8 +1014,10 @@ Selftest.prototype.frameLoaded = function (n, t, now) {
   // A frame of that state's time or later (X-Sim-Time), else of its counter or later.
   var c = this.current;
   if (!c || c.stateMs === null || now < c.stateAt) return;
+  if (c.anyMs === undefined) c.anyMs = now - c.t0;  // the first frame after that state, whatever its time
   if (isFinite(t) && typeof c.stateT === 'number' ? t < c.stateT - 1e-6 : n < c.stateFrame) return;
-  this.samples.push({joint: c.joint, state_ms: c.stateMs, screen_ms: now - c.t0, hud0: c.hud0, frame0: c.frame0});
+  this.samples.push({joint: c.joint, post_ms: c.postMs, state_ms: c.stateMs, screen_ms: now - c.t0, any_frame_ms: c.anyMs,
+                    frame_after_state_ms: now - c.stateAt, hud0: c.hud0, frame0: c.frame0});
   this.current = null;
 };
 Selftest.prototype.publish = function () {
@@ -1002,7 +1033,9 @@ Selftest.prototype.publish = function () {
     state_latency_ms: first.state_ms !== undefined ? Math.round(first.state_ms * 10) / 10 : null,
     screen_latency_ms: first.screen_ms !== undefined ? Math.round(first.screen_ms * 10) / 10 : null,
     state_latency_ms_median: stat('state_ms', median), screen_latency_ms_median: stat('screen_ms', median),
-    screen_latency_ms_max: stat('screen_ms', max),
+    screen_latency_ms_max: stat('screen_ms', max), post_ms_median: stat('post_ms', median),
+    first_frame_after_state_ms_median: stat('any_frame_ms', median),
+    frame_after_state_ms_median: stat('frame_after_state_ms', median),
     hud_changed: ok.length > 0 && this.hud() !== first.hud0, frame_changed: ok.length > 0 && frame.shown > first.frame0,
     frame_shown: frame.shown, frames_per_s: frame.loads.length, states_per_s: stateTimes.length,
     frame_fetch_ms_mean: frame.fetches ? Math.round(frame.fetchMs / frame.fetches * 10) / 10 : null, render_ms_mean: renderStats.n ? Math.round(renderStats.totalMs / renderStats.n * 100) / 100 : null,
