@@ -35,6 +35,7 @@ var STRINGS = {
     keys_wedge: '',
     hud_angle: 'angles (°)',
     roll: 'roll φ', pitch: 'pitch θ', yaw: 'yaw ψ',
+    toggle_hint: 'Click a row of the angles to show or hide it in the plots.',
     truth: 'truth', accel: 'accelerometer', pots: 'potentiometers',
     sketch_printed: 'your sketch (printed)', sketch_truth: 'truth (%s)',
     lcd: 'LCD',
@@ -89,6 +90,7 @@ var STRINGS = {
     keys_wedge: '',
     hud_angle: 'angles (°)',
     roll: 'ROULIS φ', pitch: 'TANGAGE θ', yaw: 'LACET ψ',
+    toggle_hint: 'Cliquez sur une ligne des angles pour l’afficher ou la masquer dans les courbes.',
     truth: 'vérité', accel: 'accéléromètre', pots: 'potentiomètres',
     sketch_printed: 'votre programme (affiché)', sketch_truth: 'vérité (%s)',
     lcd: 'Écran LCD',
@@ -400,7 +402,8 @@ function buildHud() {
   var body = table.appendChild(el('tbody'));
   hudRows().forEach(function (r) {
     var row = body.appendChild(el('tr', {id: 'hud-' + r.id, 'class': r.estimator ? 'estimator' : r.id}));
-    var th = row.appendChild(el('th'));
+    var th = row.appendChild(el('th', {title: tr('toggle_hint')}));
+    if (r.id !== 'sketch-truth') th.addEventListener('click', function () { toggleSource(r.id); });
     th.appendChild(el('i', {'class': 'swatch' + (r.id === 'truth' ? ' dashed' : '')})).style.borderColor = sourceColour(r.id);
     th.appendChild(el('span', {'class': 'label'}, r.label));
     AXES.forEach(function (a) { row.appendChild(el('td', {id: 'hud-' + r.id + '-' + a}, '—')); });
@@ -457,7 +460,10 @@ function renderLcd(s) {
 // Rolling plots (dygraphs): values pushed with their time; a series appears with its first value; the last WINDOW_S
 // seconds are kept and shown. With `wrap` (the yaw), a jump of more than half a turn is drawn as a gap.
 var WINDOW_S = 20;
-var PALETTE = ['#1f77b4', '#d62728', '#2ca02c', '#ff7f0e', '#9467bd', '#8c564b', '#e377c2', '#17becf', '#bcbd22'];
+// Twelve colours told apart (the whole catalogue runs at once on the rig), none the accelerometer's grey, the
+// potentiometers' brown or the sketch's magenta.
+var PALETTE = ['#1f77b4', '#d62728', '#2ca02c', '#ff7f0e', '#9467bd', '#17becf', '#bcbd22', '#e377c2', '#393b79',
+               '#637939', '#7b4173', '#e7969c'];
 function RollingPlot(div, legend, options) {
   this.div = div;
   this.legend = legend;
@@ -468,6 +474,7 @@ function RollingPlot(div, legend, options) {
   this.dirty = false;
 }
 RollingPlot.prototype.clear = function () { this.rows = []; this.dirty = true; };
+RollingPlot.prototype.touch = function () { this.dirty = true; };
 RollingPlot.prototype.push = function (t, values) {
   var label, v, k;
   for (label in values) {  // a new series: a column of nulls before its first value
@@ -499,14 +506,14 @@ RollingPlot.prototype.push = function (t, values) {
   this.dirty = true;
 };
 // The y range: the shown values', at least minSpan wide (a still board's noise is not drawn as a storm), with a margin.
-RollingPlot.prototype.range = function (from) {
+RollingPlot.prototype.range = function (from, visible) {
   var lo = Infinity, hi = -Infinity;
   for (var r = 0; r < this.rows.length; ++r) {
     var row = this.rows[r];
     if (row[0] < from) continue;
     for (var k = 1; k < row.length; ++k) {
       var v = row[k];
-      if (v === null) continue;
+      if (v === null || !visible[k - 1]) continue;
       if (v < lo) lo = v;
       if (v > hi) hi = v;
     }
@@ -528,15 +535,18 @@ RollingPlot.prototype.draw = function (tNow) {
   this.labels.forEach(function (l) {
     series[l] = {strokeWidth: self.opt.width ? self.opt.width(l) : 1.4, strokePattern: self.opt.dash ? self.opt.dash(l) : null};
   });
-  var o = {labels: labels, colors: colors, series: series, dateWindow: span, valueRange: this.range(span[0])};
-  if (this.legend.dataset.labels !== labels.join('\n')) {  // the legend: a swatch and a name per series
-    this.legend.dataset.labels = labels.join('\n');
+  var visible = this.labels.map(function (l) { return !(self.opt.hidden && self.opt.hidden(l)); });
+  var o = {labels: labels, colors: colors, series: series, visibility: visible, dateWindow: span,
+           valueRange: this.range(span[0], visible)};
+  var key = labels.join('\n') + visible.join();
+  if (this.legend.dataset.key !== key) {  // the legend: a swatch and a name per series (struck out when hidden)
+    this.legend.dataset.key = key;
     this.legend.textContent = '';
     var order = this.labels.map(function (l, i) { return i; });  // the dashed one (the truth) first, drawn last
     order.sort(function (a, b) { return !!(self.opt.dash && self.opt.dash(self.labels[b])) - !!(self.opt.dash && self.opt.dash(self.labels[a])) || a - b; });
     order.forEach(function (i) {
       var l = self.labels[i];
-      var item = self.legend.appendChild(el('span'));
+      var item = self.legend.appendChild(el('span', visible[i] ? {} : {'class': 'off'}));
       var dashed = self.opt.dash && self.opt.dash(l);
       item.appendChild(el('i', {'class': 'swatch' + (dashed ? ' dashed' : '')})).style.borderColor = colors[i];
       item.appendChild(document.createTextNode(l));
@@ -557,6 +567,16 @@ RollingPlot.prototype.draw = function (tNow) {
 };
 
 var plots = {}, plotter = null;
+var hiddenSources = {};  // source id -> true: left out of the plots (a click on its HUD row)
+function toggleSource(id) {
+  hiddenSources[id] = !hiddenSources[id];
+  $('hud-' + id).classList.toggle('off', !!hiddenSources[id]);
+  AXES.forEach(function (a) { plots[a].touch(); });
+  if (!renderScheduled) {
+    renderScheduled = true;
+    requestAnimationFrame(render);
+  }
+}
 // Without dygraphs' legend plugin: its legend is ours (above), and the plugin measures an em in the DOM at every draw
 // (a forced layout of the whole page, 25 times a second, even with legend: 'never').
 function dropDygraphsLegend() {
@@ -579,13 +599,17 @@ function sourceColour(id) {
 }
 function buildPlots() {
   dropDygraphsLegend();
-  var colourOf = {};
-  ['truth', 'accel', 'pots', 'sketch'].concat(info.estimators).forEach(function (id) { colourOf[sourceLabel(id)] = sourceColour(id); });
+  var colourOf = {}, idOfLabel = {};
+  ['truth', 'accel', 'pots', 'sketch'].concat(info.estimators).forEach(function (id) {
+    colourOf[sourceLabel(id)] = sourceColour(id);
+    idOfLabel[sourceLabel(id)] = id;
+  });
   var angleOptions = function (axis) {
     return {title: tr('plot_' + axis), ylabel: '', maxSeries: 4 + info.estimators.length, wrap: axis === 'yaw' ? 360 : 0,
             colour: function (l) { return colourOf[l] || '#555555'; },
             width: function (l) { return l === tr('truth') ? 2 : 1.4; },
-            dash: function (l) { return l === tr('truth') ? [6, 4] : null; }, minSpan: 10};
+            dash: function (l) { return l === tr('truth') ? [6, 4] : null; },
+            hidden: function (l) { return !!hiddenSources[idOfLabel[l]]; }, minSpan: 10};
   };
   AXES.forEach(function (a) { plots[a] = new RollingPlot($('plot-' + a), $('plot-' + a + '-legend'), angleOptions(a)); });
   plotter = new RollingPlot($('plotter'), $('plotter-legend'), {title: '', ylabel: '', maxSeries: 8, wrap: 0,
@@ -932,6 +956,7 @@ function build() {
   $('view-box').classList.toggle('movable', Object.keys(setupMap(DRAG)).length > 0);
   setText($('serial-paused'), tr('serial_paused'));
   setRich($('no-sketch'), tr('no_sketch'));
+  setText($('plots-help'), tr('toggle_hint'));
   $('serial-box').hidden = !info.sketch;
   $('no-sketch').hidden = !!info.sketch;
   $('lcd-box').hidden = true;
