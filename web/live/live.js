@@ -320,8 +320,9 @@ function bindMoving() {
   box.addEventListener('pointercancel', end);
   document.addEventListener('keydown', function (e) {
     if (e.ctrlKey || e.altKey || e.metaKey || !info) return;
-    var t = e.target;
-    if (t && (t.tagName === 'INPUT' || t.tagName === 'TEXTAREA' || t.tagName === 'SELECT' || t.isContentEditable)) return;
+    var t = e.target;  // a slider, a text field or the serial monitor keeps its own keys
+    if (t && (t.tagName === 'INPUT' || t.tagName === 'TEXTAREA' || t.tagName === 'SELECT' || t.isContentEditable ||
+              t.id === 'serial')) return;
     var k = setupMap(KEYS)[e.key];
     if (!k || !jointInfo(k[0])) return;
     e.preventDefault();
@@ -346,7 +347,7 @@ function buildSliders() {
       setTargets(v);
     });
     slider.addEventListener('pointerdown', function () { slidersHeld[j.name] = true; });
-    ['pointerup', 'pointercancel', 'blur'].forEach(function (ev) {
+    ['pointerup', 'pointercancel', 'change', 'blur'].forEach(function (ev) {
       slider.addEventListener(ev, function () { slidersHeld[j.name] = false; });
     });
     row.appendChild(el('th')).appendChild(label);
@@ -752,13 +753,13 @@ function bindView() {
 function buildButtons() {
   var buttons = $('buttons');
   buttons.textContent = '';
-  (info.buttons || []).forEach(function (b) {
+  info.buttons.forEach(function (b) {
     var e = buttons.appendChild(el('button', {type: 'button', id: 'press-' + b.pin}, b.label || ('D' + b.pin)));
     e.addEventListener('click', function () { postAndReport('api/press', {pin: b.pin, hold_s: 0.3}).catch(function () {}); });
   });
   var impulses = $('impulses');
   impulses.textContent = '';
-  (info.impulses || []).forEach(function (kind) {
+  info.impulses.forEach(function (kind) {
     var label = STRINGS.en['impulse_' + kind] !== undefined ? tr('impulse_' + kind) : kind;
     var e = impulses.appendChild(el('button', {type: 'button', id: 'impulse-' + kind}, label));
     e.addEventListener('click', function () { postAndReport('api/impulse', {kind: kind}).catch(function () {}); });
@@ -976,6 +977,7 @@ function start() {
   setText($('st-text'), tr('loading'));
   getJson('api/info').then(function (i) {
     info = i;
+    ['joints', 'estimators', 'buttons', 'impulses'].forEach(function (k) { if (!Array.isArray(info[k])) info[k] = []; });
     build();
     connect();
     watchStream();
