@@ -559,7 +559,7 @@ RollingPlot.prototype.draw = function (tNow) {
       title: this.opt.title, ylabel: this.opt.ylabel, xlabel: tr('time_s'), connectSeparatedPoints: false, animatedZooms: false, interactionModel: {},
       axes: {x: {axisLabelFormatter: f, valueFormatter: function (v) { return num(v, 2); }, pixelsPerLabel: 50},
              y: {axisLabelFormatter: f, valueFormatter: function (v) { return num(v, 1); }, axisLabelWidth: 44,
-                 pixelsPerLabel: 22}},
+                 pixelsPerLabel: 18}},
       rightGap: 4}));
   } else {
     o.file = this.rows;
