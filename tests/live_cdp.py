@@ -275,7 +275,7 @@ def main_checks(cdp, args, check):
     print("    self-test: " + json.dumps(r), flush=True)
     check("the page's self-test passed", bool(r and r.get("ok")), json.dumps(r))
     if r:
-        print("    latency: input -> state %s ms, input -> screen %s ms (first drag); over %d drags from rest: median %s ms, worst %s ms"
+        print("    latency: input -> state %s ms, input -> screen %s ms (first drag); over %d inputs from rest: median %s ms, worst %s ms"
               % (r.get("state_latency_ms"), r.get("screen_latency_ms"), r.get("samples", 0),
                  r.get("screen_latency_ms_median"), r.get("screen_latency_ms_max")), flush=True)
         print("    of which (medians): the POST answered %s ms after the input; the frame rendered at the moved state's time "

@@ -2,8 +2,8 @@
 # The live lab's page (web/live/) in headless Chromium against `imubench live`, driven with real input events through
 # the DevTools protocol (tests/live_cdp.py): under --lang fr with the rig's sketch, a drag of the roll slider's thumb
 # turns the true roll in the HUD by more than 10° and changes the view; ArrowRight raises the yaw target; the page's
-# self-test measures the input-to-state and input-to-screen latency (printed, and kept in OUT/main/latency.json); no
-# console error, no failed request; the French labels; a screenshot OUT/main/live.png (1366x900). Then a server
+# self-test measures the input-to-state and input-to-screen latency (printed, and kept in OUT/latency.json); no
+# console error, no failed request; the French labels; a screenshot OUT/live.png (1366x900). Then a server
 # started with --listen (a token in its URL): every request of the page carries it (without it the server refuses),
 # and the page works, in English, without a sketch. The page's files hold no network reference.
 #   live_page_test.sh IMUBENCH SOURCE_DIR OUT_DIR
@@ -103,7 +103,7 @@ check "the server answers api/info" test -n "$url"
 if [ -n "$url" ]; then
   base="${url%%\?*}"
   check "GET / is web/live/index.html" bash -c "'$py' -c 'import sys,urllib.request; sys.stdout.buffer.write(urllib.request.urlopen(sys.argv[1]).read())' '$base' | cmp -s - '$src/web/live/index.html'"
-  timeout 60 "$py" "$src/tests/live_cdp.py" --chrome "$chrome" --url "$url" --out "$out/main" --mode main --lang fr
+  timeout 60 "$py" "$src/tests/live_cdp.py" --chrome "$chrome" --url "$url" --out "$out" --mode main --lang fr
   check "the page in Chromium (French, the sketch)" test $? -eq 0
 else
   sed 's/^/    /' "$out/main/server.err" | tail -n 20
@@ -120,7 +120,7 @@ if [ -n "$url" ]; then
   s1="$(status_of "$base")"
   s2="$(status_of "${base}api/info")"
   check "without the token: / and api/info refused ($s1, $s2)" bash -c "[[ '$s1' =~ ^40[13]$ && '$s2' =~ ^40[13]$ ]]"
-  timeout 60 "$py" "$src/tests/live_cdp.py" --chrome "$chrome" --url "$url" --out "$out/token" --mode token --lang en
+  timeout 60 "$py" "$src/tests/live_cdp.py" --chrome "$chrome" --url "$url" --out "$out" --mode token --lang en
   check "the page in Chromium (English, with the token, no sketch)" test $? -eq 0
 else
   sed 's/^/    /' "$out/token/server.err" | tail -n 20
