@@ -9,7 +9,7 @@ rig's joints, the "estimators" are a noisy and a lagging copy of them, a fake sk
 the image changes when the pose does.
 
     live_mock_server.py [SCENARIO] [--sketch PATH] [--port N] [--no-browser] [--lang fr|en] [--listen ADDR]
-                        [--setup rig|table|motor_bench|wedge] [--slow FACTOR] [--token HEX]
+                        [--setup rig|table|motor_bench|hand|wedge] [--slow FACTOR] [--token HEX]
 
 The command line is the real one's (SCENARIO and --sketch only choose the setup and whether a sketch "runs"); --slow
 makes simulated time run at FACTOR x real time (keeping_up false below 0.95); --token forces a token without --listen.
@@ -43,6 +43,8 @@ SETUPS = {
     "rig": [("yaw", "deg", -180, 180, 0.5), ("roll", "deg", -90, 90, 0.5), ("pitch", "deg", -180, 180, 0.5)],
     "table": [("x", "m", -0.3, 0.3, 0.005), ("y", "m", -0.3, 0.3, 0.005), ("yaw", "deg", -180, 180, 0.5)],
     "motor_bench": [("yaw", "deg/s", -720, 720, 5)],
+    "hand": [("x", "m", -0.3, 0.3, 0.001), ("y", "m", -0.3, 0.3, 0.001), ("z", "m", -0.3, 0.3, 0.001),
+             ("roll", "deg", -90, 90, 0.5), ("pitch", "deg", -180, 180, 0.5), ("yaw", "deg", -180, 180, 0.5)],
     "wedge": [],
 }
 RATE = {"deg": 90.0, "m": 0.2, "deg/s": 180.0}  # each unit's bounded speed toward the target (per second)
@@ -50,6 +52,7 @@ DESCRIPTIONS = {
     "rig": ("The course's three-gimbal rig, moved by hand.", "La platine à trois cardans du cours, déplacée à la main."),
     "table": ("The board on the table: slide it and turn it.", "La carte sur la table : faites-la glisser et tourner."),
     "motor_bench": ("The motor bench: choose the turntable's speed.", "Le banc moteur : choisissez la vitesse du plateau."),
+    "hand": ("The board in a hand: turn it and move it.", "La carte dans une main : tournez-la et déplacez-la."),
     "wedge": ("The board on a 45 degree wedge.", "La carte sur un coin à 45°."),
 }
 
@@ -139,7 +142,7 @@ class Sim:
 
     def truth(self):
         p = self.pos
-        if self.setup == "rig":
+        if self.setup in ("rig", "hand"):
             roll, pitch, yaw = p["roll"], p["pitch"], p["yaw"]
         elif self.setup == "table":
             roll, pitch, yaw = 0.0, 0.0, p["yaw"]
