@@ -5,8 +5,8 @@
 
 Starts Chromium (--remote-debugging-port=0, its port read from DIR/profile/DevToolsActivePort), opens URL#selftest,
 and checks the page as a student would use it. `main`: the labels in the server's language; a drag of slider-roll's
-thumb (mouse pressed on the thumb, moved right, released) turns the true roll in the HUD by more than 10 degrees and
-changes the view's pixels; three more drags (slider-pitch) for the latency figures; ArrowRight on the view raises the
+thumb (mouse pressed on the thumb, moved to 45 degrees, released) turns the true roll in the HUD by more than 10 degrees
+and changes the view's pixels; three more drags (slider-pitch) for the latency figures; ArrowRight on the view raises the
 yaw target; the page's self-test (input-to-state and input-to-screen latency, measured by the page on its own events)
 passes; no console error, no exception, no failed request; a 1366x900 screenshot DIR/live.png. `token` (a server
 started with --listen: every URL needs the token): the page streams, shows frames and the English labels, with no
@@ -231,8 +231,8 @@ def main_checks(cdp, args, check):
         check("the LCD is shown", cdp.wait_for("!document.getElementById('lcd-box').hidden", 10))
     roll0 = cdp.eval(HUD_NUM % "roll")
     hash0 = cdp.wait_for(VIEW_HASH, 3)
-    # The drag of slider-roll's thumb, to the right.
-    # To 45° (or -45° from a positive roll): within ±90°, where the course's roll is the roll joint's angle.
+    # The drag of slider-roll's thumb to 45° (-45° from a positive roll): within ±90°, where the course's roll (the
+    # HUD's) is the roll joint's angle.
     x, y = thumb(cdp, "slider-roll")
     x1, _ = thumb(cdp, "slider-roll", 45 if cdp.eval("+document.getElementById('slider-roll').value") <= 0 else -45)
     cdp.drag(x, y, x1, y)

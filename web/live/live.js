@@ -453,8 +453,11 @@ function renderLcd(s) {
   if (!s.lcd) return;
   var rows = $('lcd').children;
   for (var r = 0; r < 2; ++r) {
-    var line = Array.from(String(s.lcd[r] || ''));  // by code point
-    for (var c = 0; c < LCD_COLS; ++c) setText(rows[r].children[c], line[c] && line[c] !== ' ' ? line[c] : '\u00a0');
+    var line = Array.from(String(s.lcd[r] || ''));  // by code point; a custom character (0-7) as a block
+    for (var c = 0; c < LCD_COLS; ++c) {
+      var ch = line[c] === undefined || line[c] === ' ' ? '\u00a0' : line[c] < ' ' ? '\u2588' : line[c];
+      setText(rows[r].children[c], ch);
+    }
   }
   var rgb = s.lcd_rgb || [0, 0, 0];
   var bg = 'rgb(' + rgb.map(function (v) { return Math.max(28, Math.min(255, v | 0)); }).join(',') + ')';
@@ -958,6 +961,7 @@ function build() {
   lang = info.lang === 'fr' ? 'fr' : 'en';
   translateStatic();
   setText($('scenario'), info.scenario || '');
+  if (info.scenario) document.title = tr('title') + ' · ' + info.scenario;
   setText($('description'), info.description || '');
   setText($('drag-help'), STRINGS.en['drag_' + info.setup] !== undefined ? tr('drag_' + info.setup) : '');
   setText($('keys-help'), STRINGS.en['keys_' + info.setup] !== undefined ? tr('keys_' + info.setup) : '');
