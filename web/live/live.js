@@ -717,6 +717,10 @@ function loadFrame() {
     var xf = parseInt(r.headers.get('X-Frame'), 10), ts = parseFloat(r.headers.get('X-Sim-Time'));
     return r.blob().then(function (b) { return {blob: b, n: isFinite(xf) ? Math.max(xf, n) : n, t: ts}; });
   }).then(function (f) {
+    if (f.n === frame.shown) {  // the one shown already (polled without a counter): not decoded again
+      frame.inFlight = false;
+      return;
+    }
     frame.incoming = {url: URL.createObjectURL(f.blob), n: f.n, t: f.t};
     $('view').src = frame.incoming.url;
   }).catch(function (e) { frameFailed(e.message); });
