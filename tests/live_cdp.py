@@ -287,6 +287,9 @@ def main_checks(cdp, args, check):
                                                             r.get("render_ms_mean"), r.get("plots_ms_mean"), r.get("render_ms_max")), flush=True)
         with open(os.path.join(args.out, "latency.json"), "w") as f:
             json.dump(r, f, indent=1)
+    # The screenshot as a student sees the page: without the self-test's figures, nothing focused.
+    cdp.eval("document.getElementById('selftest').style.display = 'none'; document.activeElement.blur(); true")
+    cdp.pump(0.2)
     shot = cdp.call("Page.captureScreenshot", format="png", clip={"x": 0, "y": 0, "width": 1366, "height": 900, "scale": 1})
     png = base64.b64decode(shot["data"])
     with open(os.path.join(args.out, "live.png"), "wb") as f:
