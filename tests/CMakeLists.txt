@@ -37,7 +37,13 @@ add_test(NAME cli_french COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_french_tes
 # imubench live through its API (docs/live.md): real time, the truth and madgwick after a target, a recording re-run.
 add_test(NAME live_api COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/live_api_test.sh $<TARGET_FILE:imubench> ${PROJECT_SOURCE_DIR}
          ${CMAKE_CURRENT_BINARY_DIR}/live_api)
-set_tests_properties(live_api PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)
+set_tests_properties(live_api PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180 RUN_SERIAL TRUE)
+# The live lab's page in headless Chromium, real input events over the DevTools protocol (skipped, 77, without Chromium
+# or python3-websocket); the screenshot stays in live_page/live.png, the latency figures in live_page/latency.json.
+add_test(NAME live_page COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/live_page_test.sh $<TARGET_FILE:imubench> ${PROJECT_SOURCE_DIR}
+         ${CMAKE_CURRENT_BINARY_DIR}/live_page)
+# Alone on the machine: its real-time checks and latency figures are this machine's, not a busy one's.
+set_tests_properties(live_page PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 RUN_SERIAL TRUE)
 add_test(NAME campaign COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/campaign_test.sh $<TARGET_FILE:imubench> ${PROJECT_SOURCE_DIR})
 # ... and on a real Slurm: a single-node cluster the test starts as root (munged, slurmctld, slurmd), the plan's job array
 # submitted with sbatch --wait, --collect equal to the local run (about 12 s; skipped, exit 77, without root or slurm-wlm).

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # imubench live through its JSON API, as the page uses it (docs/live.md): the server binds 127.0.0.1 only; simulated time
 # keeps to the wall clock within 5 %; roll set to 30 deg brings the truth within 1 deg and madgwick within 3 deg in 3 s;
-# the planner keeps the hand's limits (180 deg/s, 1800 deg/s^2); a recording is written as a scenario and a run
+# the planner keeps the hand's limits (180 deg/s, 3600 deg/s^2); a recording is written as a scenario and a run
 # directory, and `imubench run` of that scenario gives the live truth again (roll and pitch within 0.1 deg); bad
 # requests get 400 with a message and the server lives on; another address needs the URL's token; Ctrl-C ends it with 0.
 #   live_api_test.sh IMUBENCH SOURCE_DIR OUT_DIR
@@ -93,7 +93,7 @@ done
 check "its scenario is a file" test -s "$scen"
 check "the recorded motion has the shake (a sine segment)" grep -q 'sine:' "$scen"
 # The planner's limits, read back from the segments it wrote: every rate within 180 deg/s and every change of rate
-# from one 20 ms tick to the next within 1800 deg/s^2 x 20 ms / 1.875 (the driver's smootherstep edge peaks at 15/8).
+# from one 20 ms tick to the next within 3600 deg/s^2 x 20 ms / 1.875 (the driver's smootherstep edge peaks at 15/8).
 check "the recorded rates keep the hand's limits" "$py" - "$scen" <<'EOF'
 import re, sys
 prev = {}
@@ -108,7 +108,7 @@ for line in open(sys.argv[1]):
         prev = {}
         continue
     for k in set(now) | set(prev):
-        if abs(now.get(k, 0)) > 180 + 1e-9 or abs(now.get(k, 0) - prev.get(k, 0)) > 1800 * 0.02 / 1.875 + 1e-6:
+        if abs(now.get(k, 0)) > 180 + 1e-9 or abs(now.get(k, 0) - prev.get(k, 0)) > 3600 * 0.02 / 1.875 + 1e-6:
             print(line.strip(), prev)
             ok = False
     prev = now

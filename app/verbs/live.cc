@@ -298,7 +298,7 @@ bool LiveLab::physicsStep(double t, const World& w, MotionDriver& driver) {
   pace(t);
   // The next tick is planned while the current one still has more than a rate edge's half-width to go.
   const double h = w.m->opt.timestep;
-  while (planned_end_ - t < o_.tick_s / 2 + 3 * h) planTick(w, driver);
+  while (planned_end_ - t < o_.tick_s / 2 + 1.5 * h) planTick(w, driver);
   return true;
 }
 
@@ -461,10 +461,15 @@ void LiveLab::renderLoop() {
         t = frame_qpos_t_;
       }
       if (!renderer) renderer = std::make_unique<Renderer>(view.m.get(), rs);
+      const double w0 = wallNow();
       mj_forward(view.m.get(), view.d.get());
       renderer->render(view.m.get(), view.d.get(), nullptr, nullptr, Overlay{}, rgb);
+      const double w1 = wallNow();
       std::string jpeg = encodeJpeg(rgb, rs.width, rs.height);
+      const double w2 = wallNow();
       std::lock_guard<std::mutex> lock(frame_mu_);
+      render_ms_ = render_ms_ == 0 ? 1e3 * (w1 - w0) : 0.9 * render_ms_ + 0.1e3 * (w1 - w0);
+      encode_ms_ = encode_ms_ == 0 ? 1e3 * (w2 - w1) : 0.9 * encode_ms_ + 0.1e3 * (w2 - w1);
       jpeg_.swap(jpeg);
       jpeg_t_ = t;
       ++jpeg_n_;
@@ -524,6 +529,12 @@ nlohmann::json LiveLab::info() const {
 
 nlohmann::json LiveLab::state() const {
   nlohmann::json j;
+  {
+    std::lock_guard<std::mutex> frames(frame_mu_);
+    j["frame"] = jpeg_n_;  // the latest frame's number (api/frame.jpg)
+    j["render_ms"] = render_ms_;  // the view's cost: drawing a frame, and its JPEG (moving averages)
+    j["encode_ms"] = encode_ms_;
+  }
   std::lock_guard<std::mutex> lock(mu_);
   j["t_s"] = sim_t_;
   j["realtime_factor"] = rt_factor_;

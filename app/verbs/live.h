@@ -32,9 +32,9 @@ struct LiveRequestError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// The planner's bounds on a joint moved by hand: a brisk wrist (a quarter turn in about 0.6 s), well inside the
+// The planner's bounds on a joint moved by hand: a brisk wrist (0 to 180 deg/s in a tenth of a second), well inside the
 // schema's rate limits.
-constexpr double kLiveMaxRateDps = 180, kLiveMaxAccelDps2 = 1800;  // hinges
+constexpr double kLiveMaxRateDps = 180, kLiveMaxAccelDps2 = 3600;  // hinges
 constexpr double kLiveMaxRateMps = 0.5, kLiveMaxAccelMps2 = 4.0;   // slides
 constexpr double kLiveMotorMaxDps = 3000;                          // a joint in velocity control: its speed target
 
@@ -42,7 +42,7 @@ struct LiveOptions {
   std::string out_dir;       // where recordings go (recording-K.yaml and the run directory recording-K/)
   double tick_s = 0.02;      // the planner's segment length (also the scenario's blend_s)
   int frame_width = 640, frame_height = 480;
-  double frame_hz = 30;      // the 3-D view's frames per second of simulated time
+  double frame_hz = 40;      // the 3-D view's frames per second of simulated time
   bool render = true;        // false: no 3-D view (no GL context)
 };
 
@@ -150,6 +150,7 @@ class LiveLab {
   std::string jpeg_;
   long long jpeg_n_ = 0;
   double jpeg_t_ = 0;
+  double render_ms_ = 0, encode_ms_ = 0;
 
   double load_us_ = 0;  // $IMUBENCH_LIVE_LOAD_US: wall time spent per physics step on top of the step (tests)
   std::atomic<bool> stop_{false};

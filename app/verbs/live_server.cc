@@ -82,6 +82,9 @@ int serveLive(LiveLab& lab, const LiveServerOptions& o) {
   svr.set_payload_max_length(1024 * 1024);
   // Each open page holds a thread for its event stream and a record stop one for the re-run: room for a few pages.
   svr.new_task_queue = [] { return new httplib::ThreadPool(32); };
+  // Each answer at once: cpp-httplib writes a response's header and body apart, and with Nagle's algorithm on, a kept-
+  // alive connection then waits for the client's delayed ACK (40 ms a frame or a POST).
+  svr.set_tcp_nodelay(true);
   svr.set_keep_alive_max_count(1000);  // the page's frames and posts on a few connections
   svr.set_read_timeout(5, 0);
   svr.set_write_timeout(5, 0);

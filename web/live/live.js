@@ -708,11 +708,15 @@ function wantFrame(n) {
 function loadFrame() {
   var now = performance.now();
   if (!frame.enabled || frame.inFlight || now < frame.retryAt) return;
-  if (frame.counted ? frame.wanted < 1 || frame.wanted <= frame.shown : now - frame.since < frame.periodMs) return;
+  var waits = info.frame && info.frame.after;  // the server holds the request until the next frame: ask at once
+  if (!waits && (frame.counted ? frame.wanted < 1 || frame.wanted <= frame.shown : now - frame.since < frame.periodMs))
+    return;
   frame.inFlight = true;
   frame.since = now;
   var n = frame.wanted;
-  fetch(apiUrl('api/frame.jpg', {n: n}), {cache: 'no-store'}).then(function (r) {
+  // A server that says so answers api/frame.jpg?after=N when the frame after the one shown is encoded.
+  var query = info.frame && info.frame.after ? {after: Math.max(frame.shown, 0)} : {n: n};
+  fetch(apiUrl('api/frame.jpg', query), {cache: 'no-store'}).then(function (r) {
     if (!r.ok) throw new Error(r.status + ' ' + r.statusText);
     var xf = parseInt(r.headers.get('X-Frame'), 10), ts = parseFloat(r.headers.get('X-Sim-Time'));
     return r.blob().then(function (b) { return {blob: b, n: isFinite(xf) ? Math.max(xf, n) : n, t: ts}; });
