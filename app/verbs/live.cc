@@ -281,6 +281,7 @@ void LiveLab::runSimulation() {
   }
   stop_ = true;
   frame_cv_.notify_all();
+  jpeg_cv_.notify_all();
   rec_cv_.notify_all();
 }
 
