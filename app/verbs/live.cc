@@ -755,10 +755,15 @@ nlohmann::json LiveLab::finishRecording() {
     t1 = rec_t1_;
     moving = rec_started_moving_;
   }
-  const int k = ++rec_count_;
   const Lang L = orig_.lang;
   std::filesystem::create_directories(o_.out_dir);
-  const std::string base = o_.out_dir + "/recording-" + std::to_string(k);
+  // The next number free in the folder (a lab started again with the same --out keeps the recordings it finds).
+  int k = 0;
+  std::string base;
+  do {
+    k = ++rec_count_;
+    base = o_.out_dir + "/recording-" + std::to_string(k);
+  } while (std::filesystem::exists(base) || std::filesystem::exists(base + ".yaml"));
   rec.name = orig_.name + "-live-" + std::to_string(k);
   char what[160];
   std::snprintf(what, sizeof(what), "%.2f s of motion given by hand in imubench live (recording %d of %s)", t1 - t0, k,
@@ -771,6 +776,9 @@ nlohmann::json LiveLab::finishRecording() {
   rec.temp_end_c = rec.temp_start_c;
   rec.blend_s = o_.tick_s;
   const std::string yaml_path = base + ".yaml";
+  // The scenario under a hidden name until its run directory is published: a stop interrupted (Ctrl-C) leaves neither.
+  const std::string yaml_tmp = o_.out_dir + "/.recording-" + std::to_string(k) + ".yaml";
+  std::string pose_path;
   if (pose_) {
     // The hand: its reference pose at every physics step of the recording (the pose servo puts the body exactly
     // there), played back as a trajectory without smoothing; the spline through 1 kHz samples of this motion is it.
@@ -785,7 +793,8 @@ nlohmann::json LiveLab::finishRecording() {
                     static_cast<double>(i) * orig_.timestep_s, q.w(), q.x(), q.y(), q.z(), p.p.x(), p.p.y(), p.p.z());
       csv += row;
     }
-    writeFileAtomically(o_.out_dir + "/" + pose_name, csv);
+    pose_path = o_.out_dir + "/" + pose_name;
+    writeFileAtomically(pose_path, csv);
     MotionSpec m;
     m.kind = MotionKind::trajectory;
     m.duration_s = t1 - t0;
@@ -795,29 +804,36 @@ nlohmann::json LiveLab::finishRecording() {
     rec.start.clear();
     moving = false;  // a trajectory starts at its own speed
   }
-  writeFileAtomically(yaml_path, "# " + rec.description + "\n# imubench run " + yaml_path +
-                                     " follows the same reference from the same start.\n" + toYaml(rec));
-  const Scenario loaded = loadScenario(yaml_path);
-  RunOptions ro;
-  ro.out = base;
-  ro.video = orig_.video.enabled;
-  const RunResult rr = runScenario(loaded, ro);
-  // What happened live, beside what the recorded scenario gives: the truth (t from the recording's start) and the lines
-  // the sketch printed.
-  {
-    const std::string tmp = rr.dir + "/.live_truth.csv.tmp";
-    TruthCsv csv(tmp, 1);
-    for (TruthSample t : truth) {
-      t.t -= t0;
-      csv.add(t);
-    }
-    csv.close();
-    std::filesystem::rename(tmp, rr.dir + "/live_truth.csv");
-  }
-  if (orig_.firmware_mode == FirmwareMode::pil) {
-    std::string text;
-    for (const auto& l : serial) text += l.text + "\n";
-    writeFileAtomically(rr.dir + "/live_serial.txt", text);
+  RunResult rr;
+  try {
+    writeFileAtomically(yaml_tmp, "# " + rec.description + "\n# imubench run " + yaml_path +
+                                      " follows the same reference from the same start.\n" + toYaml(rec));
+    const Scenario loaded = loadScenario(yaml_tmp);
+    RunOptions ro;
+    ro.out = base;
+    ro.video = orig_.video.enabled;
+    // What happened live, beside what the recorded scenario gives: the truth (t from the recording's start) and the
+    // lines the sketch printed.
+    ro.before_commit = [&](const RunDir& dir) {
+      TruthCsv csv(dir.file("live_truth.csv"), 1);
+      for (TruthSample t : truth) {
+        t.t -= t0;
+        csv.add(t);
+      }
+      csv.close();
+      if (orig_.firmware_mode == FirmwareMode::pil) {
+        std::string text;
+        for (const auto& l : serial) text += l.text + "\n";
+        writeFileAtomically(dir.file("live_serial.txt"), text);
+      }
+    };
+    rr = runScenario(loaded, ro);
+    std::filesystem::rename(yaml_tmp, yaml_path);
+  } catch (...) {
+    std::error_code ec;
+    std::filesystem::remove(yaml_tmp, ec);
+    if (!pose_path.empty()) std::filesystem::remove(pose_path, ec);
+    throw;
   }
   // The replay's truth against the live one, row by row (truth.csv keeps every truth_every-th step).
   double max_total = 0, max_roll = 0, max_pitch = 0;

@@ -189,6 +189,7 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& o) {
   res.truth_rows = sinks.truth.rows();
   res.imu_rows = sinks.imu.rows();
   res.estimate_rows = sinks.estimates.rows();
+  if (o.before_commit) o.before_commit(dir);
   dir.commit();
   res.dir = dir.finalPath();
   return res;

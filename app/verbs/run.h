@@ -2,6 +2,7 @@
 // samples written by the output sinks (CSV files, metrics, plots, report, video).
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -10,6 +11,7 @@
 #include "app/outputs/sinks.h"  // the CSV columns
 #include "app/outputs/sketch_score.h"
 #include "app/pipeline/simulate.h"
+#include "app/util/run_dir.h"
 
 namespace imubench {
 
@@ -18,6 +20,9 @@ struct RunOptions {
   bool force = false;  // replace an existing non-empty directory
   bool video = true;   // false (--no-video): no video.mp4 and no GL context, whatever the scenario says
   bool answer_free_video = false;  // a student's worksheet video: the panel without angles, warnings or LCD
+  // More files of the caller's in the directory before it is published (imubench live: what happened live), so the
+  // directory still appears whole or not at all.
+  std::function<void(const RunDir& dir)> before_commit;
 };
 
 struct RunResult {
