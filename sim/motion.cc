@@ -85,19 +85,7 @@ MotionDriver::MotionDriver(const World& w, const std::vector<Segment>& segments,
   double t = 0;
   for (const auto& seg : segments) {
     checkCommands(w, seg);
-    for (size_t j = 0; j < w.joints.size(); ++j) {
-      Piece p;
-      p.t0 = t;
-      p.t1 = t + seg.duration;
-      p.freq_hz = seg.freq_hz;
-      for (const auto& c : seg.commands)
-        if (c.joint == w.joints[j].name) {
-          p.kind = c.kind;
-          p.value = c.value;
-        }
-      if (p.kind == PieceKind::Sine) p.fade = seg.fade_s > 0 ? seg.fade_s : defaultSineFade(p.freq_hz, seg.duration);
-      tracks_[j].pieces.push_back(p);
-    }
+    for (size_t j = 0; j < w.joints.size(); ++j) tracks_[j].pieces.push_back(pieceOf(seg, w.joints[j].name, t));
     t += seg.duration;
   }
   total_ = t;
@@ -148,6 +136,20 @@ MotionDriver::MotionDriver(const World& w, const std::vector<Segment>& segments,
   for (auto& tr : tracks_) resolve(tr, w);
 }
 
+MotionDriver::Piece MotionDriver::pieceOf(const Segment& seg, const std::string& joint, double t0) {
+  Piece p;
+  p.t0 = t0;
+  p.t1 = t0 + seg.duration;
+  p.freq_hz = seg.freq_hz;
+  for (const auto& c : seg.commands)
+    if (c.joint == joint) {
+      p.kind = c.kind;
+      p.value = c.value;
+    }
+  if (p.kind == PieceKind::Sine) p.fade = seg.fade_s > 0 ? seg.fade_s : defaultSineFade(p.freq_hz, seg.duration);
+  return p;
+}
+
 void MotionDriver::checkCommands(const World& w, const Segment& seg) const {
   for (const auto& c : seg.commands) {
     const DrivenJoint* dj = w.joint(c.joint);
@@ -173,20 +175,36 @@ void MotionDriver::append(const World& w, const Segment& seg) {
   if (!(seg.duration > 0)) throw SimError("an appended segment needs a duration > 0");
   checkCommands(w, seg);
   const double t0 = total_, t1 = total_ + seg.duration;
+  // The same hold or rate as the last segment for every joint: that segment lasts longer instead (the same reference,
+  // as every piece lasts at least blend_s; a lab at rest then adds no piece).
+  bool same = !tracks_.empty();
+  for (size_t j = 0; j < tracks_.size() && same; ++j) {
+    const Track& tr = tracks_[j];
+    const Piece p = pieceOf(seg, w.joints[j].name, t0);
+    if (tr.pieces.size() < 2) {
+      same = false;
+      break;
+    }
+    const Piece& last = tr.pieces[tr.pieces.size() - 2];
+    same = (p.kind == PieceKind::Hold || p.kind == PieceKind::Rate) && last.kind == p.kind && last.value == p.value &&
+           last.t1 == t0;
+  }
+  if (same) {
+    for (auto& tr : tracks_) {
+      const size_t k = tr.pieces.size() - 2;
+      tr.pieces[k].t1 = t1;
+      tr.pieces[k + 1].t0 = t1;
+      tr.pieces[k].h1 = tr.pieces[k + 1].h0 = edge(tr, k + 1);
+      if (tr.run[k + 1] == tr.run[k] && tr.resolved[tr.run[k]]) tr.before[k + 1] = tr.before[k] + tr.pieces[k].full();
+    }
+    total_ = t1;
+    return;
+  }
   for (size_t j = 0; j < tracks_.size(); ++j) {
     Track& tr = tracks_[j];
     // The endless hold at the end (index k) makes room for the new piece and follows it.
     const size_t k = tr.pieces.size() - 1;
-    Piece p;
-    p.t0 = t0;
-    p.t1 = t1;
-    p.freq_hz = seg.freq_hz;
-    for (const auto& c : seg.commands)
-      if (c.joint == w.joints[j].name) {
-        p.kind = c.kind;
-        p.value = c.value;
-      }
-    if (p.kind == PieceKind::Sine) p.fade = seg.fade_s > 0 ? seg.fade_s : defaultSineFade(p.freq_hz, seg.duration);
+    const Piece p = pieceOf(seg, w.joints[j].name, t0);
     Piece end = tr.pieces[k];
     end.t0 = t1;
     tr.pieces[k] = p;
@@ -210,9 +228,12 @@ void MotionDriver::append(const World& w, const Segment& seg) {
 // Fixes the base of every run that has started (the joint's position then) and, from it, its moves' displacements.
 void MotionDriver::resolve(Track& tr, const World& w) {
   const size_t j = static_cast<size_t>(&tr - tracks_.data());
-  for (size_t k = 0; k < tr.pieces.size(); ++k) {
+  for (size_t k = tr.scanned; k < tr.pieces.size(); ++k) {  // runs before `scanned` are resolved
     if (tr.run[k] != k || tr.resolved[k]) continue;
-    if (k != 0 && w.d->time + 1e-12 < tr.pieces[k].t0) return;  // not yet: wait for the joint to get there
+    if (k != 0 && w.d->time + 1e-12 < tr.pieces[k].t0) {  // not yet: wait for the joint to get there
+      tr.scanned = k;
+      return;
+    }
     tr.base[k] = w.d->qpos[w.joints[j].qpos];
     tr.resolved[k] = true;
     double sum = 0;
@@ -223,6 +244,7 @@ void MotionDriver::resolve(Track& tr, const World& w) {
       sum += p.full();
     }
   }
+  tr.scanned = tr.pieces.size();
 }
 
 Reference MotionDriver::inRun(const Track& tr, size_t run, double t) const {

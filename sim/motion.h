@@ -129,10 +129,12 @@ class MotionDriver {
     bool locked = false;
     bool has_servo = false;
     size_t current = 0;
+    size_t scanned = 0;          // resolve(): every run starting before this piece is resolved
   };
   void resolve(Track& tr, const World& w);
   Reference inRun(const Track& tr, size_t run, double t) const;  // the reference of one run's pieces at t
 
+  static Piece pieceOf(const Segment& seg, const std::string& joint, double t0);  // joint's piece of seg, from t0
   void checkCommands(const World& w, const Segment& seg) const;
   double edge(const Track& tr, size_t k) const;  // the rate edges' half-width at the boundary before piece k
 

@@ -135,6 +135,18 @@ w = [abs(float(b["joint_yaw_deg"]) - float(a["joint_yaw_deg"])) / (float(b["t_s"
 print("     peak yaw joint rate:", max(w))
 sys.exit(not max(w) < 185)
 EOF
+# A recording stopped while the rig still turns: its motion runs to the stop's tick (the re-run follows it to the end).
+post /api/record '{"action": "start"}' >/dev/null
+sleep 0.2
+post /api/target '{"joints": {"yaw": 170}}' >/dev/null
+sleep 0.5
+check "a record stop while moving" test "$(post /api/record '{"action": "stop"}')" = 200
+check "its re-run ends where the live rig was (replay_max_dev_deg < 0.1)" "$py" -c "import json, sys; j = json.load(open(sys.argv[1])); print('     stopped moving:', j['replay_max_dev_deg'], 'deg'); sys.exit(not j['replay_max_dev_deg'] < 0.1)" "$out/body"
+# A page of another site: refused (its Host, its Origin, a POST that is not JSON).
+check "another Host: 403" test "$(curl -s -o /dev/null -w '%{http_code}' -H "Host: evil.example:$port" "http://127.0.0.1:$port/api/state")" = 403
+check "another Origin: 403" test "$(curl -s -o /dev/null -w '%{http_code}' -H 'Origin: http://evil.example' -H 'Content-Type: application/json' -X POST --data '{"joints": {"yaw": 5}}' "http://127.0.0.1:$port/api/target")" = 403
+check "a text/plain POST: 400" test "$(curl -s -o /dev/null -w '%{http_code}' -H 'Content-Type: text/plain' -X POST --data '{"joints": {"yaw": 5}}' "http://127.0.0.1:$port/api/target")" = 400
+check "an unknown path: 404 with a message" bash -c "curl -s http://127.0.0.1:$port/nope | grep -q '\"error\"'"
 # Bad requests: 400 with a message, and the server still answers.
 bad() {  # bad NAME PATH BODY
   local code
@@ -208,6 +220,12 @@ check "with a wrong token: 403" test "$(curl -s -o /dev/null -w '%{http_code}' "
 check "with the token: 200" test "$(curl -s -o /dev/null -w '%{http_code}' "http://127.0.0.1:$port/api/info?token=$tok")" = 200
 kill -INT "$pid"
 wait "$pid"
+
+# A recordings' folder that cannot be written: one error before the lab starts.
+: >"$out/a_file"
+timeout 20 "$bin" live --no-browser --port 0 --no-view --out "$out/a_file/sub" >/dev/null 2>"$out/badout.err"
+code=$?
+check "an unwritable --out: exit 2 and the folder named" bash -c "[ $code = 2 ] && grep -q -- '--out $out/a_file/sub' '$out/badout.err'"
 
 # A port already taken: one clear error and exit 2.
 "$bin" live --no-browser --port "$port" --no-view >/dev/null 2>"$out/taken.err" &

@@ -229,6 +229,8 @@ TEST(Motion, AppendedSegmentsMakeTheDriverTheWholeListMakes) {
                                      {0.5, 0, {{"y", PieceKind::Move, 0.03}}},
                                      {1.5, 3, {{"x", PieceKind::Sine, 0.01}}},
                                      {0.04, 0, {{"yaw", PieceKind::Rate, -0.4}}},
+                                     {0.04, 0, {{"yaw", PieceKind::Rate, -0.4}}},  // appended: one longer piece
+                                     {0.3, 0, {}},
                                      {0.3, 0, {}}};
   MotionDriver whole(w, segs, blend, {}, {});
   MotionDriver grown(w, {segs[0]}, blend, {}, {});

@@ -1,4 +1,7 @@
 // imubench live: move the rig by hand in a browser while the firmware (or your sketch) runs (docs/live.md).
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
@@ -37,6 +40,20 @@ int cmdLive(const LiveArgs& a) {
   const Scenario s = loadScenario(file, sets, a.estimators);
   LiveOptions o;
   o.out_dir = a.out.empty() ? utcName() : a.out;
+  // The recordings' folder, made and tried now: a folder that cannot be written is said before the lab starts, not
+  // at the first recording's stop.
+  {
+    std::error_code ec;
+    std::filesystem::create_directories(o.out_dir, ec);
+    const std::string probe = o.out_dir + "/.imubench-live-probe";
+    std::FILE* f = ec ? nullptr : std::fopen(probe.c_str(), "w");
+    if (!f)
+      throw ScenarioError("--out " + o.out_dir +
+                          msgText(": cannot write the recordings there", " : impossible d'y écrire les enregistrements") +
+                          (ec ? " (" + ec.message() + ")" : std::string()));
+    std::fclose(f);
+    std::remove(probe.c_str());
+  }
   o.render = !a.no_view;
   LiveLab lab(s, o);
   LiveServerOptions so;

@@ -240,7 +240,11 @@ bool hexFloat(const std::string& f, float* out) {
 }  // namespace
 
 void PilFirmware::onLine(const std::string& line, uint64_t cycle) {
-  if (serial_lines_.size() < kMaxSerialLines) {
+  if (hooks_.live && hooks_.serial) {  // imubench live keeps the lines it shows: none piles up here for hours
+    const double t = s_.boot_s + static_cast<double>(cycle) / avr::kUnoHz;
+    SimStats::SerialLine l{t, line, truthAt(t).q, false, false, false};
+    hooks_.serial(l);
+  } else if (serial_lines_.size() < kMaxSerialLines) {
     const double t = s_.boot_s + static_cast<double>(cycle) / avr::kUnoHz;
     const TruthSample& tr = truthAt(t);
     const bool still = tr.omega_body.norm() < 1.0 * kDeg && std::fabs(tr.f_body.norm() / kStandardGravity - 1) < 0.01;

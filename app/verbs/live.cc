@@ -341,11 +341,9 @@ void LiveLab::planTick(const World& w, MotionDriver& driver) {
     rec_start_.clear();
     rec_started_moving_ = false;
     for (const auto& j : joints_) {
-      if (j.velocity) {
-        rec_started_moving_ = rec_started_moving_ || j.v != 0;
-        continue;
-      }
-      rec_start_.push_back({j.name + (j.hinge ? "_deg" : "_m"), j.name, toUnit(j, j.plan), j.plan});
+      // A joint in velocity control starts where it is (its reference's angle is not servoed: the truth's).
+      const double at = j.velocity ? j.actual : j.plan;
+      if (!pose_) rec_start_.push_back({j.name + (j.hinge ? "_deg" : "_m"), j.name, toUnit(j, at), at});
       rec_started_moving_ = rec_started_moving_ || j.v != 0;
     }
     rec_motion_.clear();
@@ -361,7 +359,7 @@ void LiveLab::planTick(const World& w, MotionDriver& driver) {
     // A shake or a tap: a sine on the setup's joints, about where they are (it ends where it began, at rest).
     const bool shake = impulses_.front().kind == "shake";
     impulses_.pop_front();
-    seg.freq_hz = spec.freq_hz = shake ? 3 : 12;
+    seg.freq_hz = spec.freq_hz = shake ? 2.5 : 12;
     seg.duration = spec.duration_s = shake ? 1.5 : 0.25;
     spec.kind = MotionKind::sine;
     for (const auto& j : joints_) {
@@ -369,7 +367,8 @@ void LiveLab::planTick(const World& w, MotionDriver& driver) {
       const bool tap_joint = j.name == "pitch" || j.name == "x";
       if (!shake && !tap_joint) continue;
       if (shake && j.name == "yaw") continue;
-      const double amp = j.hinge ? (shake ? 5.0 : 0.5) : (shake ? 0.02 : 0.001);
+      // The shake within the hand's 3600 deg/s^2 (2.92 A w^2 in its fades: 2880 deg/s^2); a tap is an impact.
+      const double amp = j.hinge ? (shake ? 4.0 : 0.5) : (shake ? 0.02 : 0.001);
       seg.commands.push_back({j.name, PieceKind::Sine, j.hinge ? amp * kDeg : amp});
       spec.values.push_back({j.name + (j.hinge ? "_deg" : "_m"), j.name, amp, j.hinge ? amp * kDeg : amp});
     }
@@ -412,7 +411,7 @@ void LiveLab::planTick(const World& w, MotionDriver& driver) {
     driver.append(w, seg);
   }
   planned_end_ += seg.duration;
-  if (rec_ == Rec::on) {
+  if (rec_ == Rec::on || rec_ == Rec::stop_requested) {  // the tick that the stop ends on is the recording's last
     // Consecutive equal segments make one (the same reference: every piece lasts at least blend_s, so no edge moves).
     MotionSpec* last = rec_motion_.empty() ? nullptr : &rec_motion_.back();
     auto same = [](const MotionSpec& a, const MotionSpec& b) {
@@ -426,6 +425,7 @@ void LiveLab::planTick(const World& w, MotionDriver& driver) {
     else
       rec_motion_.push_back(spec);
   }
+  if (rec_ == Rec::on && planned_end_ - rec_t0_ >= kLiveMaxRecordS) rec_ = Rec::stop_requested;  // ends; a stop says
   if (rec_ == Rec::stop_requested) {
     rec_ = Rec::stopping;
     rec_t1_ = planned_end_;
@@ -546,7 +546,7 @@ nlohmann::json LiveLab::state() const {
                 {"q", {q.w(), q.x(), q.y(), q.z()}}};
   nlohmann::json joints = nlohmann::json::object(), targets = nlohmann::json::object();
   for (const auto& js : joints_) {
-    targets[js.name] = toUnit(js, js.target);
+    targets[js.name] = std::round(toUnit(js, js.target) * 1e9) / 1e9;
     // Where the joint is (a speed for one in velocity control: the planned one): the truth's joints every step, the
     // others as the last frame had them.
     double value = js.velocity ? js.v : pose_ ? js.plan : js.actual;  // the hand's body is exactly at its reference
@@ -646,10 +646,12 @@ nlohmann::json LiveLab::setTargets(const nlohmann::json& body) {
     for (auto& x : joints_)
       if (x.name == name) j = &x;
     if (!j) {
+      std::string shown;  // the name as it can be read (control characters as '?')
+      for (char c : name) shown += static_cast<unsigned char>(c) < 0x20 ? '?' : c;
       std::string names;
       for (const auto& x : joints_)
         if (x.movable) names += (names.empty() ? "" : ", ") + x.name;
-      throw LiveRequestError(msgText("unknown joint '", "articulation inconnue « ") + name +
+      throw LiveRequestError(msgText("unknown joint '", "articulation inconnue « ") + shown +
                              msgText("' (this setup moves: ", " » (ce montage déplace : ") +
                              (names.empty() ? std::string(msgText("nothing", "rien")) : names) + ")");
     }
@@ -658,14 +660,15 @@ nlohmann::json LiveLab::setTargets(const nlohmann::json& body) {
                              msgText("' is locked (setup.locked)", " » est bloquée (setup.locked)"));
     const double v = jsonNumber(value, "joints." + name);
     if (v < j->min || v > j->max)
-      throw LiveRequestError("joints." + name + msgText(": ", " : ") + significant(messageLang(), v, 6) +
+      throw LiveRequestError("joints." + name + msgText(": ", " : ") + significant(messageLang(), v, 12) +
                              msgText(" is out of range [", " est hors de l'intervalle [") +
-                             number(messageLang(), j->min, 3) + ", " + number(messageLang(), j->max, 3) + "]");
+                             significant(messageLang(), j->min, 6) + msgText(", ", " ; ") +
+                             significant(messageLang(), j->max, 6) + "]");
     set.emplace_back(j, j->hinge || j->velocity ? v * kDeg : v);
   }
   nlohmann::json targets = nlohmann::json::object();
   for (auto& [j, v] : set) j->target = v;
-  for (const auto& j : joints_) targets[j.name] = toUnit(j, j.target);
+  for (const auto& j : joints_) targets[j.name] = std::round(toUnit(j, j.target) * 1e9) / 1e9;  // not 29.999999999999996
   return {{"ok", true}, {"targets", targets}};
 }
 
@@ -684,6 +687,8 @@ nlohmann::json LiveLab::press(const nlohmann::json& body) {
   if (hold < 0.01 || hold > 10)
     throw LiveRequestError(msgText("hold_s: expected 0.01 to 10 s", "hold_s : de 0,01 à 10 s attendu"));
   std::lock_guard<std::mutex> lock(mu_);
+  if (presses_.size() >= 16)
+    throw LiveRequestError(msgText("sixteen presses are already waiting", "seize appuis attendent déjà"));
   Scenario::Press p;
   p.pin = static_cast<int>(pin);
   p.hold_s = hold;
@@ -846,11 +851,16 @@ nlohmann::json LiveLab::finishRecording() {
     return static_cast<size_t>(std::find(head.begin(), head.end(), name) - head.begin());
   };
   const size_t ct = col("t_s"), cw = col("q_w"), cx = col("q_x"), cy = col("q_y"), cz = col("q_z"),
-               cr = col("roll_deg"), cp = col("pitch_deg");
+               cr = col("roll_deg"), cp = col("pitch_deg"), cpx = col("pos_x_m"), cpy = col("pos_y_m"),
+               cpz = col("pos_z_m");
+  double max_pos = 0;
   while (in.next(line)) {
     const std::vector<std::string> f = splitCsvLine(line);
     if (f.size() != head.size()) continue;
     const double t = std::stod(f[ct]);
+    // A recording stopped while a joint moves: its motion ends at the stop, so the re-run's reference slows down over
+    // the last half tick (the rate's closing edge) where the live one went on. Those 10 ms are not compared.
+    if (t > t1 - t0 - o_.tick_s / 2 + 1e-9) continue;
     const long long i = std::llround(t / orig_.timestep_s);
     if (i < 0 || i >= static_cast<long long>(truth.size())) continue;
     const Eigen::Quaterniond q(std::stod(f[cw]), std::stod(f[cx]), std::stod(f[cy]), std::stod(f[cz]));
@@ -858,6 +868,8 @@ nlohmann::json LiveLab::finishRecording() {
     max_total = std::max(max_total, totalError(q.normalized(), truth[static_cast<size_t>(i)].q) / kDeg);
     max_roll = std::max(max_roll, std::fabs(std::stod(f[cr]) - e.roll / kDeg));
     max_pitch = std::max(max_pitch, std::fabs(std::stod(f[cp]) - e.pitch / kDeg));
+    const Eigen::Vector3d pos(std::stod(f[cpx]), std::stod(f[cpy]), std::stod(f[cpz]));
+    max_pos = std::max(max_pos, (pos - truth[static_cast<size_t>(i)].pos).norm());
     ++compared;
   }
   nlohmann::json r = {{"run_dir", std::filesystem::absolute(rr.dir).lexically_normal().string()},
@@ -867,13 +879,15 @@ nlohmann::json LiveLab::finishRecording() {
                       {"replay_max_dev_deg", max_total},
                       {"replay_max_roll_dev_deg", max_roll},
                       {"replay_max_pitch_dev_deg", max_pitch},
+                      {"replay_max_pos_dev_m", max_pos},
                       {"rows_compared", compared},
                       {"started_moving", moving}};
   if (moving)
-    r["warning"] = tr(L, "the recording began while a joint was moving: its scenario starts at rest there, so its first "
-                         "moments differ from what happened live",
+    r["warning"] = tr(L, "the recording began while a joint was moving: its scenario starts at rest there, so it differs "
+                         "from what happened live (a joint in velocity control keeps the lag of its start)",
                       "l'enregistrement a commencé pendant qu'une articulation bougeait : son scénario part du repos à cet "
-                      "endroit, ses premiers instants diffèrent donc de ce qui s'est passé en direct");
+                      "endroit et diffère donc de ce qui s'est passé en direct (une articulation pilotée en vitesse garde "
+                      "le retard de son départ)");
   return r;
 }
 

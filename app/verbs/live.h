@@ -37,6 +37,7 @@ struct LiveRequestError : std::runtime_error {
 constexpr double kLiveMaxRateDps = 180, kLiveMaxAccelDps2 = 3600;  // hinges
 constexpr double kLiveMaxRateMps = 0.5, kLiveMaxAccelMps2 = 4.0;   // slides
 constexpr double kLiveMotorMaxDps = 3000;                          // a joint in velocity control: its speed target
+constexpr double kLiveMaxRecordS = 600;  // a recording ends by itself after 10 min (19 MB a minute in memory)
 
 struct LiveOptions {
   std::string out_dir;       // where recordings go (recording-K.yaml and the run directory recording-K/)
