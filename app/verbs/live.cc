@@ -367,8 +367,9 @@ void LiveLab::planTick(const World& w, MotionDriver& driver) {
       const bool tap_joint = j.name == "pitch" || j.name == "x";
       if (!shake && !tap_joint) continue;
       if (shake && j.name == "yaw") continue;
-      // The shake within the hand's 3600 deg/s^2 (2.92 A w^2 in its fades: 2880 deg/s^2); a tap is an impact.
-      const double amp = j.hinge ? (shake ? 4.0 : 0.5) : (shake ? 0.02 : 0.001);
+      // The shake within the hand's 3600 deg/s^2 and 4 m/s^2 (2.92 A w^2 in its fades: 2880 deg/s^2, 3.6 m/s^2); a
+      // tap is an impact.
+      const double amp = j.hinge ? (shake ? 4.0 : 0.5) : (shake ? 0.005 : 0.001);
       seg.commands.push_back({j.name, PieceKind::Sine, j.hinge ? amp * kDeg : amp});
       spec.values.push_back({j.name + (j.hinge ? "_deg" : "_m"), j.name, amp, j.hinge ? amp * kDeg : amp});
     }
