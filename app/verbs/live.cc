@@ -285,6 +285,11 @@ void LiveLab::runSimulation() {
   rec_cv_.notify_all();
 }
 
+bool LiveLab::recording() const {
+  std::lock_guard<std::mutex> lock(mu_);
+  return rec_ != Rec::off;
+}
+
 bool LiveLab::recordingNow() const {
   return rec_ == Rec::on || rec_ == Rec::stop_requested || rec_ == Rec::stopping;
 }

@@ -76,6 +76,7 @@ class LiveLab {
   bool frame(std::string& jpeg, long long& number, double& t, long long after = 0, double timeout_s = 0) const;
 
   const Scenario& scenario() const { return s_; }
+  bool recording() const;  // a recording is under way (Ctrl-C then drops it: said)
 
  private:
   struct JointState {

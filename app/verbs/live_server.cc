@@ -264,9 +264,14 @@ int serveLive(LiveLab& lab, const LiveServerOptions& o) {
     if (!failure.empty()) break;
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
+  const bool dropped = lab.recording();
   svr.stop();
   server.join();
   lab.stop();
+  if (dropped)
+    std::fprintf(stderr, "%s", tr(L, "imubench: warning: the recording under way was not kept (stop it before Ctrl-C)\n",
+                                  "imubench : avertissement : l'enregistrement en cours n'a pas été gardé (arrêtez-le "
+                                  "avant Ctrl-C)\n"));
   if (!failure.empty()) throw SimError(failure);
   std::printf("%s", tr(L, "imubench live: stopped\n", "imubench live : arrêté\n"));
   return 0;
