@@ -14,14 +14,7 @@ set -u
 bin="$1"
 src="$2"
 out="$3"
-chrome=""
-for c in chromium-headless-shell chromium chromium-browser; do
-  if command -v "$c" >/dev/null 2>&1; then chrome="$(command -v "$c")"; break; fi
-done
-if [ -z "$chrome" ]; then
-  echo "SKIP: no headless Chromium in PATH (apt-get install chromium-headless-shell): the live page not tested in a browser"
-  exit 77
-fi
+. "$(dirname "$0")/find_chromium.sh" "the live page not tested in a browser"
 py=/usr/bin/python3
 if ! [ -x "$py" ] || ! "$py" -c 'import websocket' 2>/dev/null; then
   echo "SKIP: no /usr/bin/python3 with the websocket module (apt-get install python3-websocket): the live page not tested"

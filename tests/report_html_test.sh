@@ -11,14 +11,7 @@ set -u
 bin="$1"
 src="$2"
 out="$3"
-chrome=""
-for c in chromium-headless-shell chromium chromium-browser; do
-  if command -v "$c" >/dev/null 2>&1; then chrome="$(command -v "$c")"; break; fi
-done
-if [ -z "$chrome" ]; then
-  echo "SKIP: no headless Chromium in PATH (apt-get install chromium-headless-shell): report.html not tested in a browser"
-  exit 77
-fi
+. "$(dirname "$0")/find_chromium.sh" "report.html not tested in a browser"
 rm -rf "$out"
 mkdir -p "$out"
 fail=0

@@ -218,7 +218,7 @@ LiveLab::LiveLab(const Scenario& in, const LiveOptions& o) : orig_(in), s_(in), 
   };
   hooks_.serial = [this](const SimStats::SerialLine& l) {
     std::lock_guard<std::mutex> lock(mu_);
-    serial_.push_back(l);
+    serial_.push_back({l, parseSerialLine(l.text)});
     if (serial_.size() > 50) serial_.pop_front();
     ++serial_total_;
     if (recordingNow() && l.t >= rec_t0_) rec_serial_.push_back(l);
@@ -334,6 +334,11 @@ void LiveLab::pace(double t) {
 }
 
 double LiveLab::toUnit(const JointState& j, double si) const { return j.hinge ? si / kDeg : si; }
+
+bool LiveLab::shakeable() const {
+  return !pose_ && std::any_of(joints_.begin(), joints_.end(),
+                               [](const JointState& x) { return x.movable && !x.velocity && x.name != "yaw"; });
+}
 
 void LiveLab::planTick(const World& w, MotionDriver& driver) {
   std::lock_guard<std::mutex> lock(mu_);
@@ -524,10 +529,7 @@ nlohmann::json LiveLab::info() const {
     j["buttons"].push_back({{"pin", 5}, {"label", tr(L, "D5 filter", "D5 filtre")}});
   }
   j["impulses"] = nlohmann::json::array();
-  const bool shakeable = !pose_ && std::any_of(joints_.begin(), joints_.end(), [](const JointState& x) {
-    return x.movable && !x.velocity && x.name != "yaw";
-  });
-  if (shakeable) j["impulses"] = {"shake", "tap"};
+  if (shakeable()) j["impulses"] = {"shake", "tap"};
   j["frame"] = {{"width", o_.frame_width}, {"height", o_.frame_height}, {"hz", o_.frame_hz}, {"enabled", o_.render},
                 {"after", true}};  // GET api/frame.jpg?after=N waits for the next frame
   j["tick_s"] = o_.tick_s;
@@ -597,9 +599,9 @@ nlohmann::json LiveLab::state() const {
   }
   nlohmann::json lines = nlohmann::json::array(), values = nlohmann::json::array();
   for (const auto& l : serial_) {
-    lines.push_back(l.text);  // the server writes invalid UTF-8 as U+FFFD
+    lines.push_back(l.line.text);  // the server writes invalid UTF-8 as U+FFFD
     nlohmann::json v = nlohmann::json::object();
-    for (const auto& kv : parseSerialLine(l.text))
+    for (const auto& kv : l.values)
       if (std::isfinite(kv.value) && !v.contains(kv.label)) v[kv.label] = kv.value;
     values.push_back(v);
   }
@@ -614,7 +616,7 @@ nlohmann::json LiveLab::state() const {
     for (auto it = serial_.rbegin(); it != serial_.rend(); ++it) {
       nlohmann::json printed = nlohmann::json::object(), truth = nlohmann::json::object();
       bool any = false;
-      const std::vector<SerialValue> vals = parseSerialLine(it->text);
+      const std::vector<SerialValue>& vals = it->values;
       for (int k = 0; k < 3; ++k) {
         printed[kKeys[k]] = nullptr;
         truth[kKeys[k]] = nullptr;
@@ -622,13 +624,13 @@ nlohmann::json LiveLab::state() const {
         for (const auto& v : vals)
           if (v.label == *labels[k]) {
             printed[kKeys[k]] = angleOrNull(v.value);
-            truth[kKeys[k]] = angleOrNull(trueSketchAngle(it->q_true, sa.convention, k));
+            truth[kKeys[k]] = angleOrNull(trueSketchAngle(it->line.q_true, sa.convention, k));
             any = true;
             break;
           }
       }
       if (!any) continue;
-      j["sketch"] = {{"convention", sa.convention}, {"t_s", it->t}, {"printed", printed}, {"truth", truth}};
+      j["sketch"] = {{"convention", sa.convention}, {"t_s", it->line.t}, {"printed", printed}, {"truth", truth}};
       break;
     }
   }
@@ -707,9 +709,9 @@ nlohmann::json LiveLab::impulse(const nlohmann::json& body) {
       (body["kind"] != "shake" && body["kind"] != "tap"))
     throw LiveRequestError(msgText("expected {\"kind\": \"shake\"} or {\"kind\": \"tap\"}",
                                    "attendu : {\"kind\": \"shake\"} ou {\"kind\": \"tap\"}"));
-  if (info()["impulses"].empty())
-    throw LiveRequestError(msgText("this setup has nothing to shake or tap", "ce montage n'a rien à secouer ni à tapoter"));
   std::lock_guard<std::mutex> lock(mu_);
+  if (!shakeable())
+    throw LiveRequestError(msgText("this setup has nothing to shake or tap", "ce montage n'a rien à secouer ni à tapoter"));
   if (impulses_.size() >= 4)
     throw LiveRequestError(msgText("four impulses are already waiting", "quatre impulsions attendent déjà"));
   impulses_.push_back({body["kind"].get<std::string>()});

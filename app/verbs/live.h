@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "app/config/scenario.h"
+#include "app/pipeline/serial_table.h"
 #include "app/pipeline/simulate.h"
 
 namespace imubench {
@@ -100,6 +101,7 @@ class LiveLab {
   void runSimulation();
   nlohmann::json finishRecording();
   double toUnit(const JointState& j, double si) const;
+  bool shakeable() const;  // the setup has a joint to shake or tap (mu_ held)
 
   Scenario orig_;     // the scenario as given (a recording's scenario is this one with the recorded motion)
   Scenario s_;        // the live scenario: the setup's, with no end
@@ -120,7 +122,11 @@ class LiveLab {
   ImuRow imu_;
   std::vector<std::array<double, 3>> est_;  // per estimator: roll, pitch, yaw [deg] (NaN: none yet)
   std::string lcd_;                        // the LCD hook's text ("line0\nline1\nrgb r,g,b")
-  std::deque<SimStats::SerialLine> serial_;
+  struct ShownLine {
+    SimStats::SerialLine line;
+    std::vector<SerialValue> values;  // parsed once, when it arrives (the state is made 50 times a second)
+  };
+  std::deque<ShownLine> serial_;
   long long serial_total_ = 0;
   double sim_t_ = 0;
   // Pace.
